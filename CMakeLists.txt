@@ -1,0 +1,44 @@
+# ActiveGaze: operator software for active stereo vision heads.
+cmake_minimum_required(VERSION 3.22)
+# VTK's CMake config needs the C language enabled (DEVELOPERS.md).
+project(activegaze VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AG_BUILD_TESTS "Build the test suite" ON)
+option(AG_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(AG_BUILD_GUI "Build the Qt GUI (widgets/, app/activegaze)" ON)
+option(AG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(AG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+include(cmake/dependencies.cmake)
+include(cmake/activegaze_helpers.cmake)
+
+# Where the shipped resources live; the CLI and tests find defaults here.
+set(AG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
+set(AG_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
+
+add_subdirectory(core)
+if(AG_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(AG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

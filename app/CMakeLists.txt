@@ -1,0 +1,9 @@
+# Executables. app/ only parses command lines and assembles; the work is in core/ and widgets/.
+add_executable(activegaze-cli
+  cli/main.cc
+  cli/command_line.cc
+  cli/kinematics_command.cc)
+target_include_directories(activegaze-cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(activegaze-cli PRIVATE ag_core_geometry)
+target_compile_definitions(activegaze-cli PRIVATE
+  AG_VERSION="${PROJECT_VERSION}" AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

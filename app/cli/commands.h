@@ -1,0 +1,13 @@
+// activegaze-cli subcommands. Each takes the arguments after its name and returns the exit code
+// (0 ok, 1 failure, 2 usage error).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ag::cli {
+
+int KinematicsCommand(const std::vector<std::string>& args);
+extern const char kKinematicsUsage[];
+
+}  // namespace ag::cli

@@ -1,0 +1,50 @@
+// activegaze-cli: the headless ActiveGaze tool. `activegaze-cli COMMAND [options]`; see
+// docs/cli.md. With no command it runs the default walkthrough (`kinematics`).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+
+namespace {
+
+void PrintUsage() {
+  std::cout << "activegaze-cli " AG_VERSION " - headless ActiveGaze\n\n"
+            << "usage: activegaze-cli [COMMAND] [options]\n\n"
+            << "commands:\n"
+            << "  kinematics   trace a gaze line with the head's inverse kinematics (default)\n\n"
+            << "  --help, --version\n\n"
+            << ag::cli::kKinematicsUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string command = "kinematics";
+  if (!args.empty() && args[0].rfind("--", 0) != 0) {
+    command = args[0];
+    args.erase(args.begin());
+  }
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    PrintUsage();
+    return 0;
+  }
+  if (!args.empty() && args[0] == "--version") {
+    std::cout << "activegaze-cli " AG_VERSION "\n";
+    return 0;
+  }
+  try {
+    if (command == "kinematics") return ag::cli::KinematicsCommand(args);
+    std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "activegaze-cli: " << e.what() << " (try --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "activegaze-cli: error: " << e.what() << "\n";
+    return 1;
+  }
+}

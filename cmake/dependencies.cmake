@@ -1,0 +1,19 @@
+# All dependencies come from Debian 12 packages (scripts/deps.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d features2d video)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(dlib REQUIRED)
+find_package(Threads REQUIRED)
+
+if(AG_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts SerialPort LinguistTools Test)
+  # find_package(VTK COMPONENTS ...) fails on Debian 12 over jsoncpp/MPI targets; the plain form works.
+  find_package(VTK REQUIRED)
+endif()
+
+if(AG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(AG_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

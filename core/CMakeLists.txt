@@ -1,0 +1,4 @@
+# The ActiveGaze core library: no Qt here (DESIGN.md). One target per module, layered:
+# util <- geometry <- vision/estimation <- control/sensors/sim/calibration <- pipeline.
+add_subdirectory(util)
+add_subdirectory(geometry)

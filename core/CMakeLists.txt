@@ -2,3 +2,5 @@
 # util <- geometry <- vision/estimation <- control/sensors/sim/calibration <- pipeline.
 add_subdirectory(util)
 add_subdirectory(geometry)
+add_subdirectory(vision)
+add_subdirectory(sim)

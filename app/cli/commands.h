@@ -10,4 +10,10 @@ namespace ag::cli {
 int KinematicsCommand(const std::vector<std::string>& args);
 extern const char kKinematicsUsage[];
 
+int LandmarksCommand(const std::vector<std::string>& args);
+extern const char kLandmarksUsage[];
+
+int RenderCommand(const std::vector<std::string>& args);
+extern const char kRenderUsage[];
+
 }  // namespace ag::cli

@@ -14,9 +14,13 @@ void PrintUsage() {
   std::cout << "activegaze-cli " AG_VERSION " - headless ActiveGaze\n\n"
             << "usage: activegaze-cli [COMMAND] [options]\n\n"
             << "commands:\n"
-            << "  kinematics   trace a gaze line with the head's inverse kinematics (default)\n\n"
+            << "  kinematics   trace a gaze line with the head's inverse kinematics (default)\n"
+            << "  landmarks    dlib face detection and 68 landmarks on an image\n"
+            << "  render       render a scenario's stereo images and ground truth\n\n"
             << "  --help, --version\n\n"
-            << ag::cli::kKinematicsUsage;
+            << ag::cli::kKinematicsUsage << "\n"
+            << ag::cli::kLandmarksUsage << "\n"
+            << ag::cli::kRenderUsage;
 }
 
 }  // namespace
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (command == "kinematics") return ag::cli::KinematicsCommand(args);
+    if (command == "landmarks") return ag::cli::LandmarksCommand(args);
+    if (command == "render") return ag::cli::RenderCommand(args);
     std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -1,2 +1,3 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
+add_subdirectory(sim)

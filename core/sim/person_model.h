@@ -1,0 +1,61 @@
+// The simulated person's appearance: a head whose front carries a photographic face texture, with
+// the six facial features of the stereo face-tracking paper (outer and inner eye corners, mouth
+// corners) and both eyeball centres known in head coordinates; separate eyeballs (sclera, iris,
+// pupil) seen through holes in the face texture, so eye gaze shows in the images; neck, torso,
+// arms and hands. Built once from the face photo; immutable; thread-safe to share.
+//
+// Head frame: origin midway between the eyeball centres, x to the person's LEFT, y up, z out of the
+// face (the direction the person faces).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/sim/mesh.h"
+#include "core/sim/texture.h"
+
+namespace ag::sim {
+
+// Feature order (the person's right/left).
+enum FaceFeature {
+  kRightEyeOuter = 0,
+  kRightEyeInner = 1,
+  kLeftEyeInner = 2,
+  kLeftEyeOuter = 3,
+  kMouthRight = 4,
+  kMouthLeft = 5,
+  kNumFaceFeatures = 6
+};
+const char* FaceFeatureName(int feature);
+// The iBUG-68 landmark index of each feature (dlib's shape predictor numbering).
+int FaceFeatureIbugIndex(int feature);
+
+class PersonModel {
+ public:
+  // Loads the face photo (resources/faces/astronaut.png). Throws CheckError if unreadable.
+  static std::shared_ptr<const PersonModel> Build(const std::string& face_photo_path);
+
+  // Features and eyeball centres in the head frame, m.
+  const std::array<Eigen::Vector3d, kNumFaceFeatures>& Features() const { return features_; }
+  const Eigen::Vector3d& RightEyeCentre() const { return right_eye_centre_; }
+  const Eigen::Vector3d& LeftEyeCentre() const { return left_eye_centre_; }
+  double EyeRadius() const { return eye_radius_m_; }
+  // Head ellipsoid (head frame): centre and semi-axes, for ray casting and sizing.
+  const Eigen::Vector3d& HeadCentre() const { return head_centre_; }
+  const Eigen::Vector3d& HeadSemiAxes() const { return head_semi_axes_; }
+
+  Mesh head_front, head_back, eyeball, socket, neck, torso, upper_arm, forearm, hand;
+  Texture face, hair, eye, socket_skin, skin, shirt;
+
+ private:
+  PersonModel() = default;
+  std::array<Eigen::Vector3d, kNumFaceFeatures> features_;
+  Eigen::Vector3d right_eye_centre_, left_eye_centre_;
+  Eigen::Vector3d head_centre_, head_semi_axes_;
+  double eye_radius_m_ = 0.012;
+};
+
+}  // namespace ag::sim

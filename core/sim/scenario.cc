@@ -1,0 +1,302 @@
+#include "core/sim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/check.h"
+
+namespace ag::sim {
+namespace {
+
+using nlohmann::json;
+
+// Walks a JSON object, reading typed fields with range checks; every error names the field's path.
+// Keys that are never read are reported as unknown (they are usually typos).
+class Reader {
+ public:
+  Reader(const json& j, std::string path, std::string origin)
+      : j_(j), path_(std::move(path)), origin_(std::move(origin)) {
+    Fail(!j_.is_object(), "", "must be an object");
+  }
+  ~Reader() noexcept(false) {
+    if (std::uncaught_exceptions() > 0) return;
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      Fail(!read_.count(it.key()), it.key(), "unknown field");
+  }
+
+  bool Has(const std::string& key) const { return j_.contains(key); }
+
+  double Number(const std::string& key, double fallback, double lo, double hi) {
+    if (!Has(key)) return fallback;
+    read_.insert(key);
+    const json& v = j_.at(key);
+    Fail(!v.is_number(), key, "must be a number");
+    const double x = v.get<double>();
+    Fail(!std::isfinite(x) || x < lo || x > hi, key, Range(lo, hi, x));
+    return x;
+  }
+  double RequiredNumber(const std::string& key, double lo, double hi) {
+    Fail(!Has(key), key, "is required");
+    return Number(key, 0, lo, hi);
+  }
+  bool Bool(const std::string& key, bool fallback) {
+    if (!Has(key)) return fallback;
+    read_.insert(key);
+    Fail(!j_.at(key).is_boolean(), key, "must be true or false");
+    return j_.at(key).get<bool>();
+  }
+  std::string String(const std::string& key, const std::string& fallback,
+                     const std::set<std::string>& allowed = {}) {
+    if (!Has(key)) return fallback;
+    read_.insert(key);
+    Fail(!j_.at(key).is_string(), key, "must be a string");
+    const std::string s = j_.at(key).get<std::string>();
+    Fail(s.size() > 256, key, "is too long");
+    if (!allowed.empty() && !allowed.count(s)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(true, key, "must be one of: " + list + " (got '" + s + "')");
+    }
+    return s;
+  }
+  std::vector<double> Numbers(const std::string& key, std::size_t min_n, std::size_t max_n,
+                              double lo, double hi) {
+    read_.insert(key);
+    const json& v = j_.at(key);
+    Fail(!v.is_array() || v.size() < min_n || v.size() > max_n, key,
+         "must be a list of " + Count(min_n, max_n) + " numbers");
+    std::vector<double> out;
+    for (const auto& e : v) {
+      Fail(!e.is_number(), key, "must hold numbers only");
+      const double x = e.get<double>();
+      Fail(!std::isfinite(x) || x < lo || x > hi, key, Range(lo, hi, x));
+      out.push_back(x);
+    }
+    return out;
+  }
+  Eigen::Vector3d Vec3(const std::string& key, const Eigen::Vector3d& fallback, double lo,
+                       double hi) {
+    if (!Has(key)) return fallback;
+    const auto v = Numbers(key, 3, 3, lo, hi);
+    return {v[0], v[1], v[2]};
+  }
+  // Calls fn(reader, index) for each object in a list.
+  template <typename Fn>
+  void List(const std::string& key, std::size_t max_n, Fn fn) {
+    if (!Has(key)) return;
+    read_.insert(key);
+    const json& v = j_.at(key);
+    Fail(!v.is_array(), key, "must be a list");
+    Fail(v.size() > max_n, key, "has more than " + std::to_string(max_n) + " entries");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      Reader r(v[i], Path(key) + "[" + std::to_string(i) + "]", origin_);
+      fn(r, i);
+    }
+  }
+  template <typename Fn>
+  void Object(const std::string& key, Fn fn) {
+    if (!Has(key)) return;
+    read_.insert(key);
+    Reader r(j_.at(key), Path(key), origin_);
+    fn(r);
+  }
+  const json& Raw(const std::string& key) {
+    read_.insert(key);
+    return j_.at(key);
+  }
+  void Fail(bool bad, const std::string& key, const std::string& what) const {
+    THROW_CHECK_MSG(!bad, origin_ << ": " << (key.empty() ? path_ : Path(key)) << ": " << what);
+  }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  static std::string Range(double lo, double hi, double x) {
+    std::ostringstream s;
+    s << "must be in [" << lo << ", " << hi << "], got " << x;
+    return s.str();
+  }
+  static std::string Count(std::size_t a, std::size_t b) {
+    return a == b ? std::to_string(a) : std::to_string(a) + " to " + std::to_string(b);
+  }
+  const json& j_;
+  std::string path_, origin_;
+  std::set<std::string> read_;
+};
+
+constexpr double kRoom = 20.0;  // positions must lie within +-20 m of the origin
+
+void ParsePerson(Reader& r, PersonSpec* p) {
+  p->present = r.Bool("present", true);
+  p->enter_s = r.Number("enter_s", 0.0, 0.0, 1e6);
+  p->leave_s = r.Number("leave_s", 1e9, 0.0, 1e9);
+  r.Fail(p->leave_s <= p->enter_s, "leave_s", "must be after enter_s");
+  p->seated = r.Bool("seated", true);
+  p->head_follow = r.Number("head_follow", 0.4, 0.0, 1.0);
+  p->fixation_jitter_deg = r.Number("fixation_jitter_deg", 0.3, 0.0, 10.0);
+  double last_t = -1;
+  r.List("path", 1000, [&](Reader& k, std::size_t) {
+    PathPoint pt;
+    pt.t_s = k.RequiredNumber("t_s", 0.0, 1e6);
+    k.Fail(pt.t_s <= last_t, "t_s", "must increase along the path");
+    last_t = pt.t_s;
+    pt.position_m = k.Vec3("position_m", pt.position_m, -kRoom, kRoom);
+    pt.yaw_deg = k.Number("yaw_deg", 0.0, -360.0, 360.0);
+    p->path.push_back(pt);
+  });
+  if (p->path.empty()) p->path.push_back(PathPoint{});
+  last_t = -1;
+  r.List("gaze", 1000, [&](Reader& k, std::size_t) {
+    GazeKeyframe g;
+    g.t_s = k.RequiredNumber("t_s", 0.0, 1e6);
+    k.Fail(g.t_s <= last_t, "t_s", "must increase along the gaze list");
+    last_t = g.t_s;
+    k.Fail(!k.Has("target"), "target", "is required (an object id, \"head\", or [x, y, z])");
+    if (k.Raw("target").is_string()) {
+      g.target_id = k.String("target", "");
+    } else {
+      g.target_point_m = k.Vec3("target", Eigen::Vector3d::Zero(), -kRoom, kRoom);
+    }
+    p->gaze.push_back(g);
+  });
+  r.List("waves", 100, [&](Reader& k, std::size_t) {
+    Wave w;
+    w.hand = k.String("hand", "right", {"left", "right"});
+    w.start_s = k.RequiredNumber("start_s", 0.0, 1e6);
+    w.end_s = k.RequiredNumber("end_s", 0.0, 1e6);
+    k.Fail(w.end_s <= w.start_s, "end_s", "must be after start_s");
+    w.frequency_hz = k.Number("frequency_hz", 1.5, 0.1, 5.0);
+    p->waves.push_back(w);
+  });
+}
+
+void ParseObject(Reader& r, ObjectSpec* o) {
+  o->id = r.String("id", "");
+  r.Fail(o->id.empty(), "id", "is required");
+  r.Fail(o->id == "head" || o->id == "face", "id", "'head' and 'face' are reserved");
+  const std::string type = r.String("type", "", {"cup", "box", "ball", "poster"});
+  r.Fail(type.empty(), "type", "is required");
+  o->type = type == "cup"    ? ObjectType::kCup
+            : type == "box"  ? ObjectType::kBox
+            : type == "ball" ? ObjectType::kBall
+                             : ObjectType::kPoster;
+  o->position_m = r.Vec3("position_m", Eigen::Vector3d::Zero(), -kRoom, kRoom);
+  r.Fail(!r.Has("position_m"), "position_m", "is required");
+  o->yaw_deg = r.Number("yaw_deg", 0.0, -360.0, 360.0);
+  const std::size_t n = o->type == ObjectType::kCup    ? 2
+                        : o->type == ObjectType::kBox  ? 3
+                        : o->type == ObjectType::kBall ? 1
+                                                       : 2;
+  r.Fail(!r.Has("size_m"), "size_m", "is required");
+  o->size_m = r.Numbers("size_m", n, n, 0.005, 5.0);
+  o->texture = r.String("texture", "stripes", {"stripes", "checker", "noise", "solid", "skin"});
+  o->colour_bgr = r.Vec3("colour_bgr", o->colour_bgr, 0.0, 255.0);
+  o->colour2_bgr = r.Vec3("colour2_bgr", o->colour2_bgr, 0.0, 255.0);
+  o->motion_amplitude_m = r.Vec3("motion_amplitude_m", Eigen::Vector3d::Zero(), -5.0, 5.0);
+  o->motion_period_s = r.Number("motion_period_s", 0.0, 0.0, 1000.0);
+  r.Fail(!o->motion_amplitude_m.isZero() && o->motion_period_s <= 0.0, "motion_period_s",
+         "must be > 0 when motion_amplitude_m is set");
+}
+
+}  // namespace
+
+const char* ObjectTypeName(ObjectType type) {
+  switch (type) {
+    case ObjectType::kCup:
+      return "cup";
+    case ObjectType::kBox:
+      return "box";
+    case ObjectType::kBall:
+      return "ball";
+    case ObjectType::kPoster:
+      return "poster";
+  }
+  return "?";
+}
+
+const ObjectSpec* Scenario::FindObject(const std::string& id) const {
+  for (const auto& o : objects)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& origin) {
+  THROW_CHECK_MSG(text.size() < (1u << 24), origin << ": scenario file is larger than 16 MiB");
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {  // parse errors and number overflow
+    THROW_CHECK_MSG(false, origin << ": not valid JSON: " << e.what());
+  }
+  Scenario s;
+  {
+    Reader r(j, "", origin);
+    s.name = r.String("name", "");
+    r.Fail(s.name.empty(), "name", "is required");
+    s.description = r.String("description", "");
+    s.duration_s = r.Number("duration_s", 10.0, 0.01, 3600.0);
+    s.frame_rate_hz = r.Number("frame_rate_hz", 30.0, 1.0, 240.0);
+    s.seed = static_cast<unsigned>(r.Number("seed", 1, 0, 4294967295.0));
+    const std::string res = r.String("resolution", "320x240", {"320x240", "640x480"});
+    s.width = res == "640x480" ? 640 : 320;
+    s.height = res == "640x480" ? 480 : 240;
+    r.Object("head", [&](Reader& h) {
+      s.head.position_m = h.Vec3("position_m", s.head.position_m, -kRoom, kRoom);
+      s.head.initial_fixate = h.String("initial_fixate", "");
+      if (h.Has("initial_joints_deg")) {
+        const auto v = h.Numbers("initial_joints_deg", 4, 4, -180.0, 180.0);
+        s.head.initial_joints_deg = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+      }
+      s.head.initial_zoom = h.Number("initial_zoom", 1.0, 1.0, 9.5);
+    });
+    r.Object("person", [&](Reader& p) { ParsePerson(p, &s.person); });
+    if (!r.Has("person")) s.person.path.push_back(PathPoint{});
+    r.List("objects", 64, [&](Reader& o, std::size_t) {
+      ObjectSpec obj;
+      ParseObject(o, &obj);
+      o.Fail(s.FindObject(obj.id) != nullptr, "id",
+             "duplicates another object's id '" + obj.id + "'");
+      s.objects.push_back(obj);
+    });
+    r.Object("table", [&](Reader& t) {
+      s.table.present = t.Bool("present", true);
+      s.table.position_m = t.Vec3("position_m", s.table.position_m, -kRoom, kRoom);
+      s.table.size_m = t.Vec3("size_m", s.table.size_m, 0.05, 5.0);
+    });
+    r.Object("noise", [&](Reader& n) {
+      s.noise.image_sigma = n.Number("image_sigma", 2.0, 0.0, 50.0);
+      s.noise.motion_blur = n.Bool("motion_blur", false);
+      s.noise.exposure_s = n.Number("exposure_s", 0.02, 0.0, 0.2);
+      s.noise.gaze_sensor_sigma_deg = n.Number("gaze_sensor_sigma_deg", 1.0, 0.0, 45.0);
+      s.noise.gaze_sensor_head_sigma_m = n.Number("gaze_sensor_head_sigma_m", 0.005, 0.0, 1.0);
+      s.noise.gaze_sensor_dropout = n.Number("gaze_sensor_dropout", 0.02, 0.0, 1.0);
+    });
+  }
+  // Cross-references.
+  const std::string& fix = s.head.initial_fixate;
+  THROW_CHECK_MSG(
+      fix.empty() || fix == "face" || s.FindObject(fix),
+      origin << ": head.initial_fixate: '" << fix << "' is neither 'face' nor an object id");
+  THROW_CHECK_MSG(!(fix == "face" && !s.person.present),
+                  origin << ": head.initial_fixate: 'face' needs a person");
+  for (std::size_t i = 0; i < s.person.gaze.size(); ++i) {
+    const auto& g = s.person.gaze[i];
+    THROW_CHECK_MSG(g.target_point_m || g.target_id == "head" || s.FindObject(g.target_id),
+                    origin << ": person.gaze[" << i << "].target: '" << g.target_id
+                           << "' is neither 'head' nor an object id");
+  }
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  THROW_CHECK_MSG(in.good(), path << ": scenario file not found or unreadable");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseScenario(buffer.str(), path);
+}
+
+}  // namespace ag::sim

@@ -1,0 +1,108 @@
+// Scenario files: what the simulated world holds and does over time (JSON, docs/scenarios.md).
+// World frame: x to the robot head's left, y up, z forward from the head (the head base frame's
+// axes); the floor is y = 0. Parsing validates every field and throws CheckError with the field's
+// path (e.g. "objects[2].size_m") on anything malformed or out of range.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ag::sim {
+
+// A keyframe of the person's path; positions between keyframes are linear in time.
+struct PathPoint {
+  double t_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d(0, 0, 1.1);  // point on the floor under the person
+  double yaw_deg = 0.0;  // 0 faces the robot head (-z); positive turns toward +x
+};
+
+// From t_s on, the person looks at `target` (an object id, "head" for the robot head, or a point).
+struct GazeKeyframe {
+  double t_s = 0.0;
+  std::string target_id;  // empty when target_point_m is set
+  std::optional<Eigen::Vector3d> target_point_m;
+};
+
+struct Wave {
+  std::string hand = "right";  // "left" or "right" (the person's)
+  double start_s = 0.0;
+  double end_s = 2.0;
+  double frequency_hz = 1.5;  // side-to-side cycles per second
+};
+
+struct PersonSpec {
+  bool present = true;
+  double enter_s = 0.0;            // not in the world before this
+  double leave_s = 1e9;            // nor after this
+  bool seated = true;              // eye height ~1.22 m seated, ~1.62 m standing
+  std::vector<PathPoint> path;     // at least one
+  std::vector<GazeKeyframe> gaze;  // empty: looks at the robot head
+  std::vector<Wave> waves;
+  double head_follow = 0.4;          // fraction of a gaze shift made by the head (rest: eyes)
+  double fixation_jitter_deg = 0.3;  // eye micro-movements during fixations (std dev)
+};
+
+enum class ObjectType { kCup, kBox, kBall, kPoster };
+
+struct ObjectSpec {
+  std::string id;
+  ObjectType type = ObjectType::kCup;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // bottom centre (poster: centre)
+  double yaw_deg = 0.0;
+  // cup: radius, height; box: width, height, depth; ball: radius; poster: width, height.
+  std::vector<double> size_m;
+  std::string texture = "stripes";  // stripes, checker, noise, solid, skin
+  Eigen::Vector3d colour_bgr = Eigen::Vector3d(60, 60, 200);
+  Eigen::Vector3d colour2_bgr = Eigen::Vector3d(240, 240, 240);
+  // Optional oscillating motion: position += amplitude * sin(2 pi t / period).
+  Eigen::Vector3d motion_amplitude_m = Eigen::Vector3d::Zero();
+  double motion_period_s = 0.0;
+};
+
+struct TableSpec {
+  bool present = true;
+  Eigen::Vector3d position_m = Eigen::Vector3d(0, 0, 0.75);  // centre of the top's footprint, floor
+  Eigen::Vector3d size_m = Eigen::Vector3d(1.2, 0.72, 0.6);  // width, height, depth
+};
+
+struct HeadSpec {
+  Eigen::Vector3d position_m = Eigen::Vector3d(0, 1.2, 0);  // head base origin in the world
+  std::string initial_fixate;  // "face", an object id, or empty for joints_deg
+  Eigen::Vector4d initial_joints_deg = Eigen::Vector4d::Zero();  // pan, tilt, left, right vergence
+  double initial_zoom = 1.0;
+};
+
+struct NoiseSpec {
+  double image_sigma = 2.0;            // sensor noise, grey levels
+  bool motion_blur = false;            // average sub-frame renders over the exposure
+  double exposure_s = 0.02;            // exposure time for motion blur
+  double gaze_sensor_sigma_deg = 1.0;  // gaze-sensor direction noise
+  double gaze_sensor_head_sigma_m = 0.005;
+  double gaze_sensor_dropout = 0.02;  // probability a 60 Hz sample is missing
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  double duration_s = 10.0;
+  double frame_rate_hz = 30.0;
+  unsigned seed = 1;
+  int width = 320, height = 240;
+  HeadSpec head;
+  PersonSpec person;
+  std::vector<ObjectSpec> objects;
+  TableSpec table;
+  NoiseSpec noise;
+
+  const ObjectSpec* FindObject(const std::string& id) const;
+};
+
+// Parse and validate; `origin` (the file name) prefixes error messages.
+Scenario ParseScenario(const std::string& json_text, const std::string& origin = "<scenario>");
+Scenario LoadScenario(const std::string& path);
+const char* ObjectTypeName(ObjectType type);
+
+}  // namespace ag::sim

@@ -3,4 +3,5 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(vision)
+add_subdirectory(control)
 add_subdirectory(sim)

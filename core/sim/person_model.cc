@@ -179,6 +179,9 @@ std::shared_ptr<const PersonModel> PersonModel::Build(const std::string& path) {
   m->upper_arm = MakeCylinder(0.045f, 0.30f, 12, 64, 64);
   m->forearm = MakeCylinder(0.038f, 0.28f, 12, 64, 64);
   m->hand = MakeEllipsoid({0.042f, 0.055f, 0.022f}, 8, 12);
+  m->thigh = MakeCylinder(0.075f, 0.45f, 12, 64, 64);
+  m->shin = MakeCylinder(0.06f, 0.45f, 12, 64, 64);
+  m->trousers = NoiseTexture(128, cv::Scalar(60, 55, 50), 0.2, 16.0, 78);
   return m;
 }
 

@@ -47,8 +47,8 @@ class PersonModel {
   const Eigen::Vector3d& HeadCentre() const { return head_centre_; }
   const Eigen::Vector3d& HeadSemiAxes() const { return head_semi_axes_; }
 
-  Mesh head_front, head_back, eyeball, socket, neck, torso, upper_arm, forearm, hand;
-  Texture face, hair, eye, socket_skin, skin, shirt;
+  Mesh head_front, head_back, eyeball, socket, neck, torso, upper_arm, forearm, hand, thigh, shin;
+  Texture face, hair, eye, socket_skin, skin, shirt, trousers;
 
  private:
   PersonModel() = default;

@@ -47,11 +47,14 @@ void AddNoise(cv::Mat* img, const std::vector<std::int16_t>& table, std::uint64_
   CHECK(table.size() >= kNoiseWindows + n);
   std::uint64_t s = (seed + 1) * 0x9E3779B97F4A7C15ull;
   s ^= s >> 31;
-  const std::int16_t* noise = table.data() + (s % kNoiseWindows);
-  uchar* p = img->ptr<uchar>();
+  const std::int16_t* __restrict noise = table.data() + (s % kNoiseWindows);
+  uchar* __restrict p = img->ptr<uchar>();
+  // 16-bit saturating arithmetic so the compiler vectorises the loop.
   for (std::size_t i = 0; i < n; ++i) {
-    const int v = p[i] + noise[i];
-    p[i] = static_cast<uchar>(v < 0 ? 0 : (v > 255 ? 255 : v));
+    std::int16_t v = static_cast<std::int16_t>(p[i] + noise[i]);
+    v = v < 0 ? 0 : v;
+    v = v > 255 ? 255 : v;
+    p[i] = static_cast<uchar>(v);
   }
 }
 
@@ -295,24 +298,37 @@ void Renderer::Rasterise(const std::vector<Instance>& scene, const CameraIntrins
           const int xe = std::min(x1, x0 + static_cast<int>(hi) + 1);
           ba += ea_x * static_cast<float>(xs - x0);
           bb += eb_x * static_cast<float>(xs - x0);
-          for (int x = xs; x <= xe; ++x, ba += ea_x, bb += eb_x) {
+          // Perspective-divided attributes are linear in x: step them by their x-derivatives.
+          const float bc0 = 1.0f - ba - bb;
+          float wz = ba * iz[a] + bb * iz[b] + bc0 * iz[c];
+          float uw = ba * uz[a] + bb * uz[b] + bc0 * uz[c];
+          float vw = ba * vz[a] + bb * vz[b] + bc0 * vz[c];
+          float lw = ba * lz[a] + bb * lz[b] + bc0 * lz[c];
+          const float dwz = ea_x * iz[a] + eb_x * iz[b] + ec_x * iz[c];
+          const float duw = ea_x * uz[a] + eb_x * uz[b] + ec_x * uz[c];
+          const float dvw = ea_x * vz[a] + eb_x * vz[b] + ec_x * vz[c];
+          const float dlw = ea_x * lz[a] + eb_x * lz[b] + ec_x * lz[c];
+          for (int x = xs; x <= xe;
+               ++x, ba += ea_x, bb += eb_x, wz += dwz, uw += duw, vw += dvw, lw += dlw) {
             const float bc = 1.0f - ba - bb;
             if (ba < -1e-6f || bb < -1e-6f || bc < -1e-6f)
               continue;  // tolerance: no cracks on shared edges
-            const float wz = ba * iz[a] + bb * iz[b] + bc * iz[c];
             if (wz <= zrow[x]) continue;
             const float inv_w = 1.0f / wz;
-            const float u = (ba * uz[a] + bb * uz[b] + bc * uz[c]) * inv_w;
-            const float v = (ba * vz[a] + bb * vz[b] + bc * vz[c]) * inv_w;
+            const float u = uw * inv_w;
+            const float v = vw * inv_w;
             if (has_alpha && tex.IsHole(u, v)) continue;
-            const float light = (ba * lz[a] + bb * lz[b] + bc * lz[c]) * inv_w;
-            const Eigen::Vector3f texel = tex.Sample(u, v);
+            const float light = lw * inv_w;
+            const std::uint32_t texel = tex.SamplePacked(u, v);
             zrow[x] = wz;
             uchar* px = crow + 3 * x;
-            for (int ch = 0; ch < 3; ++ch) {
-              const float val = texel(ch) * light * tint(ch);
-              px[ch] = static_cast<uchar>(val >= 255.0f ? 255.0f : val + 0.5f);
-            }
+            const float lb = light * tint(0), lg = light * tint(1), lr = light * tint(2);
+            const float vb = static_cast<float>(texel & 0xFF) * lb;
+            const float vg = static_cast<float>((texel >> 8) & 0xFF) * lg;
+            const float vr = static_cast<float>((texel >> 16) & 0xFF) * lr;
+            px[0] = static_cast<uchar>(vb >= 255.0f ? 255.0f : vb + 0.5f);
+            px[1] = static_cast<uchar>(vg >= 255.0f ? 255.0f : vg + 0.5f);
+            px[2] = static_cast<uchar>(vr >= 255.0f ? 255.0f : vr + 0.5f);
             if (irow) irow[x] = inst.id;
           }
         }

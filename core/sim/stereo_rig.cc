@@ -17,6 +17,7 @@ StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::
   const CameraIntrinsics k = camera_.AtZoom(zoom);
   const int samples = noise.motion_blur && noise.exposure_s > 0 ? 4 : 1;
   StereoImages out;
+  if (samples == 1) world_.Scene(world_.StateAt(t), &scene_);  // one scene for both cameras
   for (int e = 0; e < 2; ++e) {
     const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
     RenderOptions options;
@@ -24,7 +25,7 @@ StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::
     cv::Mat acc;
     for (int s = 0; s < samples; ++s) {
       const double ts = samples == 1 ? t : t - noise.exposure_s * (1.0 - s / (samples - 1.0));
-      world_.Scene(world_.StateAt(ts), &scene_);
+      if (samples > 1) world_.Scene(world_.StateAt(ts), &scene_);
       RenderResult r =
           renderer_.Render(scene_, k, kinematics_.WorldFromCamera(q, eye), Lighting(), options);
       if (samples == 1) {

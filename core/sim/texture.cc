@@ -16,6 +16,13 @@ Texture::Texture(cv::Mat bgr, cv::Mat alpha, bool repeat)
                   "texture must be a non-empty 8-bit BGR image");
   THROW_CHECK_MSG(alpha_.empty() || (alpha_.type() == CV_8UC1 && alpha_.size() == bgr_.size()),
                   "texture alpha must be 8-bit and the size of the image");
+  packed_.resize(bgr_.total());
+  for (int y = 0; y < bgr_.rows; ++y) {
+    const uchar* row = bgr_.ptr<uchar>(y);
+    for (int x = 0; x < bgr_.cols; ++x)
+      packed_[static_cast<std::size_t>(y) * bgr_.cols + x] =
+          row[3 * x] | (row[3 * x + 1] << 8) | (static_cast<std::uint32_t>(row[3 * x + 2]) << 16);
+  }
   inv_w_ = 1.0f / static_cast<float>(bgr_.cols);
   inv_h_ = 1.0f / static_cast<float>(bgr_.rows);
 }

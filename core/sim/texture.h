@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -18,22 +19,24 @@ class Texture {
   // `bgr` must be CV_8UC3; `alpha` empty or CV_8UC1 of the same size.
   Texture(cv::Mat bgr, cv::Mat alpha = cv::Mat(), bool repeat = true);
 
-  // Bilinear sample at texel coordinates (u right, v down; texel centres at integers); BGR in
-  // 0..255. Inline: it is the renderer's inner loop.
-  Eigen::Vector3f Sample(float u, float v) const {
+  // Bilinear sample at texel coordinates (u right, v down; texel centres at integers), packed as
+  // 0x00RRGGBB. Inline, with 8-bit weights on two channels per multiply: the renderer's inner loop.
+  std::uint32_t SamplePacked(float u, float v) const {
     int u0, u1, v0, v1;
     float au, av;
     Index(u, inv_w_, bgr_.cols, &u0, &u1, &au);
     Index(v, inv_h_, bgr_.rows, &v0, &v1, &av);
-    const uchar* r0 = bgr_.ptr<uchar>(v0);
-    const uchar* r1 = bgr_.ptr<uchar>(v1);
-    Eigen::Vector3f out;
-    for (int c = 0; c < 3; ++c) {
-      const float top = r0[3 * u0 + c] + au * (r0[3 * u1 + c] - r0[3 * u0 + c]);
-      const float bottom = r1[3 * u0 + c] + au * (r1[3 * u1 + c] - r1[3 * u0 + c]);
-      out(c) = top + av * (bottom - top);
-    }
-    return out;
+    const std::uint32_t* r0 = packed_.data() + static_cast<std::size_t>(v0) * bgr_.cols;
+    const std::uint32_t* r1 = packed_.data() + static_cast<std::size_t>(v1) * bgr_.cols;
+    const std::uint32_t fu = static_cast<std::uint32_t>(au * 256.0f);
+    const std::uint32_t fv = static_cast<std::uint32_t>(av * 256.0f);
+    return Lerp(Lerp(r0[u0], r0[u1], fu), Lerp(r1[u0], r1[u1], fu), fv);
+  }
+  // The same as floats, BGR 0..255.
+  Eigen::Vector3f Sample(float u, float v) const {
+    const std::uint32_t t = SamplePacked(u, v);
+    return {static_cast<float>(t & 0xFF), static_cast<float>((t >> 8) & 0xFF),
+            static_cast<float>((t >> 16) & 0xFF)};
   }
   // True when the surface is a hole at (u, v) (the alpha texel containing the point).
   bool IsHole(float u, float v) const {
@@ -50,6 +53,14 @@ class Texture {
   const cv::Mat& Image() const { return bgr_; }
 
  private:
+  // Per-byte a + (b - a) f / 256 for f in [0, 256], two bytes per 32-bit multiply.
+  static std::uint32_t Lerp(std::uint32_t a, std::uint32_t b, std::uint32_t f) {
+    const std::uint32_t g = 256 - f;
+    const std::uint32_t rb = (((a & 0x00FF00FFu) * g + (b & 0x00FF00FFu) * f) >> 8) & 0x00FF00FFu;
+    const std::uint32_t ga =
+        (((a >> 8) & 0x00FF00FFu) * g + ((b >> 8) & 0x00FF00FFu) * f) & 0xFF00FF00u;
+    return rb | ga;
+  }
   // floor() without a libm call (the baseline x86-64 target has no SSE4.1 round instruction).
   static float FastFloor(float x) {
     const float t = static_cast<float>(static_cast<int>(x));
@@ -83,6 +94,7 @@ class Texture {
   }
 
   cv::Mat bgr_;
+  std::vector<std::uint32_t> packed_;  // bgr_ as 0x00RRGGBB, row-major
   cv::Mat alpha_;
   bool repeat_ = true;
   float inv_w_ = 1.0f, inv_h_ = 1.0f;

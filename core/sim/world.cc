@@ -336,6 +336,23 @@ void World::Scene(const WorldState& s, std::vector<Instance>* out) const {
   out->push_back(Make(&m.neck, &m.skin,
                       body * Pose(Eigen::Matrix3d::Identity(), {0, eye_h - 0.30, -0.06}), kIdPerson,
                       0.7f, 0.4f));
+  // Legs: standing straight, or seated with the thighs forward (0.46 m seat height).
+  for (double side : {-0.1, 0.1}) {
+    if (scenario_.person.seated) {
+      const Eigen::Vector3d hip(side, 0.46, -0.05), knee(side, 0.46, 0.38);
+      out->push_back(Make(&m.thigh, &m.trousers, body * Pose(AlignY(knee - hip), hip), kIdPerson));
+      out->push_back(Make(&m.shin, &m.trousers,
+                          body * Pose(AlignY(Eigen::Vector3d(0, 1, 0)), {side, 0.0, 0.38}),
+                          kIdPerson));
+    } else {
+      const Eigen::Vector3d hip(side, eye_h - 0.77, -0.08);
+      out->push_back(Make(
+          &m.thigh, &m.trousers,
+          body * Pose(Eigen::Matrix3d::Identity(), hip - Eigen::Vector3d(0, 0.43, 0)), kIdPerson));
+      out->push_back(Make(&m.shin, &m.trousers,
+                          body * Pose(Eigen::Matrix3d::Identity(), {side, 0.0, -0.08}), kIdPerson));
+    }
+  }
   const Eigen::Vector3d* joints[2][3] = {{&p.right_shoulder_m, &p.right_elbow_m, &p.right_hand_m},
                                          {&p.left_shoulder_m, &p.left_elbow_m, &p.left_hand_m}};
   for (const auto& arm : joints) {

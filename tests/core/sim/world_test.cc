@@ -102,3 +102,27 @@ TEST(WorldTest, GroundTruthProjectsTheFixatedFaceToTheImageCentre) {
 
 }  // namespace
 }  // namespace ag::sim
+
+namespace ag::sim {
+namespace {
+
+TEST(StereoRigTest, SameScenarioAndSeedGiveBitIdenticalImages) {
+  const Scenario s = Load("three_objects");
+  auto render = [&](const Scenario& scenario, int frame) {
+    const World world(scenario, kFace);
+    const HeadKinematics kin = ScenarioKinematics(scenario);
+    StereoRig rig(world, kin, ScenarioCamera(scenario));
+    return rig.Render(frame / scenario.frame_rate_hz, InitialJoints(world, kin), 1.0, frame);
+  };
+  const StereoImages a = render(s, 75), b = render(s, 75);
+  EXPECT_EQ(cv::norm(a.left, b.left, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.right, b.right, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a.left, a.right, cv::NORM_INF), 0.0);  // the two cameras differ
+  Scenario other = s;
+  other.seed = s.seed + 1;  // another seed: other sensor noise
+  const StereoImages c = render(other, 75);
+  EXPECT_GT(cv::norm(a.left, c.left, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace ag::sim

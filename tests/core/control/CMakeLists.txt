@@ -1,0 +1,1 @@
+ag_add_gtest(core/control/simulated_motor_driver_test SOURCES simulated_motor_driver_test.cc DEPS ag_core_control)

@@ -3,5 +3,6 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(vision)
+add_subdirectory(estimation)
 add_subdirectory(control)
 add_subdirectory(sim)

@@ -266,7 +266,7 @@ PersonState World::PersonAt(double t, const std::vector<ObjectState>& objects) c
     const bool left = side_i == 1;
     const double side = left ? 1.0 : -1.0;  // body x points to the person's left
     const Eigen::Vector3d shoulder(side * 0.20, eye_h - 0.24, -0.02);
-    const Eigen::Vector3d rest = spec.seated ? Eigen::Vector3d(side * 0.17, 0.76, 0.30)
+    const Eigen::Vector3d rest = spec.seated ? Eigen::Vector3d(side * 0.30, 0.76, 0.18)
                                              : Eigen::Vector3d(side * 0.24, eye_h - 0.80, 0.05);
     Eigen::Vector3d hand = rest;
     for (const Wave& w : spec.waves) {

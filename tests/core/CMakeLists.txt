@@ -1,4 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(sim)
+add_subdirectory(estimation)
+add_subdirectory(vision)
 add_subdirectory(control)

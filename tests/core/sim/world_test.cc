@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include <gtest/gtest.h>
 
 #include "core/geometry/rotation.h"
@@ -122,6 +124,35 @@ TEST(StereoRigTest, SameScenarioAndSeedGiveBitIdenticalImages) {
   other.seed = s.seed + 1;  // another seed: other sensor noise
   const StereoImages c = render(other, 75);
   EXPECT_GT(cv::norm(a.left, c.left, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace ag::sim
+
+namespace ag::sim {
+namespace {
+
+TEST(StereoRigTest, MotionBlurSmearsMovingObjectsOnly) {
+  Scenario s = Load("distractors_only");
+  s.noise.image_sigma = 0.0;
+  auto render = [&](bool blur) {
+    Scenario v = s;
+    v.noise.motion_blur = blur;
+    v.noise.exposure_s = 0.05;
+    const World world(v, kFace);
+    const HeadKinematics kin = ScenarioKinematics(v);
+    StereoRig rig(world, kin, ScenarioCamera(v));
+    return rig.Render(0.5, InitialJoints(world, kin), 1.0, 0).left;  // the ball at full speed
+  };
+  const cv::Mat sharp = render(false), blurred = render(true);
+  cv::Mat diff;
+  cv::absdiff(sharp, blurred, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  // The ball (0.08 m, ~1.3 m/s across) moves ~6 cm during the exposure: a band of changed pixels;
+  // the static wall and table render the same (up to rounding of the averaged samples).
+  EXPECT_GT(cv::countNonZero(diff > 20), 50);
+  EXPECT_LT(cv::countNonZero(diff > 20), 3000);
+  EXPECT_EQ(diff.at<uchar>(10, 10), 0);  // a static wall pixel
 }
 
 }  // namespace

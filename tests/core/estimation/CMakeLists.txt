@@ -1,0 +1,1 @@
+ag_add_gtest(core/estimation/steady_gaze_test SOURCES steady_gaze_test.cc DEPS ag_core_estimation)

@@ -16,4 +16,7 @@ extern const char kLandmarksUsage[];
 int RenderCommand(const std::vector<std::string>& args);
 extern const char kRenderUsage[];
 
+int RunCommand(const std::vector<std::string>& args);
+extern const char kRunUsage[];
+
 }  // namespace ag::cli

@@ -101,6 +101,27 @@ std::optional<double> RayCylinder(const Eigen::Vector3d& o, const Eigen::Vector3
   return best;
 }
 
+// Entry and exit of a line through an axis-aligned box.
+std::optional<std::pair<double, double>> SlabInterval(const Eigen::Vector3d& o,
+                                                      const Eigen::Vector3d& d,
+                                                      const Eigen::Vector3d& lo,
+                                                      const Eigen::Vector3d& hi) {
+  double t0 = -std::numeric_limits<double>::infinity(),
+         t1 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d(i)) < 1e-15) {
+      if (o(i) < lo(i) || o(i) > hi(i)) return std::nullopt;
+      continue;
+    }
+    double a = (lo(i) - o(i)) / d(i), b = (hi(i) - o(i)) / d(i);
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (t0 > t1) return std::nullopt;
+  return std::make_pair(t0, t1);
+}
+
 }  // namespace
 
 struct World::ObjectAsset {
@@ -362,6 +383,80 @@ void World::Scene(const WorldState& s, std::vector<Instance>* out) const {
     out->push_back(
         Make(&m.hand, &m.skin, Pose(AlignY(*arm[2] - *arm[1]), *arm[2]), kIdHands, 0.7f, 0.4f));
   }
+}
+
+std::optional<std::pair<double, double>> World::IntersectObject(
+    const WorldState& s, const std::string& id, const Eigen::Vector3d& origin,
+    const Eigen::Vector3d& direction) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->spec.id != id) continue;
+    const ObjectSpec& spec = objects_[i]->spec;
+    const Eigen::Isometry3d inv = s.objects[i].world_from_object.inverse();
+    const Eigen::Vector3d o = inv * origin, d = inv.linear() * direction.normalized();
+    const auto& sz = spec.size_m;
+    switch (spec.type) {
+      case ObjectType::kBox:
+        return SlabInterval(o, d, {-sz[0] / 2, 0, -sz[2] / 2}, {sz[0] / 2, sz[1], sz[2] / 2});
+      case ObjectType::kPoster:
+        return SlabInterval(o, d, {-sz[0] / 2, -sz[1] / 2, -1e-4}, {sz[0] / 2, sz[1] / 2, 1e-4});
+      case ObjectType::kBall: {
+        const Eigen::Vector3d oc = o - Eigen::Vector3d(0, sz[0], 0);
+        const double b = oc.dot(d), disc = b * b - (oc.squaredNorm() - sz[0] * sz[0]);
+        if (disc < 0) return std::nullopt;
+        return std::make_pair(-b - std::sqrt(disc), -b + std::sqrt(disc));
+      }
+      case ObjectType::kCup: {
+        // Infinite cylinder interval, clipped to the slab 0 <= y <= h.
+        const double a = d.x() * d.x() + d.z() * d.z();
+        double t0 = -std::numeric_limits<double>::infinity(),
+               t1 = std::numeric_limits<double>::infinity();
+        if (a > 1e-15) {
+          const double b = o.x() * d.x() + o.z() * d.z(),
+                       c = o.x() * o.x() + o.z() * o.z() - sz[0] * sz[0];
+          const double disc = b * b - a * c;
+          if (disc < 0) return std::nullopt;
+          t0 = (-b - std::sqrt(disc)) / a;
+          t1 = (-b + std::sqrt(disc)) / a;
+        } else if (o.x() * o.x() + o.z() * o.z() > sz[0] * sz[0]) {
+          return std::nullopt;
+        }
+        const auto slab = SlabInterval(o, d, {-1e9, 0, -1e9}, {1e9, sz[1], 1e9});
+        if (!slab) return std::nullopt;
+        t0 = std::max(t0, slab->first);
+        t1 = std::min(t1, slab->second);
+        if (t0 > t1) return std::nullopt;
+        return std::make_pair(t0, t1);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+double World::DistanceToObject(const WorldState& s, const std::string& id,
+                               const Eigen::Vector3d& p) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->spec.id != id) continue;
+    const ObjectSpec& spec = objects_[i]->spec;
+    const Eigen::Vector3d q = s.objects[i].world_from_object.inverse() * p;
+    const auto& sz = spec.size_m;
+    auto box = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+      return (q.cwiseMax(lo).cwiseMin(hi) - q).norm();  // 0 inside
+    };
+    switch (spec.type) {
+      case ObjectType::kBox:
+        return box({-sz[0] / 2, 0, -sz[2] / 2}, {sz[0] / 2, sz[1], sz[2] / 2});
+      case ObjectType::kPoster:
+        return box({-sz[0] / 2, -sz[1] / 2, 0}, {sz[0] / 2, sz[1] / 2, 0});
+      case ObjectType::kBall:
+        return std::max(0.0, (q - Eigen::Vector3d(0, sz[0], 0)).norm() - sz[0]);
+      case ObjectType::kCup: {
+        const double radial = std::max(0.0, std::hypot(q.x(), q.z()) - sz[0]);
+        const double vertical = std::max({0.0, -q.y(), q.y() - sz[1]});
+        return std::hypot(radial, vertical);
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 std::optional<RayHit> World::CastRay(const WorldState& s, const Eigen::Vector3d& origin,

@@ -84,6 +84,15 @@ class World {
   // First surface hit by the ray among objects, table, wall and floor (not the person).
   std::optional<RayHit> CastRay(const WorldState& state, const Eigen::Vector3d& origin,
                                 const Eigen::Vector3d& direction) const;
+  // Where the line origin + t * unit(direction) enters and leaves an object (t_in <= t_out, both
+  // may be negative); nullopt when it misses or the id is unknown.
+  std::optional<std::pair<double, double>> IntersectObject(const WorldState& state,
+                                                           const std::string& id,
+                                                           const Eigen::Vector3d& origin,
+                                                           const Eigen::Vector3d& direction) const;
+  // Distance from a point to an object's surface (0 inside); +inf for an unknown id.
+  double DistanceToObject(const WorldState& state, const std::string& id,
+                          const Eigen::Vector3d& p) const;
 
  private:
   struct ObjectAsset;

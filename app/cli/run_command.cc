@@ -1,0 +1,109 @@
+// `activegaze-cli run --scenario FILE [--search stepping|fast] [--seed N] [--realtime]
+//  [--record DIR] --report OUT.json`: runs a scenario to its end through the engine (stepped on a
+// virtual clock by default, or threaded in real time) and writes the JSON report (docs/report.md).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/cli/command_line.h"
+#include "app/cli/commands.h"
+#include "app/cli/resources.h"
+#include "core/geometry/rotation.h"
+#include "core/pipeline/sim_session.h"
+
+namespace ag::cli {
+
+const char kRunUsage[] =
+    "run options:\n"
+    "  --scenario FILE        scenario JSON\n"
+    "  --search stepping|fast the gaze-line search (default fast)\n"
+    "  --seed N               override the scenario's seed\n"
+    "  --realtime             threaded real-time mode (default: deterministic stepped mode)\n"
+    "  --record DIR           write frames (PNG), telemetry.csv and events.json\n"
+    "  --report OUT.json      the run report (required)\n";
+
+namespace {
+
+// --record: left/right PNGs per frame and one telemetry row per frame.
+class Recorder {
+ public:
+  explicit Recorder(const std::string& dir) : dir_(dir) {
+    std::filesystem::create_directories(dir_);
+    csv_.open(dir_ + "/telemetry.csv", std::ios::trunc);
+    if (!csv_) throw std::runtime_error(dir_ + "/telemetry.csv: cannot write");
+    csv_ << "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom,state,sigma_yaw_"
+            "deg,"
+            "sigma_pitch_deg,steady,zdf\n";
+  }
+  void Write(const StereoFrame& f, const Snapshot& s) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "/left_%05llu.png", static_cast<unsigned long long>(f.index));
+    cv::imwrite(dir_ + name, f.left);
+    std::snprintf(name, sizeof(name), "/right_%05llu.png",
+                  static_cast<unsigned long long>(f.index));
+    cv::imwrite(dir_ + name, f.right);
+    csv_ << f.index << ',' << f.t_s << ',' << RadToDeg(f.joints.pan_rad) << ','
+         << RadToDeg(f.joints.tilt_rad) << ',' << RadToDeg(f.joints.left_vergence_rad) << ','
+         << RadToDeg(f.joints.right_vergence_rad) << ',' << f.zoom << ','
+         << BehaviourStateName(s.state) << ',' << s.sigma.sigma_yaw_deg << ','
+         << s.sigma.sigma_pitch_deg << ',' << (s.sigma.steady ? 1 : 0) << ',';
+    if (s.zdf) csv_ << *s.zdf;
+    csv_ << '\n';
+  }
+
+ private:
+  std::string dir_;
+  std::ofstream csv_;
+};
+
+}  // namespace
+
+int RunCommand(const std::vector<std::string>& args) {
+  const CommandLine cl(args, {"scenario", "search", "seed", "record", "report"}, {"realtime"});
+  const auto scenario_path = cl.Value("scenario");
+  const auto report_path = cl.Value("report");
+  if (!scenario_path || !report_path)
+    throw std::invalid_argument("run needs --scenario FILE --report OUT.json");
+  sim::Scenario scenario = sim::LoadScenario(*scenario_path);
+  if (cl.Has("seed")) {
+    const double seed = cl.Number("seed", 0);
+    if (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed))
+      throw std::invalid_argument("--seed must be a whole number from 0 to 4294967295");
+    scenario.seed = static_cast<unsigned>(seed);
+  }
+  SimRunOptions options;
+  const std::string search = cl.Value("search").value_or("fast");
+  if (search != "fast" && search != "stepping")
+    throw std::invalid_argument("--search must be stepping or fast");
+  options.engine.behaviour.search =
+      search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
+  options.realtime = cl.Has("realtime");
+  SimSession session(scenario, FaceTexturePath(), options);
+  std::unique_ptr<Recorder> recorder;
+  if (const auto dir = cl.Value("record")) {
+    recorder = std::make_unique<Recorder>(*dir);
+    session.SetFrameCallback(
+        [&](const StereoFrame& f, const Snapshot& s) { recorder->Write(f, s); });
+  }
+  const RunReport report = session.Run();
+  if (const auto dir = cl.Value("record")) {
+    RunReport events_only = report;
+    std::ofstream(*dir + "/events.json") << ReportToJson(events_only) << "\n";
+  }
+  std::ofstream out(*report_path, std::ios::trunc);
+  if (!out) throw std::runtime_error(*report_path + ": cannot write");
+  out << ReportToJson(report) << "\n";
+  std::fprintf(
+      stderr,
+      "%s (%s search, %s): %zu searches, success %.2f, worst error %.3f m, worst t_search %.2f s, "
+      "%llu frames in %.1f s\n",
+      report.scenario.c_str(), report.search.c_str(), report.mode.c_str(), report.searches.size(),
+      report.success_rate, report.object_error_m, report.t_search_s,
+      static_cast<unsigned long long>(report.frames), report.wall_s);
+  return 0;
+}
+
+}  // namespace ag::cli

@@ -1,0 +1,235 @@
+#include "core/pipeline/behaviour.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/util/check.h"
+#include "core/util/logging.h"
+
+namespace ag {
+
+const char* BehaviourStateName(BehaviourState s) {
+  switch (s) {
+    case BehaviourState::kIdle:
+      return "Idle";
+    case BehaviourState::kTrackHead:
+      return "TrackHead";
+    case BehaviourState::kWaitSteadyGaze:
+      return "WaitSteadyGaze";
+    case BehaviourState::kToLineStart:
+      return "ToLineStart";
+    case BehaviourState::kSearchLine:
+      return "SearchLine";
+    case BehaviourState::kShowObject:
+      return "ShowObject";
+    case BehaviourState::kReturnToFace:
+      return "ReturnToFace";
+  }
+  return "?";
+}
+
+const char* SearchMethodName(SearchMethod m) {
+  return m == SearchMethod::kFast ? "fast" : "stepping";
+}
+
+bool BehaviourOptions::Check() const {
+  return steady.Check() && zdf.Check() && line_start_m > 0 && line_end_m > line_start_m &&
+         line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
+         settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 && confirm_steps >= 0;
+}
+
+Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+                     const BehaviourOptions& options)
+    : kinematics_(kinematics), camera_(camera), options_(options), detector_(options.steady) {
+  THROW_CHECK_MSG(options_.Check(), "invalid behaviour options");
+}
+
+void Behaviour::AddEvent(double t, const std::string& name, const std::string& detail) {
+  events_.push_back({t, name, detail});
+}
+
+void Behaviour::Enter(BehaviourState s, double t) {
+  if (s == state_) return;
+  state_ = s;
+  ik_limited_ = false;
+  AddEvent(t, std::string("state:") + BehaviourStateName(s));
+}
+
+std::optional<GazeLine> Behaviour::SearchLine() const {
+  if (searches_.empty() || searches_.back().completed) return std::nullopt;
+  return searches_.back().line;
+}
+
+std::vector<double> Behaviour::LineDistances() const {
+  std::vector<double> ds;
+  const int n = static_cast<int>(
+      std::floor((options_.line_end_m - options_.line_start_m) / options_.line_step_m + 1e-9));
+  for (int i = 0; i <= n; ++i) ds.push_back(options_.line_start_m + i * options_.line_step_m);
+  return ds;
+}
+
+std::optional<JointState> Behaviour::Fixate(const Eigen::Vector3d& point, double t) {
+  fixation_ = point;
+  const IkResult ik = target_joints_ ? SolveFixationIk(kinematics_, point, *target_joints_)
+                                     : SolveFixationIk(kinematics_, point);
+  if (!ik.ok() && !ik_limited_) {
+    ik_limited_ = true;
+    AddEvent(t, "ik_limit", ik.message);
+  }
+  if (ik.status == IkStatus::kBehindHead || !ik.joints.AllFinite()) return target_joints_;
+  target_joints_ = ik.joints;
+  return target_joints_;
+}
+
+bool Behaviour::Settled(const StereoFrame& frame) const {
+  if (!target_joints_) return true;
+  return (frame.joints.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() <=
+         options_.settle_tol_rad;
+}
+
+void Behaviour::StartSearch(double t) {
+  const auto line = detector_.MeanLine();
+  if (!line) return;
+  SearchRecord r;
+  r.method = options_.search;
+  r.t_steady_s = t;
+  r.line = *line;
+  searches_.push_back(r);
+  armed_ = false;
+  confirming_ = false;
+  std::ostringstream detail;
+  detail << SearchMethodName(options_.search) << " from (" << line->origin_in_world.transpose()
+         << ")";
+  AddEvent(t, "search_started", detail.str());
+  Enter(BehaviourState::kToLineStart, t);
+  AddEvent(t, "motion_onset", "to the line");
+  moving_ = true;
+}
+
+void Behaviour::FinishSearch(double t, double found_d, double score) {
+  SearchRecord& r = searches_.back();
+  r.completed = true;
+  r.t_found_s = t;
+  r.found_d_m = found_d;
+  r.found_point_m = r.line.PointAt(found_d);
+  r.ncc_max = score;
+  std::ostringstream detail;
+  detail << "d = " << found_d << " m, score " << score;
+  AddEvent(t, "object_found", detail.str());
+  show_until_s_ = t + options_.show_s;
+  Enter(BehaviourState::kShowObject, t);
+}
+
+std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
+                                             const std::vector<GazeSample>& gaze) {
+  const double t = frame.t_s;
+  for (const GazeSample& g : gaze) {
+    detector_.Add(g);
+    if (g.origin_m.allFinite()) face_m_ = g.origin_m;
+  }
+  const bool steady = detector_.Status().steady;
+  if (steady != steady_) {
+    steady_ = steady;
+    AddEvent(t, steady ? "steady_gaze_on" : "steady_gaze_off");
+    if (!steady) armed_ = true;  // a new fixation may be searched once this one has ended
+  }
+  // The ZDF of the current fixation, for the snapshot and the stepping search.
+  cv::Mat left, right;
+  auto zdf_images = [&] {
+    if (left.empty()) {
+      left = PrepareZdfImage(frame.left, options_.zdf);
+      right = PrepareZdfImage(frame.right, options_.zdf);
+    }
+  };
+  zdf_images();
+  last_zdf_ = CentreZdf(left, right, options_.zdf);
+
+  switch (state_) {
+    case BehaviourState::kIdle:
+      if (face_m_) Enter(BehaviourState::kTrackHead, t);
+      break;
+    case BehaviourState::kTrackHead:
+    case BehaviourState::kWaitSteadyGaze: {
+      const bool window_full =
+          detector_.Status().samples > 0 && detector_.Status().t_s >= options_.steady.window_s;
+      Enter(window_full ? BehaviourState::kWaitSteadyGaze : BehaviourState::kTrackHead, t);
+      if (steady && armed_) StartSearch(t);
+      break;
+    }
+    default:
+      break;
+  }
+
+  switch (state_) {
+    case BehaviourState::kIdle:
+      return std::nullopt;
+    case BehaviourState::kTrackHead:
+    case BehaviourState::kWaitSteadyGaze:
+      return face_m_ ? Fixate(*face_m_, t) : target_joints_;
+    case BehaviourState::kToLineStart: {
+      const SearchRecord& r = searches_.back();
+      const double d = options_.search == SearchMethod::kStepping ? options_.line_start_m
+                                                                  : options_.fast_view_d_m;
+      Fixate(r.line.PointAt(d), t);
+      if (!Settled(frame)) return target_joints_;
+      AddEvent(t, "motion_done", "at the line");
+      Enter(BehaviourState::kSearchLine, t);
+      if (options_.search == SearchMethod::kStepping) {
+        step_distances_ = LineDistances();
+      } else {
+        // Score every candidate from this pair, then confirm the best few with the true ZDF.
+        const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
+        const auto scores = ScoreGazeLine(left, right, kinematics_, frame.joints, k, k, r.line,
+                                          LineDistances(), options_.zdf);
+        SearchRecord& rec = searches_.back();
+        double best = -2, best_d = options_.fast_view_d_m;
+        for (const auto& c : scores) {
+          if (!c.ncc) continue;
+          rec.ncc_curve.emplace_back(c.d_m, *c.ncc);
+          if (*c.ncc > best) best = *c.ncc, best_d = c.d_m;
+        }
+        step_distances_.clear();
+        for (int k2 = -options_.confirm_steps; k2 <= options_.confirm_steps; ++k2) {
+          const double d = best_d + k2 * options_.line_step_m;
+          if (d >= options_.line_start_m - 1e-9 && d <= options_.line_end_m + 1e-9)
+            step_distances_.push_back(d);
+        }
+        confirming_ = true;
+      }
+      return Fixate(r.line.PointAt(step_distances_.front()), t);
+    }
+    case BehaviourState::kSearchLine: {
+      SearchRecord& r = searches_.back();
+      if (!Settled(frame)) return target_joints_;
+      // Settled at step_distances_.front(): measure the ZDF there.
+      const double d = step_distances_.front();
+      auto& curve = confirming_ ? r.confirm_curve : r.ncc_curve;
+      if (last_zdf_) curve.emplace_back(d, *last_zdf_);
+      step_distances_.erase(step_distances_.begin());
+      if (!step_distances_.empty()) return Fixate(r.line.PointAt(step_distances_.front()), t);
+      double best = -2, best_d = d;
+      for (const auto& [cd, s] : curve)
+        if (s > best) best = s, best_d = cd;
+      FinishSearch(t, best_d, best);
+      return Fixate(r.found_point_m, t);
+    }
+    case BehaviourState::kShowObject:
+      if (t >= show_until_s_) {
+        Enter(BehaviourState::kReturnToFace, t);
+        AddEvent(t, "motion_onset", "to the face");
+        if (face_m_) return Fixate(*face_m_, t);
+      }
+      return Fixate(searches_.back().found_point_m, t);
+    case BehaviourState::kReturnToFace:
+      if (face_m_) Fixate(*face_m_, t);
+      if (Settled(frame)) {
+        AddEvent(t, "motion_done", "at the face");
+        Enter(BehaviourState::kTrackHead, t);
+      }
+      return target_joints_;
+  }
+  return target_joints_;
+}
+
+}  // namespace ag

@@ -1,0 +1,114 @@
+// The behaviour of the active-gaze paper's Fig. 9, processes B and C: track the person's head,
+// wait for a steady gaze (eq 6), trace the gaze line with the zero-disparity filter (eq 7) to find
+// the looked-at object, show it, return to the face. Two searches: the paper's stepping search
+// (fixate every 7.5 mm from 15 to 65 cm, settle, measure the ZDF) and the fast search (score every
+// candidate from one stereo pair taken with the line in view, then fixate the best few and confirm
+// with the true ZDF). Driven one frame at a time; deterministic; not thread-safe (the vision
+// thread owns it).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/estimation/steady_gaze.h"
+#include "core/geometry/camera_model.h"
+#include "core/geometry/head_ik.h"
+#include "core/sensors/camera_source.h"
+#include "core/vision/zdf.h"
+
+namespace ag {
+
+enum class BehaviourState {
+  kIdle,
+  kTrackHead,
+  kWaitSteadyGaze,
+  kToLineStart,
+  kSearchLine,
+  kShowObject,
+  kReturnToFace
+};
+const char* BehaviourStateName(BehaviourState state);
+
+enum class SearchMethod { kStepping, kFast };
+const char* SearchMethodName(SearchMethod method);
+
+struct BehaviourOptions {
+  SearchMethod search = SearchMethod::kFast;
+  SteadyGazeOptions steady;    // eq 6: 3 s window, 5 deg thresholds
+  ZdfOptions zdf;              // eq 7: the paper's 100 px fovea at 320x240
+  double line_start_m = 0.15;  // the search segment along the gaze line (paper: 15-65 cm)
+  double line_end_m = 0.65;
+  double line_step_m = 0.0075;     // paper: 7.5 mm
+  double settle_tol_rad = 0.0017;  // a frame counts as settled when every joint is within 0.1 deg
+  double show_s = 2.0;             // ShowObject fixates the found point this long
+  double fast_view_d_m = 0.40;     // fast search: fixate P(0.40 m) to see the whole segment
+  int confirm_steps = 2;           // fast search: confirm at the best candidate +-2 steps
+  bool Check() const;
+};
+
+struct EngineEvent {
+  double t_s = 0.0;
+  std::string name;  // state:NAME, steady_gaze_on, steady_gaze_off, motion_onset, motion_done,
+                     // search_started, object_found, ik_limit, watchdog_hold, error
+  std::string detail;
+};
+
+struct SearchRecord {
+  SearchMethod method = SearchMethod::kFast;
+  double t_steady_s = 0.0;  // steady gaze detected
+  double t_found_s = -1.0;  // object found (-1: not finished)
+  bool completed = false;
+  GazeLine line;  // the mean gaze line of the steady window
+  double found_d_m = 0.0;
+  Eigen::Vector3d found_point_m = Eigen::Vector3d::Zero();
+  double ncc_max = 0.0;
+  std::vector<std::pair<double, double>> ncc_curve;  // (d, score) of the line scoring
+  std::vector<std::pair<double, double>>
+      confirm_curve;  // fast search: (d, true ZDF) while confirming
+};
+
+class Behaviour {
+ public:
+  Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+            const BehaviourOptions& options);
+
+  // One frame, with the gaze samples that arrived since the previous one; returns the joint target
+  // to pursue (nullopt: hold).
+  std::optional<JointState> OnFrame(const StereoFrame& frame, const std::vector<GazeSample>& gaze);
+
+  BehaviourState State() const { return state_; }
+  const std::vector<EngineEvent>& Events() const { return events_; }
+  const std::vector<SearchRecord>& Searches() const { return searches_; }
+  const SteadyGazeStatus& Sigma() const { return detector_.Status(); }
+  std::optional<double> LastZdf() const { return last_zdf_; }
+  std::optional<GazeLine> SearchLine() const;
+  std::optional<Eigen::Vector3d> FixationTarget() const { return fixation_; }
+  void AddEvent(double t, const std::string& name, const std::string& detail = "");
+
+ private:
+  void Enter(BehaviourState state, double t);
+  std::optional<JointState> Fixate(const Eigen::Vector3d& point, double t);
+  bool Settled(const StereoFrame& frame) const;
+  void StartSearch(double t);
+  void FinishSearch(double t, double found_d, double score);
+  std::vector<double> LineDistances() const;
+
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  BehaviourOptions options_;
+  SteadyGazeDetector detector_;
+  BehaviourState state_ = BehaviourState::kIdle;
+  std::vector<EngineEvent> events_;
+  std::vector<SearchRecord> searches_;
+  std::optional<Eigen::Vector3d> face_m_, fixation_;
+  std::optional<JointState> target_joints_;
+  std::optional<double> last_zdf_;
+  bool armed_ = true, steady_ = false, moving_ = false, ik_limited_ = false;
+  double show_until_s_ = 0.0;
+  std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)
+  bool confirming_ = false;
+};
+
+}  // namespace ag

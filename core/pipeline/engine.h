@@ -1,0 +1,101 @@
+// The Engine: capture -> vision/behaviour -> control, in two modes that run the same components.
+//  - Stepped (deterministic): RunStepped advances a VirtualClock tick by tick at the control rate;
+//    frames are grabbed at the camera's frame rate, the behaviour runs on each, the controller on
+//    every tick. As fast as the CPU allows; same inputs, same results.
+//  - Threaded (real time): Start() runs a capture worker (frames into a one-slot drop-oldest
+//  queue),
+//    a vision worker (behaviour) and a control worker at a fixed rate on a real clock.
+// Any worker's exception stops the motors, records an "error" event and ends the run.
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/control/head_controller.h"
+#include "core/pipeline/behaviour.h"
+#include "core/pipeline/gaze_source.h"
+#include "core/pipeline/snapshot.h"
+#include "core/sensors/camera_source.h"
+#include "core/util/clock.h"
+#include "core/util/latest_value.h"
+#include "core/util/queues.h"
+#include "core/util/worker.h"
+
+namespace ag {
+
+struct EngineOptions {
+  BehaviourOptions behaviour;
+  HeadControllerOptions control;
+  SafetyOptions safety;
+  double control_rate_hz = 100.0;  // the control loop's fixed rate (100-200 Hz)
+  std::size_t history = 300;       // snapshots kept (10 s at 30 Hz)
+  bool Check() const;
+};
+
+class Engine {
+ public:
+  // `motors` is wrapped in the safety layer; nothing reaches it that the layer has not checked.
+  Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera, CameraSource* source,
+         MotorDriver* motors, GazeSource* gaze, Clock* clock, const EngineOptions& options);
+  ~Engine();
+
+  // Stepped mode until the clock reaches until_s, the source ends, or stop_when() says so (checked
+  // after every frame).
+  void RunStepped(VirtualClock* clock, double until_s, const std::function<bool()>& stop_when = {});
+
+  // Threaded real-time mode.
+  void Start();
+  void Stop();  // stops the workers, then the motors
+  bool Running() const { return running_.load(); }
+
+  // Called on the vision thread after each frame (recording).
+  void SetFrameCallback(std::function<void(const StereoFrame&, const Snapshot&)> callback) {
+    frame_callback_ = std::move(callback);
+  }
+
+  std::shared_ptr<const Snapshot> Latest() const { return latest_.Get(); }
+  std::vector<std::shared_ptr<const Snapshot>> History() const;
+  std::vector<EngineEvent> Events() const;
+  std::vector<SearchRecord> Searches() const;
+  std::uint64_t Frames() const { return frames_.load(); }
+  const HeadController& Controller() const { return controller_; }
+  const SafeMotorDriver& Safety() const { return safe_; }
+
+ private:
+  class CaptureWorker;
+  class VisionWorker;
+  class ControlWorker;
+  void ProcessFrame(const StereoFrame& frame);
+  void ControlTick(double t_s);
+  void Fail(const std::string& message);
+
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  CameraSource* source_;
+  GazeSource* gaze_;
+  Clock* clock_;
+  EngineOptions options_;
+  SafeMotorDriver safe_;
+  HeadController controller_;
+  mutable std::mutex behaviour_mutex_;  // guards behaviour_ reads from other threads
+  Behaviour behaviour_;
+  LatestValue<Snapshot> latest_;
+  mutable std::mutex history_mutex_;
+  std::deque<std::shared_ptr<const Snapshot>> history_;
+  std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
+  std::atomic<std::uint64_t> frames_{0};
+  std::atomic<bool> running_{false};
+  double last_tick_s_ = -1.0;
+  OneSlotQueue<StereoFrame> frame_queue_;
+  std::unique_ptr<CaptureWorker> capture_;
+  std::unique_ptr<VisionWorker> vision_;
+  std::unique_ptr<ControlWorker> control_;
+};
+
+}  // namespace ag

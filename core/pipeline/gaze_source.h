@@ -1,0 +1,34 @@
+// Where the engine's gaze measurements come from: the simulated gaze sensor now (the commercial
+// tracker the paper assumed), vision-based gaze later. Not thread-safe (the vision thread polls
+// it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/estimation/steady_gaze.h"
+#include "core/sim/gaze_sensor.h"
+
+namespace ag {
+
+class GazeSource {
+ public:
+  virtual ~GazeSource() = default;
+  // All samples taken after the previous call, up to and including time t.
+  virtual std::vector<GazeSample> SamplesUntil(double t_s) = 0;
+  virtual std::string Name() const = 0;
+};
+
+// Adapts sim::SimulatedGazeSensor (60 Hz).
+class SimulatedGazeSource : public GazeSource {
+ public:
+  explicit SimulatedGazeSource(const sim::World& world) : sensor_(world) {}
+  std::vector<GazeSample> SamplesUntil(double t_s) override;
+  std::string Name() const override { return "simulated"; }
+
+ private:
+  sim::SimulatedGazeSensor sensor_;
+  long next_ = 0;
+};
+
+}  // namespace ag

@@ -1,0 +1,103 @@
+#include "core/pipeline/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+namespace ag {
+
+SearchEvaluation EvaluateSearch(const sim::World& world, const SearchRecord& r) {
+  SearchEvaluation e;
+  e.record = r;
+  const sim::WorldState steady = world.StateAt(r.t_steady_s);
+  e.true_object_id = steady.person.gaze_target_id == "head" ? "" : steady.person.gaze_target_id;
+  if (!r.completed) return e;
+  e.t_search_s = r.t_found_s - r.t_steady_s;
+  const sim::WorldState found = world.StateAt(r.t_found_s);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& o : found.objects) {
+    const double d = world.DistanceToObject(found, o.id, r.found_point_m);
+    if (d < nearest && d <= 0.05) nearest = d, e.found_object_id = o.id;
+  }
+  e.found = !e.true_object_id.empty() && e.found_object_id == e.true_object_id;
+  if (!e.true_object_id.empty()) {
+    // The true gaze line at the moment the gaze became steady, through the true object.
+    const Eigen::Vector3d origin = steady.person.HeadOrigin(), dir = steady.person.GazeDirection();
+    const auto span = world.IntersectObject(steady, e.true_object_id, origin, dir);
+    if (span) {
+      // The robot sees the object from the other side than the person: its ZDF can only find where
+      // the line runs through the object, so the error is the distance to that chord.
+      const double t_in = std::max(0.0, span->first), t_out = std::max(t_in, span->second);
+      const double t = std::clamp((r.found_point_m - origin).dot(dir), t_in, t_out);
+      e.object_error_m = (r.found_point_m - (origin + t * dir)).norm();
+      e.object_entry_error_m = (r.found_point_m - (origin + t_in * dir)).norm();
+    } else {
+      e.object_error_m = e.object_entry_error_m =
+          world.DistanceToObject(steady, e.true_object_id, r.found_point_m);
+    }
+  }
+  return e;
+}
+
+void Summarise(const sim::World& world, const std::vector<SearchRecord>& records,
+               RunReport* report) {
+  report->searches.clear();
+  int found = 0;
+  for (const auto& r : records) {
+    report->searches.push_back(EvaluateSearch(world, r));
+    const SearchEvaluation& e = report->searches.back();
+    found += e.found;
+    report->object_error_m = std::max(report->object_error_m, e.object_error_m);
+    report->t_search_s = std::max(report->t_search_s, e.t_search_s);
+  }
+  report->success_rate = records.empty() ? 0.0 : static_cast<double>(found) / records.size();
+}
+
+std::string ReportToJson(const RunReport& r) {
+  using nlohmann::json;
+  auto num = [](double v) { return v < 0 ? json(nullptr) : json(v); };
+  json j;
+  j["scenario"] = r.scenario;
+  j["search"] = r.search;
+  j["gaze_source"] = r.gaze_source;
+  j["mode"] = r.mode;
+  j["frames"] = r.frames;
+  j["wall_s"] = r.wall_s;
+  j["sim_s"] = r.sim_s;
+  json events = json::array();
+  for (const auto& e : r.events)
+    events.push_back({{"t_s", e.t_s}, {"name", e.name}, {"detail", e.detail}});
+  j["events"] = events;
+  json searches = json::array();
+  for (const auto& e : r.searches) {
+    json curve = json::array(), confirm = json::array();
+    for (const auto& [d, s] : e.record.ncc_curve) curve.push_back({d, s});
+    for (const auto& [d, s] : e.record.confirm_curve) confirm.push_back({d, s});
+    const Eigen::Vector3d& p = e.record.found_point_m;
+    searches.push_back(
+        {{"found", e.found},
+         {"completed", e.record.completed},
+         {"found_object_id", e.found_object_id.empty() ? json(nullptr) : json(e.found_object_id)},
+         {"true_object_id", e.true_object_id.empty() ? json(nullptr) : json(e.true_object_id)},
+         {"object_error_m", num(e.object_error_m)},
+         {"object_entry_error_m", num(e.object_entry_error_m)},
+         {"t_steady_gaze_s", e.record.t_steady_s},
+         {"t_search_s", num(e.t_search_s)},
+         {"ncc_max", e.record.completed ? json(e.record.ncc_max) : json(nullptr)},
+         {"found_d_m", e.record.completed ? json(e.record.found_d_m) : json(nullptr)},
+         {"found_point_m", e.record.completed ? json::array({p.x(), p.y(), p.z()}) : json(nullptr)},
+         {"ncc_curve", curve},
+         {"confirm_curve", confirm}});
+  }
+  j["searches"] = searches;
+  j["success_rate"] = r.success_rate;
+  j["object_error_m"] = num(r.object_error_m);
+  j["t_search_s"] = num(r.t_search_s);
+  j["watchdog_holds"] = r.watchdog_holds;
+  j["safety_clamps"] = r.safety_clamps;
+  return j.dump(2);
+}
+
+}  // namespace ag

@@ -1,0 +1,43 @@
+// The run report of `activegaze-cli run`: what the engine did, scored against the simulator's
+// ground truth. Keys and units: docs/report.md (a contract other tools read).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/pipeline/behaviour.h"
+#include "core/sim/world.h"
+
+namespace ag {
+
+struct SearchEvaluation {
+  SearchRecord record;
+  bool found = false;            // the found point is on the looked-at object
+  std::string found_object_id;   // the object within 5 cm of the found point ("" if none)
+  std::string true_object_id;    // what the person looked at when the gaze became steady
+  double object_error_m = -1.0;  // found point to the true gaze line's chord through the true
+                                 // object (entry to exit surface point); -1 when not completed
+  double object_entry_error_m = -1.0;  // found point to the entry surface point (the person's side)
+  double t_search_s = -1.0;            // steady gaze to object found
+};
+
+struct RunReport {
+  std::string scenario, search, gaze_source, mode;
+  std::uint64_t frames = 0;
+  double wall_s = 0.0, sim_s = 0.0;
+  std::vector<EngineEvent> events;
+  std::vector<SearchEvaluation> searches;
+  double success_rate = 0.0;     // fraction of searches that found the looked-at object
+  double object_error_m = -1.0;  // worst over the searches
+  double t_search_s = -1.0;      // worst over the searches
+  int watchdog_holds = 0;
+  long safety_clamps = 0;
+};
+
+SearchEvaluation EvaluateSearch(const sim::World& world, const SearchRecord& record);
+// Fills searches and the summary fields from the records.
+void Summarise(const sim::World& world, const std::vector<SearchRecord>& records,
+               RunReport* report);
+std::string ReportToJson(const RunReport& report);
+
+}  // namespace ag

@@ -1,0 +1,71 @@
+#include "core/pipeline/sim_session.h"
+
+#include <chrono>
+#include <thread>
+
+#include "core/sim/stereo_rig.h"
+
+namespace ag {
+
+SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_path,
+                       const SimRunOptions& options)
+    : world_(std::move(scenario), face_photo_path),
+      options_(options),
+      kinematics_(sim::ScenarioKinematics(world_.GetScenario())),
+      camera_(sim::ScenarioCamera(world_.GetScenario())) {
+  if (options_.realtime) {
+    clock_ = std::make_unique<RealTimeClock>();
+  } else {
+    clock_ = std::make_unique<VirtualClock>();
+  }
+  const JointState initial = sim::InitialJoints(world_, kinematics_);
+  motors_ =
+      std::make_unique<SimulatedMotorDriver>(kinematics_, MotorLimits(), clock_.get(), initial);
+  zoom_ = std::make_unique<SimulatedZoomDriver>(camera_.zoom_min, camera_.zoom_max, clock_.get(),
+                                                world_.GetScenario().head.initial_zoom);
+  source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_.get(),
+                                                   zoom_.get(), clock_.get());
+  gaze_ = std::make_unique<SimulatedGazeSource>(world_);
+  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_.get(),
+                                     gaze_.get(), clock_.get(), options_.engine);
+}
+
+SimSession::~SimSession() { engine_->Stop(); }
+
+RunReport SimSession::Run() {
+  const sim::Scenario& s = world_.GetScenario();
+  const double until =
+      options_.until_s > 0 ? std::min(options_.until_s, s.duration_s) : s.duration_s;
+  auto done = [&] {
+    if (!options_.stop_after_searches || options_.expected_searches <= 0) return false;
+    const auto searches = engine_->Searches();
+    int completed = 0;
+    for (const auto& r : searches) completed += r.completed;
+    return completed >= options_.expected_searches;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  if (options_.realtime) {
+    engine_->Start();
+    while (clock_->NowSeconds() < until && !done())
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    engine_->Stop();
+  } else {
+    engine_->RunStepped(static_cast<VirtualClock*>(clock_.get()), until, done);
+  }
+  RunReport report;
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.sim_s = clock_->NowSeconds();
+  report.scenario = s.name;
+  report.search = SearchMethodName(options_.engine.behaviour.search);
+  report.gaze_source = gaze_->Name();
+  report.mode = options_.realtime ? "realtime" : "stepped";
+  report.frames = engine_->Frames();
+  report.events = engine_->Events();
+  report.watchdog_holds = 0;
+  for (const auto& e : report.events) report.watchdog_holds += e.name == "watchdog_hold";
+  report.safety_clamps = engine_->Safety().ClampedCommands();
+  Summarise(world_, engine_->Searches(), &report);
+  return report;
+}
+
+}  // namespace ag

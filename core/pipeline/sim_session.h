@@ -1,0 +1,53 @@
+// A whole simulated run, assembled: the world of a scenario, its head and camera, simulated
+// motors, zoom and gaze sensor, the simulator camera source and the engine, on a virtual clock
+// (stepped) or the real clock (threaded). The CLI's `run` and the scenario tests use it.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/control/simulated_motor_driver.h"
+#include "core/pipeline/engine.h"
+#include "core/pipeline/report.h"
+#include "core/sim/sim_camera_source.h"
+
+namespace ag {
+
+struct SimRunOptions {
+  EngineOptions engine;
+  bool realtime = false;             // threaded real-time mode instead of stepped
+  double until_s = -1.0;             // stop here (-1: the scenario's duration)
+  bool stop_after_searches = false;  // end once every planned search has had time to finish
+  int expected_searches = 0;  // with stop_after_searches: end after this many completed searches
+};
+
+class SimSession {
+ public:
+  SimSession(sim::Scenario scenario, const std::string& face_photo_path,
+             const SimRunOptions& options);
+  ~SimSession();
+
+  // Runs to the end and returns the scored report.
+  RunReport Run();
+  Engine& GetEngine() { return *engine_; }
+  const sim::World& World() const { return world_; }
+  SimulatedMotorDriver& Motors() { return *motors_; }
+  void SetFrameCallback(std::function<void(const StereoFrame&, const Snapshot&)> callback) {
+    engine_->SetFrameCallback(std::move(callback));
+  }
+
+ private:
+  sim::World world_;
+  SimRunOptions options_;
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  std::unique_ptr<Clock> clock_;
+  std::unique_ptr<SimulatedMotorDriver> motors_;
+  std::unique_ptr<SimulatedZoomDriver> zoom_;
+  std::unique_ptr<sim::SimCameraSource> source_;
+  std::unique_ptr<SimulatedGazeSource> gaze_;
+  std::unique_ptr<Engine> engine_;
+};
+
+}  // namespace ag

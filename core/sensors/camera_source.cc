@@ -1,0 +1,1 @@
+#include "core/sensors/camera_source.h"

@@ -1,0 +1,36 @@
+// Camera sources: where stereo frames come from (the simulator, OpenCV cameras and video files,
+// recordings). Every frame carries the joint angles and zoom read at exposure time, so geometry
+// computed from it matches what the cameras saw.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "core/geometry/head_kinematics.h"
+
+namespace ag {
+
+struct StereoFrame {
+  std::uint64_t index = 0;
+  double t_s = 0.0;     // exposure time on the engine's clock
+  cv::Mat left, right;  // BGR 8-bit
+  JointState joints;    // at exposure
+  double zoom = 1.0;    // at exposure
+};
+
+// Not required to be thread-safe: one capture thread calls Grab.
+class CameraSource {
+ public:
+  virtual ~CameraSource() = default;
+  // The next frame: in stepped mode, the frame at the clock's present; in real time, blocks until
+  // one is available. nullopt when the source has ended or failed (Error() says why).
+  virtual std::optional<StereoFrame> Grab() = 0;
+  virtual double FrameRateHz() const = 0;
+  virtual std::string Describe() const = 0;
+  virtual std::optional<std::string> Error() const { return std::nullopt; }
+};
+
+}  // namespace ag

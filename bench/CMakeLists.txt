@@ -7,3 +7,6 @@ target_compile_definitions(render_bench PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_D
 add_executable(zdf_line_probe zdf_line_probe.cc)
 target_link_libraries(zdf_line_probe PRIVATE ag_core_sim ag_core_vision)
 target_compile_definitions(zdf_line_probe PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(search_sweep search_sweep.cc)
+target_link_libraries(search_sweep PRIVATE ag_core_pipeline)
+target_compile_definitions(search_sweep PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

@@ -58,8 +58,9 @@ void SteadyGazeDetector::Recompute() {
   status_.sigma_pitch_deg = RadToDeg(std::sqrt(vp));
   status_.samples = window_.size();
   const double span = window_.empty() ? 0.0 : window_.back().t_s - window_.front().t_s;
-  status_.steady = window_.size() >= 2 && span >= options_.min_coverage * options_.window_s &&
-                   status_.sigma_yaw_deg <= options_.yaw_threshold_deg &&
+  status_.span_s = span;
+  status_.full = window_.size() >= 2 && span >= options_.min_coverage * options_.window_s;
+  status_.steady = status_.full && status_.sigma_yaw_deg <= options_.yaw_threshold_deg &&
                    status_.sigma_pitch_deg <= options_.pitch_threshold_deg;
 }
 

@@ -26,7 +26,7 @@ struct SteadyGazeOptions {
   double window_s = 3.0;             // t0 (paper: 3 s)
   double yaw_threshold_deg = 5.0;    // sigma_y0 (paper: 5 deg)
   double pitch_threshold_deg = 5.0;  // sigma_p0 (paper: 5 deg)
-  double min_coverage = 0.9;         // the samples must span this fraction of the window
+  double min_coverage = 0.98;        // the samples must span the window (less sampling gaps)
   bool Check() const;
 };
 
@@ -36,6 +36,8 @@ struct SteadyGazeStatus {
   double sigma_pitch_deg = 0.0;
   bool steady = false;
   std::size_t samples = 0;
+  double span_s = 0.0;  // time covered by the window's samples
+  bool full = false;    // span_s covers the window (min_coverage)
 };
 
 class SteadyGazeDetector {

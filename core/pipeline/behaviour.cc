@@ -36,7 +36,9 @@ const char* SearchMethodName(SearchMethod m) {
 bool BehaviourOptions::Check() const {
   return steady.Check() && zdf.Check() && line_start_m > 0 && line_end_m > line_start_m &&
          line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
-         settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 && confirm_steps >= 0;
+         settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
+         fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
+         joint_margin_rad >= 0 && settle_timeout_s > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -61,11 +63,10 @@ std::optional<GazeLine> Behaviour::SearchLine() const {
   return searches_.back().line;
 }
 
-std::vector<double> Behaviour::LineDistances() const {
+std::vector<double> Behaviour::LineDistances(double start_m, double end_m) const {
   std::vector<double> ds;
-  const int n = static_cast<int>(
-      std::floor((options_.line_end_m - options_.line_start_m) / options_.line_step_m + 1e-9));
-  for (int i = 0; i <= n; ++i) ds.push_back(options_.line_start_m + i * options_.line_step_m);
+  const int n = static_cast<int>(std::floor((end_m - start_m) / options_.line_step_m + 1e-9));
+  for (int i = 0; i <= n; ++i) ds.push_back(start_m + i * options_.line_step_m);
   return ds;
 }
 
@@ -78,14 +79,43 @@ std::optional<JointState> Behaviour::Fixate(const Eigen::Vector3d& point, double
     AddEvent(t, "ik_limit", ik.message);
   }
   if (ik.status == IkStatus::kBehindHead || !ik.joints.AllFinite()) return target_joints_;
-  target_joints_ = ik.joints;
+  JointState q = ik.joints;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const auto& l = kinematics_.Geometry().limits[i];
+    double& v = q[static_cast<Joint>(i)];
+    v = std::clamp(v, l.min_rad + options_.joint_margin_rad, l.max_rad - options_.joint_margin_rad);
+  }
+  if (!target_joints_ ||
+      (q.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() > options_.settle_tol_rad)
+    move_started_s_ = now_s_;
+  target_joints_ = q;
   return target_joints_;
 }
 
-bool Behaviour::Settled(const StereoFrame& frame) const {
+bool Behaviour::Settled(const StereoFrame& frame) {
   if (!target_joints_) return true;
-  return (frame.joints.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() <=
-         options_.settle_tol_rad;
+  if ((frame.joints.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() <=
+      options_.settle_tol_rad)
+    return true;
+  if (frame.t_s - move_started_s_ > options_.settle_timeout_s) {
+    AddEvent(frame.t_s, "settle_timeout", "the head did not reach its target; going on");
+    move_started_s_ = frame.t_s;
+    return true;
+  }
+  return false;
+}
+
+bool Behaviour::Reachable(const Eigen::Vector3d& point) const {
+  const IkResult ik = target_joints_ ? SolveFixationIk(kinematics_, point, *target_joints_)
+                                     : SolveFixationIk(kinematics_, point);
+  if (!ik.ok()) return false;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const auto& l = kinematics_.Geometry().limits[i];
+    const double v = ik.joints[static_cast<Joint>(i)];
+    if (v < l.min_rad + options_.joint_margin_rad || v > l.max_rad - options_.joint_margin_rad)
+      return false;
+  }
+  return true;
 }
 
 void Behaviour::StartSearch(double t) {
@@ -124,6 +154,7 @@ void Behaviour::FinishSearch(double t, double found_d, double score) {
 std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
                                              const std::vector<GazeSample>& gaze) {
   const double t = frame.t_s;
+  now_s_ = t;
   for (const GazeSample& g : gaze) {
     detector_.Add(g);
     if (g.origin_m.allFinite()) face_m_ = g.origin_m;
@@ -151,10 +182,13 @@ std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
       break;
     case BehaviourState::kTrackHead:
     case BehaviourState::kWaitSteadyGaze: {
-      const bool window_full =
-          detector_.Status().samples > 0 && detector_.Status().t_s >= options_.steady.window_s;
-      Enter(window_full ? BehaviourState::kWaitSteadyGaze : BehaviourState::kTrackHead, t);
-      if (steady && armed_) StartSearch(t);
+      if (steady && armed_) {
+        StartSearch(t);
+      } else {
+        Enter(
+            detector_.Status().full ? BehaviourState::kWaitSteadyGaze : BehaviourState::kTrackHead,
+            t);
+      }
       break;
     }
     default:
@@ -176,23 +210,43 @@ std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
       AddEvent(t, "motion_done", "at the line");
       Enter(BehaviourState::kSearchLine, t);
       if (options_.search == SearchMethod::kStepping) {
-        step_distances_ = LineDistances();
+        step_distances_ = LineDistances(options_.line_start_m, options_.line_end_m);
       } else {
         // Score every candidate from this pair, then confirm the best few with the true ZDF.
         const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
-        const auto scores = ScoreGazeLine(left, right, kinematics_, frame.joints, k, k, r.line,
-                                          LineDistances(), options_.zdf);
+        const auto scores = ScoreGazeLine(
+            left, right, kinematics_, frame.joints, k, k, r.line,
+            LineDistances(options_.fast_line_start_m, options_.fast_line_end_m), options_.zdf);
         SearchRecord& rec = searches_.back();
-        double best = -2, best_d = options_.fast_view_d_m;
+        // The person sees the first surface along the gaze line; anything beyond it is hidden from
+        // them. So of the peaks that come close to the best score, take the nearest to the person.
+        double best = -2;
         for (const auto& c : scores) {
-          if (!c.ncc) continue;
+          if (!c.ncc || !Reachable(c.point_m)) continue;  // only candidates the head can fixate
           rec.ncc_curve.emplace_back(c.d_m, *c.ncc);
-          if (*c.ncc > best) best = *c.ncc, best_d = c.d_m;
+          best = std::max(best, *c.ncc);
+        }
+        double best_d = options_.fast_view_d_m;
+        const auto& curve = rec.ncc_curve;
+        // Interior peaks only: a maximum at the end of the segment is the start of something that
+        // goes on outside it (near the start: the person's own face and chest).
+        for (std::size_t i = 1; i + 1 < curve.size(); ++i) {
+          const bool peak =
+              curve[i].second >= curve[i - 1].second && curve[i].second >= curve[i + 1].second;
+          if (peak && curve[i].second >= best - options_.first_peak_margin) {
+            best_d = curve[i].first;
+            break;
+          }
+        }
+        if (best_d ==
+            options_.fast_view_d_m) {  // no interior peak close to the best: take the best
+          for (const auto& [d, score] : curve)
+            if (score == best) best_d = d;
         }
         step_distances_.clear();
         for (int k2 = -options_.confirm_steps; k2 <= options_.confirm_steps; ++k2) {
           const double d = best_d + k2 * options_.line_step_m;
-          if (d >= options_.line_start_m - 1e-9 && d <= options_.line_end_m + 1e-9)
+          if (d >= options_.fast_line_start_m - 1e-9 && d <= options_.fast_line_end_m + 1e-9)
             step_distances_.push_back(d);
         }
         confirming_ = true;

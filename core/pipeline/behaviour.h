@@ -36,15 +36,25 @@ const char* SearchMethodName(SearchMethod method);
 
 struct BehaviourOptions {
   SearchMethod search = SearchMethod::kFast;
-  SteadyGazeOptions steady;    // eq 6: 3 s window, 5 deg thresholds
-  ZdfOptions zdf;              // eq 7: the paper's 100 px fovea at 320x240
+  SteadyGazeOptions steady;  // eq 6: 3 s window, 5 deg thresholds
+  // Eq 7 with the paper's 100 px fovea at 320x240, uniform. (Gaussian weights raise the randomised
+  // variants' rate but lose shipped scenes; bench/search_sweep, docs/report.md.)
+  ZdfOptions zdf;
   double line_start_m = 0.15;  // the search segment along the gaze line (paper: 15-65 cm)
   double line_end_m = 0.65;
-  double line_step_m = 0.0075;     // paper: 7.5 mm
-  double settle_tol_rad = 0.0017;  // a frame counts as settled when every joint is within 0.1 deg
-  double show_s = 2.0;             // ShowObject fixates the found point this long
-  double fast_view_d_m = 0.40;     // fast search: fixate P(0.40 m) to see the whole segment
-  int confirm_steps = 2;           // fast search: confirm at the best candidate +-2 steps
+  double line_step_m = 0.0075;       // paper: 7.5 mm
+  double settle_tol_rad = 0.0017;    // a frame counts as settled when every joint is within 0.1 deg
+  double show_s = 2.0;               // ShowObject fixates the found point this long
+  double fast_line_start_m = 0.25;   // fast search: from 25 cm, past the person's own chest, whose
+                                     // smooth texture peaks the ZDF at 15-22 cm (docs/report.md)
+  double fast_line_end_m = 0.90;     // fast search: the segment runs on to 90 cm (arm's reach), at
+                                     // no cost, since every candidate comes from the same pair
+  double fast_view_d_m = 0.50;       // fast search: fixate P(0.50 m) to see the whole segment
+  int confirm_steps = 2;             // fast search: confirm at the best candidate +-2 steps
+  double joint_margin_rad = 0.0087;  // targets stay this far inside the joint limits (the safety
+                                     // layer's margin), so the head can always settle on them
+  double first_peak_margin = 0.01;   // fast search: the nearest peak within this of the best score
+  double settle_timeout_s = 1.0;     // a move that has not settled by then counts as done
   bool Check() const;
 };
 
@@ -90,10 +100,11 @@ class Behaviour {
  private:
   void Enter(BehaviourState state, double t);
   std::optional<JointState> Fixate(const Eigen::Vector3d& point, double t);
-  bool Settled(const StereoFrame& frame) const;
+  bool Settled(const StereoFrame& frame);
+  bool Reachable(const Eigen::Vector3d& point) const;
   void StartSearch(double t);
   void FinishSearch(double t, double found_d, double score);
-  std::vector<double> LineDistances() const;
+  std::vector<double> LineDistances(double start_m, double end_m) const;
 
   HeadKinematics kinematics_;
   ZoomCameraModel camera_;
@@ -107,6 +118,7 @@ class Behaviour {
   std::optional<double> last_zdf_;
   bool armed_ = true, steady_ = false, moving_ = false, ik_limited_ = false;
   double show_until_s_ = 0.0;
+  double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)
   bool confirming_ = false;
 };

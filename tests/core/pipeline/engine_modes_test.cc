@@ -1,0 +1,162 @@
+// Threaded real time and stepped mode agree; the watchdog holds the head when vision stalls; no
+// command beyond a joint limit reaches the driver.
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/pipeline/sim_session.h"
+#include "core/sim/sim_camera_source.h"
+#include "core/sim/stereo_rig.h"
+#include "core/util/logging.h"
+
+namespace ag {
+namespace {
+
+const std::string kFace = std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png";
+
+sim::Scenario ShortLookAtCup() {
+  sim::Scenario s = sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+  s.person.gaze.back().t_s = 0.5;  // look at the cup from 0.5 s: steady at ~3.5 s
+  s.duration_s = 8.0;
+  return s;
+}
+
+TEST(EngineModesTest, ThreadedRealTimeAndSteppedFindTheSameObject) {
+  std::string found[2];
+  for (int realtime = 0; realtime < 2; ++realtime) {
+    SimRunOptions options;
+    options.realtime = realtime == 1;
+    options.stop_after_searches = true;
+    options.expected_searches = 1;
+    SimSession session(ShortLookAtCup(), kFace, options);
+    const RunReport r = session.Run();
+    ASSERT_EQ(r.searches.size(), 1u) << (realtime ? "realtime" : "stepped");
+    EXPECT_TRUE(r.searches[0].record.completed);
+    found[realtime] = r.searches[0].found_object_id;
+    if (realtime) {
+      EXPECT_EQ(r.mode, "realtime");
+    }
+  }
+  EXPECT_EQ(found[0], "cup");
+  EXPECT_EQ(found[1], found[0]);
+}
+
+// A camera that stops delivering frames after `frames` (a stalled vision pipeline), until released.
+class StallingSource : public CameraSource {
+ public:
+  StallingSource(CameraSource* inner, int frames) : inner_(inner), frames_(frames) {}
+  std::optional<StereoFrame> Grab() override {
+    if (count_++ >= frames_) {
+      while (!release_.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return std::nullopt;
+    }
+    return inner_->Grab();
+  }
+  double FrameRateHz() const override { return inner_->FrameRateHz(); }
+  std::string Describe() const override { return "stalling"; }
+  std::atomic<bool> release_{false};
+
+ private:
+  CameraSource* inner_;
+  int frames_, count_ = 0;
+};
+
+// Forwards to a driver and records the position commands that reach it.
+class RecordingDriver : public MotorDriver {
+ public:
+  explicit RecordingDriver(MotorDriver* inner) : inner_(inner) {}
+  void CommandPosition(const JointState& t) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    commands_.push_back(t);
+    inner_->CommandPosition(t);
+  }
+  void CommandVelocity(const JointRates& r) override { inner_->CommandVelocity(r); }
+  void Stop() override { inner_->Stop(); }
+  EncoderReading Read() override { return inner_->Read(); }
+  DriverStatus Status() const override { return inner_->Status(); }
+  std::vector<JointState> Commands() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return commands_;
+  }
+
+ private:
+  MotorDriver* inner_;
+  std::mutex mutex_;
+  std::vector<JointState> commands_;
+};
+
+TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
+  Logger::Instance().SetStderrEnabled(false);
+  // The person walks across: the head is moving when the frames stop.
+  const sim::Scenario s =
+      sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/walk_3kmh.json");
+  const sim::World world(s, kFace);
+  const HeadKinematics kin = sim::ScenarioKinematics(s);
+  const ZoomCameraModel camera = sim::ScenarioCamera(s);
+  RealTimeClock clock;
+  SimulatedMotorDriver motors(kin, MotorLimits(), &clock, sim::InitialJoints(world, kin));
+  SimulatedZoomDriver zoom(1.0, 9.5, &clock);
+  sim::SimCameraSource sim_source(world, kin, camera, &motors, &zoom, &clock);
+  StallingSource source(&sim_source, 45);  // 1.5 s of frames, then nothing
+  SimulatedGazeSource gaze(world);
+  RecordingDriver recorder(&motors);
+  Engine engine(kin, camera, &source, &recorder, &gaze, &clock, EngineOptions());
+  engine.Start();
+  while (engine.Frames() < 45) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // 0.2 s watchdog + the head's braking: after 0.6 s it must be at rest and stay there.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const JointState held = motors.TruePosition();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const JointState later = motors.TruePosition();
+  source.release_ = true;
+  engine.Stop();
+  Logger::Instance().SetStderrEnabled(true);
+  EXPECT_LT((later.AsVector() - held.AsVector()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_TRUE(engine.Controller().Holding());
+  bool watchdog = false;
+  for (const auto& e : engine.Events()) watchdog |= e.name == "watchdog_hold";
+  EXPECT_TRUE(watchdog);
+  // And nothing beyond a joint limit ever reached the driver.
+  for (const JointState& q : recorder.Commands()) EXPECT_TRUE(kin.WithinLimits(q));
+}
+
+TEST(EngineModesTest, TargetsBeyondTheJointLimitsNeverReachTheDriver) {
+  // The head mounted 2.6 m up and a seated person walking in under it: tracking their face needs
+  // the tilt far beyond its 45 deg limit.
+  sim::Scenario s = sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+  s.head.position_m = Eigen::Vector3d(0, 2.6, 0);
+  s.head.initial_fixate = "";
+  s.person.path = {{0.0, Eigen::Vector3d(0.0, 0.0, 2.0), 0.0},
+                   {1.5, Eigen::Vector3d(0.3, 0.0, 0.6), 0.0}};
+  s.table.present = false;
+  s.duration_s = 3.0;
+  const sim::World world(s, kFace);
+  const HeadKinematics kin = sim::ScenarioKinematics(s);
+  const ZoomCameraModel camera = sim::ScenarioCamera(s);
+  VirtualClock clock;
+  SimulatedMotorDriver motors(kin, MotorLimits(), &clock);
+  SimulatedZoomDriver zoom(1.0, 9.5, &clock);
+  sim::SimCameraSource source(world, kin, camera, &motors, &zoom, &clock);
+  SimulatedGazeSource gaze(world);
+  RecordingDriver recorder(&motors);
+  Engine engine(kin, camera, &source, &recorder, &gaze, &clock, EngineOptions());
+  Logger::Instance().SetStderrEnabled(false);
+  engine.RunStepped(&clock, s.duration_s);
+  Logger::Instance().SetStderrEnabled(true);
+  const auto commands = recorder.Commands();
+  ASSERT_GT(commands.size(), 200u);
+  double max_tilt = 0;
+  for (const JointState& q : commands) {
+    EXPECT_TRUE(kin.WithinLimits(q));
+    max_tilt = std::max(max_tilt, q.tilt_rad);
+  }
+  EXPECT_GT(max_tilt, kin.Geometry().limits[1].max_rad - 0.02);  // it did drive to the limit
+  bool ik_limit = false;
+  for (const auto& e : engine.Events()) ik_limit |= e.name == "ik_limit";
+  EXPECT_TRUE(ik_limit);
+}
+
+}  // namespace
+}  // namespace ag

@@ -5,7 +5,8 @@ add_executable(activegaze-cli
   cli/kinematics_command.cc
   cli/landmarks_command.cc
   cli/render_command.cc
-  cli/run_command.cc)
+  cli/run_command.cc
+  cli/replay_command.cc)
 target_include_directories(activegaze-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(activegaze-cli PRIVATE ag_core_geometry ag_core_vision ag_core_sim ag_core_pipeline opencv_imgcodecs)
 target_compile_definitions(activegaze-cli PRIVATE

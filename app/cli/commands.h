@@ -19,4 +19,7 @@ extern const char kRenderUsage[];
 int RunCommand(const std::vector<std::string>& args);
 extern const char kRunUsage[];
 
+int ReplayCommand(const std::vector<std::string>& args);
+extern const char kReplayUsage[];
+
 }  // namespace ag::cli

@@ -17,7 +17,8 @@ void PrintUsage() {
             << "  kinematics   trace a gaze line with the head's inverse kinematics (default)\n"
             << "  landmarks    dlib face detection and 68 landmarks on an image\n"
             << "  render       render a scenario's stereo images and ground truth\n"
-            << "  run          run a scenario through the engine and write a report\n\n"
+            << "  run          run a scenario through the engine and write a report\n"
+            << "  replay       feed a recording back through the engine\n\n"
             << "  --help, --version\n\n"
             << ag::cli::kKinematicsUsage << "\n"
             << ag::cli::kLandmarksUsage << "\n"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (command == "landmarks") return ag::cli::LandmarksCommand(args);
     if (command == "render") return ag::cli::RenderCommand(args);
     if (command == "run") return ag::cli::RunCommand(args);
+    if (command == "replay") return ag::cli::ReplayCommand(args);
     std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -6,12 +6,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
-#include "core/geometry/rotation.h"
 #include "core/pipeline/sim_session.h"
 
 namespace ag::cli {
@@ -24,42 +21,6 @@ const char kRunUsage[] =
     "  --realtime             threaded real-time mode (default: deterministic stepped mode)\n"
     "  --record DIR           write frames (PNG), telemetry.csv and events.json\n"
     "  --report OUT.json      the run report (required)\n";
-
-namespace {
-
-// --record: left/right PNGs per frame and one telemetry row per frame.
-class Recorder {
- public:
-  explicit Recorder(const std::string& dir) : dir_(dir) {
-    std::filesystem::create_directories(dir_);
-    csv_.open(dir_ + "/telemetry.csv", std::ios::trunc);
-    if (!csv_) throw std::runtime_error(dir_ + "/telemetry.csv: cannot write");
-    csv_ << "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom,state,sigma_yaw_"
-            "deg,"
-            "sigma_pitch_deg,steady,zdf\n";
-  }
-  void Write(const StereoFrame& f, const Snapshot& s) {
-    char name[64];
-    std::snprintf(name, sizeof(name), "/left_%05llu.png", static_cast<unsigned long long>(f.index));
-    cv::imwrite(dir_ + name, f.left);
-    std::snprintf(name, sizeof(name), "/right_%05llu.png",
-                  static_cast<unsigned long long>(f.index));
-    cv::imwrite(dir_ + name, f.right);
-    csv_ << f.index << ',' << f.t_s << ',' << RadToDeg(f.joints.pan_rad) << ','
-         << RadToDeg(f.joints.tilt_rad) << ',' << RadToDeg(f.joints.left_vergence_rad) << ','
-         << RadToDeg(f.joints.right_vergence_rad) << ',' << f.zoom << ','
-         << BehaviourStateName(s.state) << ',' << s.sigma.sigma_yaw_deg << ','
-         << s.sigma.sigma_pitch_deg << ',' << (s.sigma.steady ? 1 : 0) << ',';
-    if (s.zdf) csv_ << *s.zdf;
-    csv_ << '\n';
-  }
-
- private:
-  std::string dir_;
-  std::ofstream csv_;
-};
-
-}  // namespace
 
 int RunCommand(const std::vector<std::string>& args) {
   const CommandLine cl(args, {"scenario", "search", "seed", "record", "report"}, {"realtime"});
@@ -82,17 +43,17 @@ int RunCommand(const std::vector<std::string>& args) {
       search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   options.realtime = cl.Has("realtime");
   SimSession session(scenario, FaceTexturePath(), options);
-  std::unique_ptr<Recorder> recorder;
+  std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record")) {
-    recorder = std::make_unique<Recorder>(*dir);
-    session.SetFrameCallback(
-        [&](const StereoFrame& f, const Snapshot& s) { recorder->Write(f, s); });
+    recorder = std::make_unique<RecordingWriter>(*dir);
+    // The scenario goes with the recording, so a replay can be scored against the same truth.
+    std::filesystem::copy_file(*scenario_path, *dir + "/scenario.json",
+                               std::filesystem::copy_options::overwrite_existing);
+    session.GetEngine().SetRecorder(recorder.get());
   }
   const RunReport report = session.Run();
-  if (const auto dir = cl.Value("record")) {
-    RunReport events_only = report;
-    std::ofstream(*dir + "/events.json") << ReportToJson(events_only) << "\n";
-  }
+  if (const auto dir = cl.Value("record"))
+    std::ofstream(*dir + "/events.json") << ReportToJson(report) << "\n";
   std::ofstream out(*report_path, std::ios::trunc);
   if (!out) throw std::runtime_error(*report_path + ": cannot write");
   out << ReportToJson(report) << "\n";

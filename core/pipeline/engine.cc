@@ -121,6 +121,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     const std::vector<GazeSample> gaze = gaze_->SamplesUntil(frame.t_s);
     target = behaviour_.OnFrame(frame, gaze);
+    if (recorder_) recorder_->WriteGaze(gaze);
     if (!gaze.empty()) snap->gaze = gaze.back();
     snap->state = behaviour_.State();
     snap->sigma = behaviour_.Sigma();
@@ -148,6 +149,11 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     while (history_.size() > options_.history) history_.pop_front();
   }
   ++frames_;
+  if (recorder_) {
+    recorder_->WriteFrame(
+        frame, {BehaviourStateName(published->state), published->sigma.sigma_yaw_deg,
+                published->sigma.sigma_pitch_deg, published->sigma.steady, published->zdf});
+  }
   if (frame_callback_) frame_callback_(frame, *published);
 }
 

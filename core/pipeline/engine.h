@@ -22,6 +22,7 @@
 #include "core/pipeline/gaze_source.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sensors/camera_source.h"
+#include "core/sensors/recording.h"
 #include "core/util/clock.h"
 #include "core/util/latest_value.h"
 #include "core/util/queues.h"
@@ -54,7 +55,9 @@ class Engine {
   void Stop();  // stops the workers, then the motors
   bool Running() const { return running_.load(); }
 
-  // Called on the vision thread after each frame (recording).
+  // Every frame and the gaze samples it used are written here (not owned; set before running).
+  void SetRecorder(RecordingWriter* recorder) { recorder_ = recorder; }
+  // Called on the vision thread after each frame.
   void SetFrameCallback(std::function<void(const StereoFrame&, const Snapshot&)> callback) {
     frame_callback_ = std::move(callback);
   }
@@ -89,6 +92,7 @@ class Engine {
   mutable std::mutex history_mutex_;
   std::deque<std::shared_ptr<const Snapshot>> history_;
   std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
+  RecordingWriter* recorder_ = nullptr;
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<bool> running_{false};
   double last_tick_s_ = -1.0;

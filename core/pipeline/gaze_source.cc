@@ -20,4 +20,11 @@ std::vector<GazeSample> SimulatedGazeSource::SamplesUntil(double t) {
   return out;
 }
 
+std::vector<GazeSample> RecordedGazeSource::SamplesUntil(double t) {
+  std::vector<GazeSample> out;
+  while (next_ < samples_.size() && samples_[next_].t_s <= t + 1e-9)
+    out.push_back(samples_[next_++]);
+  return out;
+}
+
 }  // namespace ag

@@ -31,4 +31,16 @@ class SimulatedGazeSource : public GazeSource {
   long next_ = 0;
 };
 
+// Replays recorded gaze samples (a recording's gaze.csv) in time order.
+class RecordedGazeSource : public GazeSource {
+ public:
+  explicit RecordedGazeSource(std::vector<GazeSample> samples) : samples_(std::move(samples)) {}
+  std::vector<GazeSample> SamplesUntil(double t_s) override;
+  std::string Name() const override { return "recorded"; }
+
+ private:
+  std::vector<GazeSample> samples_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace ag

@@ -2,11 +2,14 @@
 // command beyond a joint limit reaches the driver.
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "core/control/held_motor_driver.h"
 #include "core/pipeline/sim_session.h"
+#include "core/sensors/recording.h"
 #include "core/sim/sim_camera_source.h"
 #include "core/sim/stereo_rig.h"
 #include "core/util/logging.h"
@@ -156,6 +159,44 @@ TEST(EngineModesTest, TargetsBeyondTheJointLimitsNeverReachTheDriver) {
   bool ik_limit = false;
   for (const auto& e : engine.Events()) ik_limit |= e.name == "ik_limit";
   EXPECT_TRUE(ik_limit);
+}
+
+}  // namespace
+}  // namespace ag
+
+namespace ag {
+namespace {
+
+TEST(EngineModesTest, ARecordingReplaysToTheSameSearchResult) {
+  const std::string dir = ::testing::TempDir() + "/ag_engine_recording";
+  std::filesystem::remove_all(dir);
+  SimRunOptions options;
+  options.stop_after_searches = true;
+  options.expected_searches = 1;
+  SearchRecord live;
+  {
+    SimSession session(ShortLookAtCup(), kFace, options);
+    RecordingWriter writer(dir);
+    session.GetEngine().SetRecorder(&writer);
+    const RunReport r = session.Run();
+    ASSERT_EQ(r.searches.size(), 1u);
+    live = r.searches[0].record;
+  }
+  RecordingSource source(dir);
+  RecordedGazeSource gaze(ReadRecordedGaze(dir));
+  const sim::Scenario s = ShortLookAtCup();
+  HeldMotorDriver motors;
+  VirtualClock clock;
+  Engine engine(sim::ScenarioKinematics(s), sim::ScenarioCamera(s), &source, &motors, &gaze, &clock,
+                EngineOptions());
+  engine.RunStepped(&clock, 1e9);
+  EXPECT_FALSE(source.Error().has_value());
+  const auto replayed = engine.Searches();
+  ASSERT_EQ(replayed.size(), 1u);
+  ASSERT_TRUE(replayed[0].completed);
+  EXPECT_LT((replayed[0].found_point_m - live.found_point_m).norm(), 1e-9);  // the same decisions
+  EXPECT_DOUBLE_EQ(replayed[0].t_found_s, live.t_found_s);
+  EXPECT_GT(motors.Commands(), 0);  // the engine drove; a fixed head ignored it
 }
 
 }  // namespace

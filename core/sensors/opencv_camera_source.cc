@@ -1,0 +1,103 @@
+#include "core/sensors/opencv_camera_source.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/util/check.h"
+
+namespace ag {
+namespace {
+
+cv::VideoCapture OpenFile(const std::string& path) {
+  THROW_CHECK_MSG(std::filesystem::exists(path), path << ": video file not found");
+  cv::VideoCapture cap(path);
+  THROW_CHECK_MSG(cap.isOpened(), path << ": cannot open as video (unsupported format or corrupt)");
+  return cap;
+}
+
+cv::VideoCapture OpenDevice(int index) {
+  cv::VideoCapture cap(index);
+  THROW_CHECK_MSG(cap.isOpened(), "camera device " << index << " (/dev/video" << index
+                                                   << "): cannot open "
+                                                      "(missing, in use, or no permission)");
+  return cap;
+}
+
+}  // namespace
+
+OpenCvCameraSource::OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* clock,
+                                       MotorDriver* motors, ZoomDriver* zoom,
+                                       const JointState& fixed_joints, double fixed_zoom)
+    : spec_(spec),
+      clock_(clock),
+      motors_(motors),
+      zoom_(zoom),
+      fixed_joints_(fixed_joints),
+      fixed_zoom_(fixed_zoom) {
+  THROW_CHECK_MSG(clock_ != nullptr, "a camera source needs a clock");
+  switch (spec_.kind) {
+    case OpenCvStereoSpec::Kind::kTwoDevices:
+      THROW_CHECK_MSG(spec_.left_device != spec_.right_device,
+                      "left and right camera devices must differ");
+      left_ = OpenDevice(spec_.left_device);
+      right_ = OpenDevice(spec_.right_device);
+      description_ = "cameras " + std::to_string(spec_.left_device) + " and " +
+                     std::to_string(spec_.right_device);
+      break;
+    case OpenCvStereoSpec::Kind::kTwoFiles:
+      left_ = OpenFile(spec_.left_file);
+      right_ = OpenFile(spec_.right_file);
+      description_ = "videos " + spec_.left_file + " and " + spec_.right_file;
+      break;
+    case OpenCvStereoSpec::Kind::kSideBySide: {
+      const std::string& s = spec_.left_file;
+      const bool device = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+      left_ = device ? OpenDevice(std::stoi(s)) : OpenFile(s);
+      description_ = "side-by-side " + s;
+      break;
+    }
+  }
+  const double fps = left_.get(cv::CAP_PROP_FPS);
+  frame_rate_hz_ = std::isfinite(fps) && fps > 0 && fps < 1000 ? fps : spec_.frame_rate_hz;
+}
+
+std::optional<StereoFrame> OpenCvCameraSource::Grab() {
+  StereoFrame f;
+  cv::Mat a, b;
+  if (spec_.kind == OpenCvStereoSpec::Kind::kSideBySide) {
+    if (!left_.read(a) || a.empty()) {
+      error_ = description_ + ": stream ended or failed";
+      return std::nullopt;
+    }
+    THROW_CHECK_MSG(a.cols >= 2 && a.cols % 2 == 0,
+                    description_ << ": a side-by-side frame needs an even width");
+    f.left = a(cv::Rect(0, 0, a.cols / 2, a.rows)).clone();
+    f.right = a(cv::Rect(a.cols / 2, 0, a.cols / 2, a.rows)).clone();
+  } else {
+    // grab() both first, then retrieve(), to keep the two exposures as close as OpenCV allows.
+    if (!left_.grab() || !right_.grab() || !left_.retrieve(a) || !right_.retrieve(b) || a.empty() ||
+        b.empty()) {
+      error_ = description_ + ": stream ended or failed";
+      return std::nullopt;
+    }
+    if (a.size() != b.size()) {
+      error_ = description_ + ": left and right frames differ in size";
+      return std::nullopt;
+    }
+    f.left = a;
+    f.right = b;
+  }
+  if (f.left.channels() == 1) {
+    cv::Mat l, r;
+    cv::cvtColor(f.left, l, cv::COLOR_GRAY2BGR);
+    cv::cvtColor(f.right, r, cv::COLOR_GRAY2BGR);
+    f.left = l, f.right = r;
+  }
+  f.index = next_index_++;
+  f.t_s = clock_->NowSeconds();
+  f.joints = motors_ ? motors_->Read().position : fixed_joints_;
+  f.zoom = zoom_ ? zoom_->Read().zoom : fixed_zoom_;
+  return f;
+}
+
+}  // namespace ag

@@ -1,0 +1,53 @@
+// Real cameras and video files through OpenCV: two device indices, two video files, or one
+// side-by-side stream (left half, right half). Frames are timestamped on the engine's clock; the
+// joint state and zoom come from the motor and zoom drivers when attached, else they are the fixed
+// head state given at construction. A device or file that cannot be opened is a CheckError naming
+// it; a stream that ends or fails ends the source (Error() says why).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/control/motor_driver.h"
+#include "core/sensors/camera_source.h"
+#include "core/util/clock.h"
+
+namespace ag {
+
+struct OpenCvStereoSpec {
+  enum class Kind { kTwoDevices, kTwoFiles, kSideBySide };
+  Kind kind = Kind::kTwoDevices;
+  int left_device = 0, right_device = 1;
+  std::string left_file,
+      right_file;               // kTwoFiles; kSideBySide uses left_file (a file or a device "N")
+  double frame_rate_hz = 30.0;  // used when the stream does not report one
+};
+
+class OpenCvCameraSource : public CameraSource {
+ public:
+  OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* clock, MotorDriver* motors = nullptr,
+                     ZoomDriver* zoom = nullptr, const JointState& fixed_joints = JointState(),
+                     double fixed_zoom = 1.0);
+  std::optional<StereoFrame> Grab() override;
+  double FrameRateHz() const override { return frame_rate_hz_; }
+  std::string Describe() const override { return description_; }
+  std::optional<std::string> Error() const override { return error_; }
+
+ private:
+  OpenCvStereoSpec spec_;
+  Clock* clock_;
+  MotorDriver* motors_;
+  ZoomDriver* zoom_;
+  JointState fixed_joints_;
+  double fixed_zoom_;
+  cv::VideoCapture left_, right_;
+  double frame_rate_hz_ = 30.0;
+  std::string description_;
+  std::optional<std::string> error_;
+  std::uint64_t next_index_ = 0;
+};
+
+}  // namespace ag

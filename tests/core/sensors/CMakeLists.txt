@@ -1,0 +1,2 @@
+ag_add_gtest(core/sensors/recording_test SOURCES recording_test.cc DEPS ag_core_sensors)
+ag_add_gtest(core/sensors/opencv_camera_source_test SOURCES opencv_camera_source_test.cc DEPS ag_core_sensors)

@@ -1,0 +1,85 @@
+#include "core/sensors/recording.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/util/check.h"
+
+namespace ag {
+namespace {
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/ag_recording_" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+StereoFrame Frame(std::uint64_t i) {
+  StereoFrame f;
+  f.index = i;
+  f.t_s = 0.1 + i / 30.0;
+  f.left = cv::Mat(24, 32, CV_8UC3, cv::Scalar(10 + i, 20, 30));
+  f.right = cv::Mat(24, 32, CV_8UC3, cv::Scalar(40, 50 + i, 60));
+  f.joints = {0.1 * i, -0.2, -0.05 - 0.001 * i, 0.05 + 0.001 * i};
+  f.zoom = 1.5;
+  return f;
+}
+
+TEST(RecordingTest, FramesJointsAndGazeRoundTripExactly) {
+  const std::string dir = FreshDir("roundtrip");
+  {
+    RecordingWriter w(dir);
+    for (std::uint64_t i = 0; i < 3; ++i) {
+      w.WriteFrame(Frame(i), {"TrackHead", 1.5, 2.5, false, 0.25});
+      w.WriteGaze({{0.1 + i / 60.0, {0.1, 1.2, 1.1}, {0.0, -0.6, -0.8}, 0.9}});
+    }
+  }
+  RecordingSource src(dir);
+  EXPECT_EQ(src.FrameCount(), 3u);
+  EXPECT_NEAR(src.FrameRateHz(), 30.0, 1e-6);
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    const auto f = src.Grab();
+    ASSERT_TRUE(f);
+    const StereoFrame expected = Frame(i);
+    EXPECT_EQ(f->index, i);
+    EXPECT_DOUBLE_EQ(f->t_s, expected.t_s);
+    EXPECT_LT((f->joints.AsVector() - expected.joints.AsVector()).cwiseAbs().maxCoeff(),
+              1e-15);  // 17 digits
+    EXPECT_DOUBLE_EQ(f->zoom, 1.5);
+    EXPECT_EQ(cv::norm(f->left, expected.left, cv::NORM_INF), 0.0);  // PNG is lossless
+    EXPECT_EQ(cv::norm(f->right, expected.right, cv::NORM_INF), 0.0);
+  }
+  EXPECT_FALSE(src.Grab());
+  const auto gaze = ReadRecordedGaze(dir);
+  ASSERT_EQ(gaze.size(), 3u);
+  EXPECT_DOUBLE_EQ(gaze[2].confidence, 0.9);
+  EXPECT_DOUBLE_EQ(gaze[1].direction.y(), -0.6);
+}
+
+TEST(RecordingTest, BadRecordingsAreClearErrors) {
+  EXPECT_THROW(RecordingSource("/nonexistent/recording"), CheckError);
+  const std::string dir = FreshDir("bad");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/telemetry.csv")
+      << "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom\n"
+      << "0,0,1,2,3,4,1\n1,0.03,1,nan,3,4,1\n";
+  try {
+    RecordingSource src(dir);
+    ADD_FAILURE() << "accepted a NaN joint";
+  } catch (const CheckError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir + "/telemetry.csv")
+      << "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom\n"
+      << "0,0,1,2,3,4,1\n";
+  RecordingSource missing_images(dir);
+  EXPECT_FALSE(missing_images.Grab());  // the PNGs are not there: the source ends, saying why
+  ASSERT_TRUE(missing_images.Error());
+  EXPECT_NE(missing_images.Error()->find("frame 0"), std::string::npos);
+  EXPECT_THROW(ReadRecordedGaze(dir), CheckError);  // no gaze.csv
+}
+
+}  // namespace
+}  // namespace ag

@@ -14,6 +14,16 @@
 
 using namespace ag;
 
+namespace {
+// Experiment knobs: AG_FOVEA_PX, AG_WEIGHT_SIGMA, AG_PEAK_MARGIN override the engine's defaults.
+void ApplyExperimentKnobs(SimRunOptions* options) {
+  BehaviourOptions& b = options->engine.behaviour;
+  if (const char* r = std::getenv("AG_FOVEA_PX")) b.zdf.fovea_radius_px = std::atof(r);
+  if (const char* w = std::getenv("AG_WEIGHT_SIGMA")) b.zdf.weight_sigma = std::atof(w);
+  if (const char* m = std::getenv("AG_PEAK_MARGIN")) b.first_peak_margin = std::atof(m);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string scenario = "look_at_cup", which = "both";
   bool base_only =
@@ -32,12 +42,7 @@ int main(int argc, char** argv) {
   if (base_only) {
     for (const char* name : {"look_at_cup", "three_objects", "cluttered_table"}) {
       SimRunOptions options;
-      if (const char* r = std::getenv("AG_FOVEA_PX"))
-        options.engine.behaviour.zdf.fovea_radius_px = std::atof(r);
-      if (const char* w = std::getenv("AG_WEIGHT_SIGMA"))
-        options.engine.behaviour.zdf.weight_sigma = std::atof(w);
-      if (const char* m = std::getenv("AG_PEAK_MARGIN"))
-        options.engine.behaviour.first_peak_margin = std::atof(m);
+      ApplyExperimentKnobs(&options);
       SimSession session(
           sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name + ".json"),
           std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
@@ -56,13 +61,7 @@ int main(int argc, char** argv) {
       const sim::Scenario s = sim::RandomVariant(base, first + i);
       SimRunOptions options;
       options.engine.behaviour.search = method;
-      // Experiment knobs: AG_FOVEA_PX, AG_WEIGHT_SIGMA, AG_PEAK_MARGIN override the defaults.
-      if (const char* r = std::getenv("AG_FOVEA_PX"))
-        options.engine.behaviour.zdf.fovea_radius_px = std::atof(r);
-      if (const char* w = std::getenv("AG_WEIGHT_SIGMA"))
-        options.engine.behaviour.zdf.weight_sigma = std::atof(w);
-      if (const char* m = std::getenv("AG_PEAK_MARGIN"))
-        options.engine.behaviour.first_peak_margin = std::atof(m);
+      ApplyExperimentKnobs(&options);
       options.stop_after_searches = true;
       options.expected_searches = 1;
       SimSession session(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);

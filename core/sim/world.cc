@@ -51,10 +51,13 @@ Instance Make(const Mesh* mesh, const Texture* tex, const Eigen::Isometry3d& pos
   return i;
 }
 
-// Ray against an axis-aligned box [lo, hi] (in the box's frame); returns the entry distance.
-std::optional<double> RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                             const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+// Entry and exit of a line through an axis-aligned box.
+std::optional<std::pair<double, double>> SlabInterval(const Eigen::Vector3d& o,
+                                                      const Eigen::Vector3d& d,
+                                                      const Eigen::Vector3d& lo,
+                                                      const Eigen::Vector3d& hi) {
+  double t0 = -std::numeric_limits<double>::infinity(),
+         t1 = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
     if (std::abs(d(i)) < 1e-15) {
       if (o(i) < lo(i) || o(i) > hi(i)) return std::nullopt;
@@ -64,9 +67,17 @@ std::optional<double> RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
-    if (t0 > t1) return std::nullopt;
   }
-  return t0 > 1e-9 ? std::optional<double>(t0) : std::nullopt;
+  if (t0 > t1) return std::nullopt;
+  return std::make_pair(t0, t1);
+}
+
+// Ray against an axis-aligned box [lo, hi] (in the box's frame); returns the entry distance.
+std::optional<double> RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                             const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const auto span = SlabInterval(o, d, lo, hi);
+  if (!span || span->first <= 1e-9) return std::nullopt;  // missed, or starting inside
+  return span->first;
 }
 
 std::optional<double> RaySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
@@ -99,27 +110,6 @@ std::optional<double> RayCylinder(const Eigen::Vector3d& o, const Eigen::Vector3
     if (t > 1e-9 && p.x() * p.x() + p.z() * p.z() <= r * r && (!best || t < *best)) best = t;
   }
   return best;
-}
-
-// Entry and exit of a line through an axis-aligned box.
-std::optional<std::pair<double, double>> SlabInterval(const Eigen::Vector3d& o,
-                                                      const Eigen::Vector3d& d,
-                                                      const Eigen::Vector3d& lo,
-                                                      const Eigen::Vector3d& hi) {
-  double t0 = -std::numeric_limits<double>::infinity(),
-         t1 = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(d(i)) < 1e-15) {
-      if (o(i) < lo(i) || o(i) > hi(i)) return std::nullopt;
-      continue;
-    }
-    double a = (lo(i) - o(i)) / d(i), b = (hi(i) - o(i)) / d(i);
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  if (t0 > t1) return std::nullopt;
-  return std::make_pair(t0, t1);
 }
 
 }  // namespace

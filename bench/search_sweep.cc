@@ -2,7 +2,11 @@
 // object positions, gaze-sensor noise, seed; core/sim/scenario_variants.h):
 //   ./build/bench/search_sweep [--scenario NAME] [--variants N] [--search fast|stepping|both]
 //   [--first SEED]
-// Prints one line per variant and the success rate of each search.
+//   ./build/bench/search_sweep --base      (the three shipped search scenes as they are)
+// Prints one line per variant and the success rate of each search. Knobs for experiments:
+// AG_FOVEA_PX, AG_WEIGHT_SIGMA, AG_PEAK_MARGIN override the engine's defaults; AG_SHOW_PEAKS=1
+// lists the best interior peaks of the candidate curve for each miss.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -84,6 +88,18 @@ int main(int argc, char** argv) {
         if (o.id == e.true_object_id)
           centre_d = (o.centre_m - st.person.HeadOrigin()).dot(st.person.GazeDirection());
       const bool ok = e.found && e.object_error_m <= 0.03;
+      if (!ok && std::getenv("AG_SHOW_PEAKS")) {
+        const auto& c = e.record.ncc_curve;
+        std::vector<std::pair<double, double>> peaks;
+        for (std::size_t k = 1; k + 1 < c.size(); ++k)
+          if (c[k].second >= c[k - 1].second && c[k].second >= c[k + 1].second)
+            peaks.push_back({c[k].second, c[k].first});
+        std::sort(peaks.rbegin(), peaks.rend());
+        std::printf("    peaks:");
+        for (std::size_t k = 0; k < peaks.size() && k < 5; ++k)
+          std::printf(" d=%.3f(%.3f)", peaks[k].second, peaks[k].first);
+        std::printf("\n");
+      }
       found += ok;
       if (e.t_search_s > worst_t) worst_t = e.t_search_s;
       std::printf(

@@ -1,5 +1,7 @@
 #include "core/control/head_controller.h"
 
+#include "core/control/braking.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -61,9 +63,7 @@ void HeadController::Tick(double t, double dt) {
   for (int i = 0; i < kNumJoints; ++i) {
     const double vmax = options_.max_velocity_rad_s[i], amax = options_.max_acceleration_rad_s2[i];
     const double e = goal(i) - q(i);
-    const double v_stop =
-        amax * dt * (-0.5 + std::sqrt(0.25 + 2.0 * std::abs(e) / (amax * dt * dt)));
-    const double v_des = std::copysign(std::min(vmax, v_stop), e);
+    const double v_des = std::copysign(std::min(vmax, BrakingSpeed(std::abs(e), amax, dt)), e);
     velocity_(i) += std::clamp(v_des - velocity_(i), -amax * dt, amax * dt);
     q(i) += velocity_(i) * dt;
     if ((goal(i) - q(i)) * e <= 0.0 && std::abs(velocity_(i)) <= amax * dt) {

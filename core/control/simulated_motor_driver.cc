@@ -1,5 +1,7 @@
 #include "core/control/simulated_motor_driver.h"
 
+#include "core/control/braking.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -92,12 +94,6 @@ void SimulatedMotorDriver::AdvanceLocked(double t) {
     StepLocked(dt);
     t_s_ += dt;
   }
-}
-
-// Fastest speed from which steps of constant deceleration `a` (explicit Euler, step dt) stop within
-// distance d: v = n a dt with n (n + 1) a dt^2 / 2 <= d.
-double BrakingSpeed(double d, double a, double dt) {
-  return a * dt * (-0.5 + std::sqrt(0.25 + 2.0 * std::max(0.0, d) / (a * dt * dt)));
 }
 
 void SimulatedMotorDriver::StepLocked(double dt) {

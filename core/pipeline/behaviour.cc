@@ -134,7 +134,6 @@ void Behaviour::StartSearch(double t) {
   AddEvent(t, "search_started", detail.str());
   Enter(BehaviourState::kToLineStart, t);
   AddEvent(t, "motion_onset", "to the line");
-  moving_ = true;
 }
 
 void Behaviour::FinishSearch(double t, double found_d, double score) {

@@ -116,7 +116,7 @@ class Behaviour {
   std::optional<Eigen::Vector3d> face_m_, fixation_;
   std::optional<JointState> target_joints_;
   std::optional<double> last_zdf_;
-  bool armed_ = true, steady_ = false, moving_ = false, ik_limited_ = false;
+  bool armed_ = true, steady_ = false, ik_limited_ = false;
   double show_until_s_ = 0.0;
   double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)

@@ -51,6 +51,7 @@ class StallingSource : public CameraSource {
  public:
   StallingSource(CameraSource* inner, int frames) : inner_(inner), frames_(frames) {}
   std::optional<StereoFrame> Grab() override {
+    grabbed_ = count_;
     if (count_++ >= frames_) {
       while (!release_.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       return std::nullopt;
@@ -60,6 +61,7 @@ class StallingSource : public CameraSource {
   double FrameRateHz() const override { return inner_->FrameRateHz(); }
   std::string Describe() const override { return "stalling"; }
   std::atomic<bool> release_{false};
+  std::atomic<int> grabbed_{0};  // frames handed out so far (the vision worker may drop some)
 
  private:
   CameraSource* inner_;
@@ -107,7 +109,7 @@ TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
   RecordingDriver recorder(&motors);
   Engine engine(kin, camera, &source, &recorder, &gaze, &clock, EngineOptions());
   engine.Start();
-  while (engine.Frames() < 45) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (source.grabbed_.load() < 45) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   // 0.2 s watchdog + the head's braking: after 0.6 s it must be at rest and stay there.
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   const JointState held = motors.TruePosition();

@@ -14,7 +14,7 @@ AG_PACKAGES=(
   libdlib-dev libdlib-data
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core fonts-ipafont-gothic
 )
 
 ag_missing_packages() {

@@ -95,6 +95,7 @@ class Behaviour {
   std::optional<double> LastZdf() const { return last_zdf_; }
   std::optional<GazeLine> SearchLine() const;
   std::optional<Eigen::Vector3d> FixationTarget() const { return fixation_; }
+  std::optional<Eigen::Vector3d> Face() const { return face_m_; }
   void AddEvent(double t, const std::string& name, const std::string& detail = "");
 
  private:

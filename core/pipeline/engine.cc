@@ -30,8 +30,9 @@ class Engine::CaptureWorker : public Worker {
       BlockIfPaused();
       e_->clock_->SleepUntil(next);
       next += period;
-      auto frame = e_->source_->Grab();
+      auto frame = e_->TimedGrab();
       if (!frame) {
+        e_->source_ended_ = true;
         e_->frame_queue_.Close();
         return;
       }
@@ -117,10 +118,19 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
   auto snap = std::make_shared<Snapshot>();
   std::optional<JointState> target;
+  std::optional<JointState> manual;
+  {
+    std::lock_guard<std::mutex> lock(manual_mutex_);
+    manual = manual_target_;
+  }
   {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     const std::vector<GazeSample> gaze = gaze_->SamplesUntil(frame.t_s);
-    target = behaviour_.OnFrame(frame, gaze);
+    const auto behaviour_start = std::chrono::steady_clock::now();
+    target = manual ? manual : behaviour_.OnFrame(frame, gaze);
+    snap->behaviour_ms = std::chrono::duration<double, std::milli>(
+                             std::chrono::steady_clock::now() - behaviour_start)
+                             .count();
     if (recorder_) recorder_->WriteGaze(gaze);
     if (!gaze.empty()) snap->gaze = gaze.back();
     snap->state = behaviour_.State();
@@ -128,7 +138,11 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     snap->zdf = behaviour_.LastZdf();
     snap->search_line = behaviour_.SearchLine();
     snap->fixation_target_m = behaviour_.FixationTarget();
-    if (!behaviour_.Searches().empty()) snap->ncc_curve = behaviour_.Searches().back().ncc_curve;
+    if (!behaviour_.Searches().empty()) {
+      snap->ncc_curve = behaviour_.Searches().back().ncc_curve;
+      snap->last_line = behaviour_.Searches().back().line;
+    }
+    if (const auto face = behaviour_.Face()) snap->face_m = *face;
     for (const auto& s : behaviour_.Searches())
       if (s.completed) snap->found_points_m.push_back(s.found_point_m);
   }
@@ -139,6 +153,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   snap->right = frame.right;
   snap->joints = frame.joints;
   snap->zoom = frame.zoom;
+  snap->grab_ms = frame.grab_ms;
   snap->vision_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::shared_ptr<const Snapshot> published = snap;
@@ -157,6 +172,37 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   if (frame_callback_) frame_callback_(frame, *published);
 }
 
+void Engine::SetManualTarget(std::optional<JointState> target) {
+  THROW_CHECK_MSG(!target || target->AllFinite(), "a manual target must be finite");
+  bool changed = false;
+  {
+    std::lock_guard<std::mutex> lock(manual_mutex_);
+    changed = manual_target_.has_value() != target.has_value();
+    manual_target_ = target;
+  }
+  if (target) controller_.SetTarget({*target, clock_->NowSeconds()});
+  if (changed) {
+    std::lock_guard<std::mutex> lock(behaviour_mutex_);
+    behaviour_.AddEvent(clock_->NowSeconds(), target ? "manual_on" : "manual_off");
+  }
+}
+
+bool Engine::Manual() const {
+  std::lock_guard<std::mutex> lock(manual_mutex_);
+  return manual_target_.has_value();
+}
+
+void Engine::EmergencyStop() {
+  safe_.Stop();
+  {
+    std::lock_guard<std::mutex> lock(behaviour_mutex_);
+    behaviour_.AddEvent(clock_->NowSeconds(), "emergency_stop", "stopped by the operator");
+  }
+  // Hold where the head stopped, in manual mode, until the operator hands it back.
+  const JointState here = safe_.Read().position;
+  if (here.AllFinite()) SetManualTarget(here);
+}
+
 void Engine::ControlTick(double t) {
   const double dt = last_tick_s_ < 0 ? 0.0 : t - last_tick_s_;
   last_tick_s_ = t;
@@ -173,26 +219,52 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
   THROW_CHECK_MSG(clock == clock_, "RunStepped needs the engine's own virtual clock");
   const double tick = 1.0 / options_.control_rate_hz;
   const double frame_period = 1.0 / source_->FrameRateHz();
-  // Integer tick counting keeps the frame schedule exact over long runs.
-  const long frame_every_ticks = std::max(1L, std::lround(frame_period / tick));
-  long n = std::lround(clock->NowSeconds() / tick);
+  // Two exact schedules, merged: control ticks at n / rate and frames at k / frame rate (integer
+  // counts, so neither drifts over long runs); on a tie the frame goes first. A call resumes where
+  // the previous one stopped, so a run advanced in pieces (the GUI's play, pause and step) is the
+  // same as one call. Events run in [now, until_s); the clock ends at until_s.
+  if (next_tick_ < 0) {
+    next_tick_ = static_cast<long>(std::ceil(clock->NowSeconds() / tick - 1e-9));
+    next_frame_ = static_cast<long>(std::ceil(clock->NowSeconds() / frame_period - 1e-9));
+  }
+  long& n = next_tick_;
+  long& k = next_frame_;
   try {
-    for (;; ++n) {
-      const double t = n * tick;
-      if (t > until_s + 1e-9) break;
-      clock->AdvanceTo(t);
-      if (n % frame_every_ticks == 0) {
-        auto frame = source_->Grab();
-        if (!frame) break;
+    for (;;) {
+      const double t_tick = n * tick, t_frame = k * frame_period;
+      if (std::min(t_tick, t_frame) >= until_s - 1e-9) {  // [now, until): until is the next call's
+        if (std::isfinite(until_s)) clock->AdvanceTo(std::max(clock->NowSeconds(), until_s));
+        break;
+      }
+      if (t_frame <= t_tick + 1e-12) {
+        clock->AdvanceTo(t_frame);
+        ++k;
+        auto frame = TimedGrab();
+        if (!frame) {
+          source_ended_ = true;
+          break;
+        }
         ProcessFrame(*frame);
         if (stop_when && stop_when()) break;
+      } else {
+        clock->AdvanceTo(t_tick);
+        ++n;
+        ControlTick(t_tick);
       }
-      ControlTick(t);
     }
   } catch (const std::exception& e) {
     Fail(e.what());
     throw;
   }
+}
+
+std::optional<StereoFrame> Engine::TimedGrab() {
+  const auto start = std::chrono::steady_clock::now();
+  auto frame = source_->Grab();
+  if (frame)
+    frame->grab_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return frame;
 }
 
 void Engine::Start() {

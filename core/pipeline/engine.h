@@ -1,7 +1,7 @@
 // The Engine: capture -> vision/behaviour -> control, in two modes that run the same components.
-//  - Stepped (deterministic): RunStepped advances a VirtualClock tick by tick at the control rate;
-//    frames are grabbed at the camera's frame rate, the behaviour runs on each, the controller on
-//    every tick. As fast as the CPU allows; same inputs, same results.
+//  - Stepped (deterministic): RunStepped advances a VirtualClock through two merged schedules,
+//    control ticks at the control rate and frames at the camera's frame rate; the behaviour runs on
+//    each frame, the controller on every tick. As fast as the CPU allows; same inputs, same results.
 //  - Threaded (real time): Start() runs a capture worker (frames into a one-slot drop-oldest
 //  queue),
 //    a vision worker (behaviour) and a control worker at a fixed rate on a real clock.
@@ -46,14 +46,25 @@ class Engine {
          MotorDriver* motors, GazeSource* gaze, Clock* clock, const EngineOptions& options);
   ~Engine();
 
-  // Stepped mode until the clock reaches until_s, the source ends, or stop_when() says so (checked
-  // after every frame).
+  // Stepped mode: every tick and frame in [now, until_s), then the clock stands at until_s; or
+  // until the source ends, or stop_when() says so (checked after every frame). Calls resume where
+  // the previous one stopped.
   void RunStepped(VirtualClock* clock, double until_s, const std::function<bool()>& stop_when = {});
 
   // Threaded real-time mode.
   void Start();
   void Stop();  // stops the workers, then the motors
   bool Running() const { return running_.load(); }
+  // True once the source has delivered its last frame (stepped mode).
+  bool SourceEnded() const { return source_ended_.load(); }
+
+  // Manual mode (the operator jogs the head): while a manual target is set the behaviour is
+  // suspended and the controller pursues that target instead, through the same safety layer and
+  // watchdog. nullopt hands the head back to the behaviour. Thread-safe.
+  void SetManualTarget(std::optional<JointState> target);
+  bool Manual() const;
+  // Stops the motors at once (the operator's stop button) and holds the head there in manual mode.
+  void EmergencyStop();
 
   // Every frame and the gaze samples it used are written here (not owned; set before running).
   void SetRecorder(RecordingWriter* recorder) { recorder_ = recorder; }
@@ -74,6 +85,7 @@ class Engine {
   class CaptureWorker;
   class VisionWorker;
   class ControlWorker;
+  std::optional<StereoFrame> TimedGrab();
   void ProcessFrame(const StereoFrame& frame);
   void ControlTick(double t_s);
   void Fail(const std::string& message);
@@ -96,6 +108,11 @@ class Engine {
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<bool> running_{false};
   double last_tick_s_ = -1.0;
+  long next_tick_ = -1;  // stepped mode: the next control tick and frame to run
+  long next_frame_ = 0;
+  mutable std::mutex manual_mutex_;
+  std::optional<JointState> manual_target_;  // stepped mode: the next tick to run
+  std::atomic<bool> source_ended_{false};
   OneSlotQueue<StereoFrame> frame_queue_;
   std::unique_ptr<CaptureWorker> capture_;
   std::unique_ptr<VisionWorker> vision_;

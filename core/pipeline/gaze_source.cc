@@ -4,9 +4,14 @@
 
 namespace ag {
 
+// A sample belongs to a frame when it was taken up to 1 us after the frame's time: clocks count
+// whole nanoseconds, so a sample and a frame at the same instant may differ by a nanosecond. The
+// same rule for live and recorded samples keeps a replay identical to its run.
+constexpr double kSameInstantS = 1e-6;
+
 std::vector<GazeSample> SimulatedGazeSource::SamplesUntil(double t) {
   std::vector<GazeSample> out;
-  const long last = static_cast<long>(std::floor(t * sim::SimulatedGazeSensor::kRateHz + 1e-9));
+  const long last = static_cast<long>(std::floor((t + kSameInstantS) * sim::SimulatedGazeSensor::kRateHz));
   for (; next_ <= last; ++next_) {
     const auto m = sensor_.Sample(next_);
     if (!m) continue;
@@ -22,7 +27,7 @@ std::vector<GazeSample> SimulatedGazeSource::SamplesUntil(double t) {
 
 std::vector<GazeSample> RecordedGazeSource::SamplesUntil(double t) {
   std::vector<GazeSample> out;
-  while (next_ < samples_.size() && samples_[next_].t_s <= t + 1e-9)
+  while (next_ < samples_.size() && samples_[next_].t_s <= t + kSameInstantS)
     out.push_back(samples_[next_++]);
   return out;
 }

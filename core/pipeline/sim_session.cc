@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/sim/stereo_rig.h"
+#include "core/util/check.h"
 
 namespace ag {
 
@@ -18,9 +19,9 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
   } else {
     clock_ = std::make_unique<VirtualClock>();
   }
-  const JointState initial = sim::InitialJoints(world_, kinematics_);
+  initial_ = sim::InitialJoints(world_, kinematics_);
   motors_ =
-      std::make_unique<SimulatedMotorDriver>(kinematics_, MotorLimits(), clock_.get(), initial);
+      std::make_unique<SimulatedMotorDriver>(kinematics_, MotorLimits(), clock_.get(), initial_);
   zoom_ = std::make_unique<SimulatedZoomDriver>(camera_.zoom_min, camera_.zoom_max, clock_.get(),
                                                 world_.GetScenario().head.initial_zoom);
   source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_.get(),
@@ -52,8 +53,41 @@ RunReport SimSession::Run() {
   } else {
     engine_->RunStepped(static_cast<VirtualClock*>(clock_.get()), until, done);
   }
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Report();
+}
+
+std::string SimSession::Describe() const { return "scenario " + world_.GetScenario().name; }
+
+double SimSession::DurationSeconds() const {
+  const double d = world_.GetScenario().duration_s;
+  return options_.until_s > 0 ? std::min(options_.until_s, d) : d;
+}
+
+double SimSession::FrameRateHz() const { return source_->FrameRateHz(); }
+
+bool SimSession::Advance(double dt_s) {
+  THROW_CHECK_MSG(!options_.realtime, "Advance needs a stepped session");
+  const double until = DurationSeconds();
+  const double now = clock_->NowSeconds();
+  if (now >= until - 1e-9 || engine_->SourceEnded()) return false;
+  const auto start = std::chrono::steady_clock::now();
+  engine_->RunStepped(static_cast<VirtualClock*>(clock_.get()), std::min(until, now + dt_s));
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return clock_->NowSeconds() < until - 1e-9 && !engine_->SourceEnded();
+}
+
+void SimSession::StartLive() {
+  THROW_CHECK_MSG(options_.realtime, "StartLive needs a real-time session");
+  engine_->Start();
+}
+
+void SimSession::StopLive() { engine_->Stop(); }
+
+RunReport SimSession::Report() const {
+  const sim::Scenario& s = world_.GetScenario();
   RunReport report;
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.wall_s = wall_s_;
   report.sim_s = clock_->NowSeconds();
   report.scenario = s.name;
   report.search = SearchMethodName(options_.engine.behaviour.search);

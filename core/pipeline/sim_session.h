@@ -1,6 +1,6 @@
 // A whole simulated run, assembled: the world of a scenario, its head and camera, simulated
 // motors, zoom and gaze sensor, the simulator camera source and the engine, on a virtual clock
-// (stepped) or the real clock (threaded). The CLI's `run` and the scenario tests use it.
+// (stepped) or the real clock (threaded). The CLI's `run`, the GUI and the scenario tests use it.
 #pragma once
 
 #include <functional>
@@ -10,6 +10,7 @@
 #include "core/control/simulated_motor_driver.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/report.h"
+#include "core/pipeline/session.h"
 #include "core/sim/sim_camera_source.h"
 
 namespace ag {
@@ -22,15 +23,31 @@ struct SimRunOptions {
   int expected_searches = 0;  // with stop_after_searches: end after this many completed searches
 };
 
-class SimSession {
+class SimSession : public Session {
  public:
   SimSession(sim::Scenario scenario, const std::string& face_photo_path,
              const SimRunOptions& options);
-  ~SimSession();
+  ~SimSession() override;
 
   // Runs to the end and returns the scored report.
   RunReport Run();
-  Engine& GetEngine() { return *engine_; }
+  // The report of the run so far (after Advance calls).
+  RunReport Report() const;
+
+  Engine& GetEngine() override { return *engine_; }
+  std::string Describe() const override;
+  bool Stepped() const override { return !options_.realtime; }
+  bool Advance(double dt_s) override;
+  void StartLive() override;
+  void StopLive() override;
+  double NowSeconds() const override { return clock_->NowSeconds(); }
+  double DurationSeconds() const override;
+  double FrameRateHz() const override;
+  const HeadKinematics& Kinematics() const override { return kinematics_; }
+  const ZoomCameraModel& Camera() const override { return camera_; }
+  JointState HomeJoints() const override { return initial_; }
+  const sim::World* GroundTruth() const override { return &world_; }
+
   const sim::World& World() const { return world_; }
   SimulatedMotorDriver& Motors() { return *motors_; }
   void SetFrameCallback(std::function<void(const StereoFrame&, const Snapshot&)> callback) {
@@ -42,6 +59,8 @@ class SimSession {
   SimRunOptions options_;
   HeadKinematics kinematics_;
   ZoomCameraModel camera_;
+  JointState initial_;
+  double wall_s_ = 0.0;
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<SimulatedMotorDriver> motors_;
   std::unique_ptr<SimulatedZoomDriver> zoom_;

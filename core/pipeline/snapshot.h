@@ -3,6 +3,7 @@
 // written after publication.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -29,7 +30,13 @@ struct Snapshot {
   std::vector<std::pair<double, double>> ncc_curve;  // of the current or last search
   std::optional<Eigen::Vector3d> fixation_target_m;
   std::vector<Eigen::Vector3d> found_points_m;
-  double vision_ms = 0.0;  // time spent on this frame's vision and behaviour
+  std::optional<GazeLine> last_line;  // the line of the current or last search (for the views)
+  // Per-stage wall times of this frame, ms: the source's grab (render, capture or file read), the
+  // behaviour (steady gaze, ZDF scoring, search), and the whole vision step including publishing.
+  double grab_ms = 0.0;
+  double behaviour_ms = 0.0;
+  double vision_ms = 0.0;
+  Eigen::Vector3d face_m = Eigen::Vector3d::Constant(std::nan(""));  // last face position seen
 };
 
 }  // namespace ag

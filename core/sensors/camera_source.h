@@ -19,6 +19,7 @@ struct StereoFrame {
   cv::Mat left, right;  // BGR 8-bit
   JointState joints;    // at exposure
   double zoom = 1.0;    // at exposure
+  double grab_ms = 0.0;  // wall time the source took to deliver it (set by the engine)
 };
 
 // Not required to be thread-safe: one capture thread calls Grab.

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/control/held_motor_driver.h"
+#include "core/pipeline/replay_session.h"
 #include "core/pipeline/sim_session.h"
 #include "core/sensors/recording.h"
 #include "core/sim/sim_camera_source.h"
@@ -176,6 +177,7 @@ TEST(EngineModesTest, ARecordingReplaysToTheSameSearchResult) {
   options.stop_after_searches = true;
   options.expected_searches = 1;
   SearchRecord live;
+  std::uint64_t live_frames = 0;
   {
     SimSession session(ShortLookAtCup(), kFace, options);
     RecordingWriter writer(dir);
@@ -183,22 +185,20 @@ TEST(EngineModesTest, ARecordingReplaysToTheSameSearchResult) {
     const RunReport r = session.Run();
     ASSERT_EQ(r.searches.size(), 1u);
     live = r.searches[0].record;
+    live_frames = r.frames;
   }
-  RecordingSource source(dir);
-  RecordedGazeSource gaze(ReadRecordedGaze(dir));
-  const sim::Scenario s = ShortLookAtCup();
-  HeldMotorDriver motors;
-  VirtualClock clock;
-  Engine engine(sim::ScenarioKinematics(s), sim::ScenarioCamera(s), &source, &motors, &gaze, &clock,
-                EngineOptions());
-  engine.RunStepped(&clock, 1e9);
-  EXPECT_FALSE(source.Error().has_value());
-  const auto replayed = engine.Searches();
+  std::filesystem::copy_file(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json",
+                             dir + "/scenario.json");
+  ReplaySession replay(dir, kFace, EngineOptions());
+  while (replay.Advance(1.0 / 30.0)) {  // in pieces, as the GUI replays
+  }
+  const auto replayed = replay.GetEngine().Searches();
   ASSERT_EQ(replayed.size(), 1u);
   ASSERT_TRUE(replayed[0].completed);
   EXPECT_LT((replayed[0].found_point_m - live.found_point_m).norm(), 1e-9);  // the same decisions
   EXPECT_DOUBLE_EQ(replayed[0].t_found_s, live.t_found_s);
-  EXPECT_GT(motors.Commands(), 0);  // the engine drove; a fixed head ignored it
+  EXPECT_EQ(replay.GetEngine().Frames(), live_frames);  // every recorded frame, once
+  EXPECT_EQ(replay.Report().scenario, "look_at_cup");  // scored against the recording's scenario
 }
 
 }  // namespace

@@ -1,0 +1,55 @@
+// A recording (activegaze-cli run --record DIR) fed back through the engine as a stepped session:
+// frames, joint states and gaze samples as recorded, the head held (nothing moves on a replay).
+// With the recording's scenario.json beside it, the scenario's camera, kinematics and world give
+// the geometry and the ground truth for scoring.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/control/held_motor_driver.h"
+#include "core/pipeline/gaze_source.h"
+#include "core/pipeline/report.h"
+#include "core/pipeline/session.h"
+#include "core/sensors/recording.h"
+#include "core/util/clock.h"
+
+namespace ag {
+
+class ReplaySession : public Session {
+ public:
+  // Throws CheckError (naming the file) on a missing or malformed recording.
+  ReplaySession(const std::string& dir, const std::string& face_photo_path,
+                const EngineOptions& options);
+  ~ReplaySession() override;
+
+  // Replays to the last frame and returns the report (scored when the scenario is known).
+  RunReport Run();
+  RunReport Report() const;
+
+  Engine& GetEngine() override { return *engine_; }
+  std::string Describe() const override { return "recording " + dir_; }
+  bool Stepped() const override { return true; }
+  bool Advance(double dt_s) override;
+  double NowSeconds() const override { return clock_.NowSeconds(); }
+  double DurationSeconds() const override { return duration_s_; }
+  double FrameRateHz() const override { return source_->FrameRateHz(); }
+  const HeadKinematics& Kinematics() const override { return kinematics_; }
+  const ZoomCameraModel& Camera() const override { return camera_; }
+  const sim::World* GroundTruth() const override { return world_.get(); }
+
+ private:
+  std::string dir_;
+  EngineOptions options_;
+  std::unique_ptr<sim::World> world_;
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  double duration_s_ = 0.0;
+  VirtualClock clock_;
+  std::unique_ptr<RecordingSource> source_;
+  std::unique_ptr<RecordedGazeSource> gaze_;
+  HeldMotorDriver motors_;
+  std::unique_ptr<Engine> engine_;
+};
+
+}  // namespace ag

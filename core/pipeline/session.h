@@ -1,0 +1,44 @@
+// A run that a front end (the GUI, the CLI) drives: an engine with its camera source, motors, gaze
+// source and clock, assembled. Two kinds:
+//  - stepped (the simulator, a recording): Advance() runs the engine on its virtual clock by any
+//    amount, so a front end can play it paced to the wall clock, pause it, or single-step it, with
+//    the same results as one uninterrupted run;
+//  - live (cameras): StartLive()/StopLive() run the engine's threaded real-time workers.
+// Not thread-safe: one thread drives a session; the engine's snapshots are safe to read anywhere.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "core/geometry/camera_model.h"
+#include "core/geometry/head_kinematics.h"
+#include "core/pipeline/engine.h"
+
+namespace ag {
+namespace sim {
+class World;
+}
+
+class Session {
+ public:
+  virtual ~Session() = default;
+  virtual Engine& GetEngine() = 0;
+  virtual std::string Describe() const = 0;
+  virtual bool Stepped() const = 0;
+  // Stepped sessions: run on to NowSeconds() + dt_s. False once the run has ended (the scenario's
+  // duration or the source's last frame); after that Advance does nothing.
+  virtual bool Advance(double dt_s) = 0;
+  virtual void StartLive() {}
+  virtual void StopLive() {}
+  virtual double NowSeconds() const = 0;
+  virtual double DurationSeconds() const { return std::numeric_limits<double>::infinity(); }
+  virtual double FrameRateHz() const = 0;
+  virtual const HeadKinematics& Kinematics() const = 0;
+  virtual const ZoomCameraModel& Camera() const = 0;
+  // The joints the head homes to (the run's initial pose).
+  virtual JointState HomeJoints() const { return JointState(); }
+  // Simulator ground truth (the true objects, the person); nullptr for real data.
+  virtual const sim::World* GroundTruth() const { return nullptr; }
+};
+
+}  // namespace ag

@@ -1,0 +1,89 @@
+#include "core/pipeline/engine_parameters.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/util/check.h"
+
+namespace ag {
+
+const std::vector<ParameterDescriptor>& EngineParameters() {
+  static const std::vector<ParameterDescriptor> kAll = {
+      {"behaviour.steady.window_s", AG_TR_NOOP("Parameters", "Steady gaze"),
+       AG_TR_NOOP("Parameters", "Window t0"), "s", 0.5, 10.0, 2,
+       [](EngineOptions& o) -> double& { return o.behaviour.steady.window_s; }},
+      {"behaviour.steady.yaw_threshold_deg", AG_TR_NOOP("Parameters", "Steady gaze"),
+       AG_TR_NOOP("Parameters", "Yaw threshold"), "deg", 0.5, 30.0, 1,
+       [](EngineOptions& o) -> double& { return o.behaviour.steady.yaw_threshold_deg; }},
+      {"behaviour.steady.pitch_threshold_deg", AG_TR_NOOP("Parameters", "Steady gaze"),
+       AG_TR_NOOP("Parameters", "Pitch threshold"), "deg", 0.5, 30.0, 1,
+       [](EngineOptions& o) -> double& { return o.behaviour.steady.pitch_threshold_deg; }},
+      {"behaviour.zdf.fovea_radius_px", AG_TR_NOOP("Parameters", "Zero-disparity filter"),
+       AG_TR_NOOP("Parameters", "Fovea radius at 320 px"), "px", 10.0, 160.0, 0,
+       [](EngineOptions& o) -> double& { return o.behaviour.zdf.fovea_radius_px; }},
+      {"behaviour.line_start_m", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Stepping search from"), "m", 0.05, 2.0, 3,
+       [](EngineOptions& o) -> double& { return o.behaviour.line_start_m; }},
+      {"behaviour.line_end_m", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Stepping search to"), "m", 0.1, 3.0, 3,
+       [](EngineOptions& o) -> double& { return o.behaviour.line_end_m; }},
+      {"behaviour.line_step_m", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Step along the line"), "m", 0.001, 0.1, 4,
+       [](EngineOptions& o) -> double& { return o.behaviour.line_step_m; }},
+      {"behaviour.fast_line_start_m", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Fast search from"), "m", 0.05, 2.0, 3,
+       [](EngineOptions& o) -> double& { return o.behaviour.fast_line_start_m; }},
+      {"behaviour.fast_line_end_m", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Fast search to"), "m", 0.1, 3.0, 3,
+       [](EngineOptions& o) -> double& { return o.behaviour.fast_line_end_m; }},
+      {"behaviour.show_s", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Show the object for"), "s", 0.0, 30.0, 1,
+       [](EngineOptions& o) -> double& { return o.behaviour.show_s; }},
+      {"behaviour.settle_timeout_s", AG_TR_NOOP("Parameters", "Search"),
+       AG_TR_NOOP("Parameters", "Settle timeout"), "s", 0.1, 10.0, 2,
+       [](EngineOptions& o) -> double& { return o.behaviour.settle_timeout_s; }},
+      {"control.watchdog_s", AG_TR_NOOP("Parameters", "Control"),
+       AG_TR_NOOP("Parameters", "Watchdog"), "s", 0.05, 2.0, 2,
+       [](EngineOptions& o) -> double& { return o.control.watchdog_s; }},
+      {"safety.limit_margin_rad", AG_TR_NOOP("Parameters", "Control"),
+       AG_TR_NOOP("Parameters", "Joint limit margin"), "rad", 0.0, 0.2, 4,
+       [](EngineOptions& o) -> double& { return o.safety.limit_margin_rad; }},
+  };
+  return kAll;
+}
+
+const ParameterDescriptor* FindEngineParameter(const std::string& key) {
+  for (const auto& d : EngineParameters())
+    if (key == d.key) return &d;
+  return nullptr;
+}
+
+bool SetEngineParameter(EngineOptions* options, const std::string& key, double value,
+                        std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = key + ": " + why;
+    return false;
+  };
+  const ParameterDescriptor* d = FindEngineParameter(key);
+  if (!d) return fail("unknown parameter");
+  if (!std::isfinite(value)) return fail("not a number");
+  if (value < d->min || value > d->max) {
+    std::ostringstream why;
+    why << value << " is outside " << d->min << " .. " << d->max << " " << d->unit;
+    return fail(why.str());
+  }
+  EngineOptions trial = *options;
+  d->field(trial) = value;
+  if (!trial.Check()) return fail("inconsistent with the other parameters");
+  *options = trial;
+  return true;
+}
+
+double GetEngineParameter(const EngineOptions& options, const std::string& key) {
+  const ParameterDescriptor* d = FindEngineParameter(key);
+  THROW_CHECK_MSG(d != nullptr, "unknown parameter " << key);
+  EngineOptions copy = options;
+  return d->field(copy);
+}
+
+}  // namespace ag

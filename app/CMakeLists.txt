@@ -11,3 +11,16 @@ target_include_directories(activegaze-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(activegaze-cli PRIVATE ag_core_geometry ag_core_vision ag_core_sim ag_core_pipeline opencv_imgcodecs)
 target_compile_definitions(activegaze-cli PRIVATE
   AG_VERSION="${PROJECT_VERSION}" AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+
+if(AG_BUILD_GUI)
+  set(CMAKE_AUTOMOC ON)
+  # The window assembly, shared by the executable and the widget tests.
+  add_library(ag_gui_window STATIC gui/main_window.cc)
+  target_include_directories(ag_gui_window PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ag_gui_window PUBLIC ag_widgets)
+  add_executable(activegaze gui/main.cc)
+  target_link_libraries(activegaze PRIVATE ag_gui_window)
+  target_compile_definitions(activegaze PRIVATE
+    AG_VERSION="${PROJECT_VERSION}" AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+  vtk_module_autoinit(TARGETS activegaze MODULES ${VTK_LIBRARIES})
+endif()

@@ -7,3 +7,6 @@ target_compile_definitions(ag_test_main PUBLIC
 
 add_subdirectory(core)
 add_subdirectory(layout)
+if(AG_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()

@@ -1,0 +1,109 @@
+// `activegaze [--scenario FILE] [--recording DIR] [--screenshot OUT.png] [--quit-after SECONDS]
+//  [--language xx] [--speed X]`: the operator GUI. With --scenario (or --recording) the run
+// starts as soon as it is loaded; without, the first shipped scenario (look_at_cup) is loaded,
+// paused. --screenshot grabs the whole window, every view rendered, just before quitting.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QScreen>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cstdio>
+
+#include "app/gui/main_window.h"
+#include "widgets/language.h"
+
+namespace {
+
+QString ResourceDir() {
+  const QByteArray env = qgetenv("AG_RESOURCE_DIR");
+  return env.isEmpty() ? QString(AG_RESOURCE_DIR) : QString::fromLocal8Bit(env);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("ActiveGaze");
+  QApplication::setApplicationName("activegaze");
+  QApplication::setApplicationVersion(AG_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QCoreApplication::translate("main", "ActiveGaze: the operator GUI for an active stereo head"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption scenario("scenario", QCoreApplication::translate("main", "Run this scenario (JSON)."), "FILE");
+  const QCommandLineOption recording("recording", QCoreApplication::translate("main", "Replay this recording."), "DIR");
+  const QCommandLineOption screenshot("screenshot", QCoreApplication::translate("main", "Save the window here before quitting."),
+                                      "OUT.png");
+  const QCommandLineOption quit_after("quit-after", QCoreApplication::translate("main", "Quit after this many seconds."),
+                                      "SECONDS");
+  const QCommandLineOption language("language", QCoreApplication::translate("main", "User interface language: en, de, ja, sv."),
+                                    "xx");
+  const QCommandLineOption speed("speed", QCoreApplication::translate("main", "Simulation speed (1 = real time, 0 = fastest)."),
+                                 "X", "1");
+  parser.addOptions({scenario, recording, screenshot, quit_after, language, speed});
+  parser.process(app);
+
+  auto fail = [](const QString& message) {
+    std::fprintf(stderr, "activegaze: %s\n", message.toLocal8Bit().constData());
+    return 2;
+  };
+  bool ok = true;
+  const double quit_s = parser.isSet(quit_after) ? parser.value(quit_after).toDouble(&ok) : -1.0;
+  if (!ok || (parser.isSet(quit_after) && quit_s < 0))
+    return fail(QCoreApplication::translate("main", "--quit-after needs a number of seconds >= 0"));
+  const double speed_x = parser.value(speed).toDouble(&ok);
+  if (!ok || speed_x < 0) return fail(QCoreApplication::translate("main", "--speed needs a number >= 0"));
+  if (parser.isSet(scenario) && !QFileInfo::exists(parser.value(scenario)))
+    return fail(QCoreApplication::translate("main", "no such scenario file: %1").arg(parser.value(scenario)));
+
+  QSettings settings;
+  ag::LanguageManager languages;
+  const QString lang = parser.isSet(language) ? parser.value(language)
+                                              : settings.value("language", "en").toString();
+  if (!languages.SetLanguage(lang)) {
+    if (parser.isSet(language))
+      return fail(QCoreApplication::translate("main", "unknown language '%1' (en, de, ja, sv)").arg(lang));
+    languages.SetLanguage("en");
+  }
+
+  ag::MainWindow window(ResourceDir(), &languages, &settings);
+  window.Controller()->SetSpeed(speed_x);
+  window.show();
+  if (parser.isSet(recording)) {
+    window.OpenRecording(parser.value(recording), true);
+  } else if (parser.isSet(scenario)) {
+    window.OpenScenario(QFileInfo(parser.value(scenario)).absoluteFilePath(), true);
+  } else {
+    window.OpenScenario(ResourceDir() + "/scenarios/look_at_cup.json", false);
+  }
+
+  int exit_code = 0;
+  if (quit_s >= 0) {
+    const QString shot = parser.value(screenshot);
+    QTimer::singleShot(static_cast<int>(quit_s * 1000), &window, [&, shot] {
+      if (!shot.isEmpty()) {
+        window.RefreshAll();
+        QApplication::processEvents();
+        if (!window.grab().save(shot)) {
+          std::fprintf(stderr, "activegaze: cannot write %s\n", shot.toLocal8Bit().constData());
+          exit_code = 1;
+        } else {
+          std::fprintf(stderr, "activegaze: screenshot %s\n", shot.toLocal8Bit().constData());
+        }
+      }
+      window.close();
+      QApplication::quit();
+    });
+  } else if (parser.isSet(screenshot)) {
+    return fail(QCoreApplication::translate("main", "--screenshot needs --quit-after"));
+  }
+  const int rc = app.exec();
+  return exit_code ? exit_code : rc;
+}

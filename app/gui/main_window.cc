@@ -1,0 +1,409 @@
+#include "app/gui/main_window.h"
+
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+
+namespace ag {
+namespace {
+
+const char kPickScenarioFile[] = "ag:scenario-file";
+const char kPickRecording[] = "ag:recording";
+const char kPickCameras[] = "ag:cameras";
+
+}  // namespace
+
+MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages,
+                       QSettings* settings)
+    : resource_dir_(resource_dir), languages_(languages), settings_(settings), bridge_(this),
+      controller_(&bridge_, this) {
+  controller_.SetFacePhotoPath((resource_dir + "/faces/astronaut.png").toStdString());
+  stereo_ = new StereoView;
+  scene_ = new SceneView;
+  ncc_ = new NccPlot;
+  sigma_ = new SigmaPlot;
+  auto* top = new QSplitter(Qt::Horizontal);
+  top->addWidget(stereo_);
+  top->addWidget(scene_);
+  top->setStretchFactor(0, 3);
+  top->setStretchFactor(1, 2);
+  auto* bottom = new QSplitter(Qt::Horizontal);
+  bottom->addWidget(ncc_);
+  bottom->addWidget(sigma_);
+  bottom->setStretchFactor(0, 3);
+  bottom->setStretchFactor(1, 2);
+  auto* central = new QSplitter(Qt::Vertical);
+  central->addWidget(top);
+  central->addWidget(bottom);
+  central->setStretchFactor(0, 3);
+  central->setStretchFactor(1, 2);
+  setCentralWidget(central);
+  BuildActions();
+  BuildToolBar();
+  BuildDocks();
+  BuildMenus();
+  status_label_ = new QLabel;
+  statusBar()->addWidget(status_label_, 1);
+  Wire();
+  controller_.SetOptions(parameters_->Options());
+  sigma_->SetThresholds(parameters_->Options().behaviour.steady);
+  Retranslate();
+  UpdateRunActions();
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() {
+  scene_->SetWorld(nullptr);
+  controller_.Close();
+}
+
+void MainWindow::BuildActions() {
+  start_ = new QAction(style()->standardIcon(QStyle::SP_MediaPlay), QString(), this);
+  pause_ = new QAction(style()->standardIcon(QStyle::SP_MediaPause), QString(), this);
+  step_ = new QAction(style()->standardIcon(QStyle::SP_MediaSeekForward), QString(), this);
+  stop_ = new QAction(style()->standardIcon(QStyle::SP_MediaStop), QString(), this);
+  start_->setShortcut(Qt::Key_F5);
+  pause_->setShortcut(Qt::Key_F6);
+  step_->setShortcut(Qt::Key_F10);
+  stop_->setShortcut(Qt::Key_Escape);
+  open_scenario_ = new QAction(this);
+  open_scenario_->setShortcut(QKeySequence::Open);
+  open_recording_ = new QAction(this);
+  open_cameras_ = new QAction(this);
+  quit_ = new QAction(this);
+  quit_->setShortcut(QKeySequence::Quit);
+  reset_view_ = new QAction(this);
+  connect(start_, &QAction::triggered, this, [this] { controller_.Play(); });
+  connect(pause_, &QAction::triggered, this, [this] { controller_.Pause(); });
+  connect(step_, &QAction::triggered, this, [this] { controller_.Step(); });
+  connect(stop_, &QAction::triggered, this, [this] { controller_.Stop(); });
+  connect(open_scenario_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a scenario"),
+                                                      resource_dir_ + "/scenarios",
+                                                      tr("Scenarios (*.json)"));
+    if (!path.isEmpty()) OpenScenario(path, false);
+  });
+  connect(open_recording_, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a recording"));
+    if (!dir.isEmpty()) OpenRecording(dir, false);
+  });
+  connect(open_cameras_, &QAction::triggered, this, [this] { ChooseCameras(); });
+  connect(quit_, &QAction::triggered, this, &QWidget::close);
+  connect(reset_view_, &QAction::triggered, this, [this] {
+    scene_->ResetView();
+    scene_->Render();
+    stereo_->Left()->ResetView();
+    stereo_->Right()->ResetView();
+  });
+}
+
+void MainWindow::BuildToolBar() {
+  QToolBar* bar = addToolBar(QStringLiteral("run"));
+  bar->setObjectName("run_toolbar");
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->addActions({start_, pause_, step_, stop_});
+  bar->addSeparator();
+  source_label_ = new QLabel;
+  source_ = new QComboBox;
+  source_->setMinimumWidth(200);
+  const QStringList files = QDir(resource_dir_ + "/scenarios").entryList({"*.json"}, QDir::Files);
+  for (const QString& f : files)
+    source_->addItem(QFileInfo(f).completeBaseName(), resource_dir_ + "/scenarios/" + f);
+  source_->insertSeparator(source_->count());
+  source_->addItem(QString(), kPickScenarioFile);
+  source_->addItem(QString(), kPickRecording);
+  source_->addItem(QString(), kPickCameras);
+  bar->addWidget(source_label_);
+  bar->addWidget(source_);
+  speed_label_ = new QLabel;
+  speed_ = new QComboBox;
+  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0}) speed_->addItem(QString("%1x").arg(s), s);
+  speed_->addItem(QString(), 0.0);
+  speed_->setCurrentIndex(2);
+  bar->addSeparator();
+  bar->addWidget(speed_label_);
+  bar->addWidget(speed_);
+  bar->addSeparator();
+  state_label_ = new QLabel;
+  QFont f = state_label_->font();
+  f.setBold(true);
+  f.setPointSizeF(f.pointSizeF() * 1.3);
+  state_label_->setFont(f);
+  state_label_->setMinimumWidth(260);
+  bar->addWidget(state_label_);
+  connect(source_, QOverload<int>::of(&QComboBox::activated), this, &MainWindow::SourceChosen);
+  connect(speed_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this](int i) { controller_.SetSpeed(speed_->itemData(i).toDouble()); });
+}
+
+void MainWindow::BuildDocks() {
+  behaviour_ = new BehaviourPanel;
+  motors_ = new MotorPanel;
+  parameters_ = new ParameterPanel(settings_);
+  log_ = new LogPanel;
+  auto dock = [this](QWidget* w, const char* name) {
+    auto* d = new QDockWidget(this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(Qt::RightDockWidgetArea, d);
+    return d;
+  };
+  behaviour_dock_ = dock(behaviour_, "behaviour_dock");
+  motors_dock_ = dock(motors_, "motors_dock");
+  parameters_dock_ = dock(parameters_, "parameters_dock");
+  log_dock_ = dock(log_, "log_dock");
+  tabifyDockWidget(behaviour_dock_, parameters_dock_);
+  tabifyDockWidget(parameters_dock_, log_dock_);
+  behaviour_dock_->raise();
+}
+
+void MainWindow::BuildMenus() {
+  file_menu_ = menuBar()->addMenu(QString());
+  file_menu_->addActions({open_scenario_, open_recording_, open_cameras_});
+  file_menu_->addSeparator();
+  file_menu_->addAction(quit_);
+  run_menu_ = menuBar()->addMenu(QString());
+  run_menu_->addActions({start_, pause_, step_, stop_});
+  view_menu_ = menuBar()->addMenu(QString());
+  view_menu_->addAction(reset_view_);
+  view_menu_->addSeparator();
+  for (QDockWidget* d : {behaviour_dock_, motors_dock_, parameters_dock_, log_dock_})
+    view_menu_->addAction(d->toggleViewAction());
+  language_menu_ = menuBar()->addMenu(QString());
+  auto* group = new QActionGroup(this);
+  for (const QString& code : LanguageManager::Codes()) {
+    QAction* a = language_menu_->addAction(LanguageManager::NativeName(code));
+    a->setCheckable(true);
+    a->setChecked(code == languages_->Language());
+    a->setData(code);
+    group->addAction(a);
+    language_actions_.push_back(a);
+    connect(a, &QAction::triggered, this, [this, code] {
+      languages_->SetLanguage(code);
+      if (settings_) settings_->setValue("language", code);
+    });
+  }
+}
+
+void MainWindow::Wire() {
+  connect(&bridge_, &CoreBridge::snapshotChanged, this,
+          [this](const std::shared_ptr<const Snapshot>& s) {
+            stereo_->ShowSnapshot(s);
+            scene_->ShowSnapshot(s);
+            motors_->ShowJoints(s->joints, s->zoom);
+          });
+  connect(&bridge_, &CoreBridge::historyChanged, this, [this] {
+    ncc_->ShowHistory(bridge_.History());
+    sigma_->ShowHistory(bridge_.History());
+  });
+  connect(&bridge_, &CoreBridge::eventLogged, behaviour_, &BehaviourPanel::AddEvent);
+  connect(&bridge_, &CoreBridge::stateChanged, this, [this](BehaviourState state) {
+    behaviour_->SetState(state);
+    state_label_->setText(StateDisplayName(state));
+  });
+  connect(&bridge_, &CoreBridge::logMessage, log_, &LogPanel::Append);
+  connect(&bridge_, &CoreBridge::reset, this, [this] {
+    behaviour_->Clear();
+    ncc_->Clear();
+    sigma_->Clear();
+    stereo_->Clear();
+  });
+  connect(&controller_, &SessionController::loadingStarted, this, [this](const QString& what) {
+    loading_what_ = what;
+    if (!progress_) {
+      progress_ = new QProgressDialog(this);
+      progress_->setRange(0, 0);  // busy: a load has no measurable steps
+      progress_->setCancelButton(nullptr);
+      progress_->setMinimumDuration(300);
+    }
+    progress_->setLabelText(tr("Loading %1 ...").arg(what));
+    progress_->show();
+    UpdateRunActions();
+  });
+  connect(&controller_, &SessionController::sessionOpened, this, [this](Session* session) {
+    if (progress_) progress_->hide();
+    scene_->SetWorld(session->GroundTruth());
+    scene_->SetGeometry(session->Kinematics(), session->Camera());
+    stereo_->SetGeometry(session->Kinematics(), session->Camera(),
+                         parameters_->Options().behaviour.zdf);
+    motors_->SetEnabledForRun(true);
+    status_label_->setText(QString::fromStdString(session->Describe()));
+    if (play_when_loaded_) controller_.Play();
+    play_when_loaded_ = false;
+    UpdateRunActions();
+  });
+  connect(&controller_, &SessionController::openFailed, this, [this](const QString& message) {
+    if (progress_) progress_->hide();
+    UpdateRunActions();
+    QMessageBox::warning(this, tr("Cannot open"), tr("%1 could not be opened:\n%2")
+                                                      .arg(loading_what_, message));
+  });
+  connect(&controller_, &SessionController::sessionClosing, this, [this] {
+    scene_->SetWorld(nullptr);
+    motors_->SetEnabledForRun(false);
+  });
+  connect(&controller_, &SessionController::modeChanged, this, [this] { UpdateRunActions(); });
+  connect(&controller_, &SessionController::runFailed, this, [this](const QString& message) {
+    QMessageBox::critical(this, tr("Run stopped"),
+                          tr("The run stopped with an error; the motors were stopped.\n%1")
+                              .arg(message));
+  });
+  connect(&controller_, &SessionController::manualChanged, motors_, &MotorPanel::SetManual);
+  connect(motors_, &MotorPanel::manualRequested, &controller_, &SessionController::SetManual);
+  connect(motors_, &MotorPanel::jogRequested, &controller_, &SessionController::Jog);
+  connect(motors_, &MotorPanel::homeRequested, &controller_, &SessionController::Home);
+  connect(motors_, &MotorPanel::stopRequested, &controller_, &SessionController::Stop);
+  connect(parameters_, &ParameterPanel::optionsApplied, this, [this](const EngineOptions& o) {
+    controller_.SetOptions(o);
+    sigma_->SetThresholds(o.behaviour.steady);
+  });
+}
+
+void MainWindow::OpenScenario(const QString& path, bool play) {
+  play_when_loaded_ = play;
+  const int index = source_->findData(QFileInfo(path).absoluteFilePath());
+  if (index >= 0) source_->setCurrentIndex(index);
+  controller_.OpenScenario(path);
+}
+
+void MainWindow::OpenRecording(const QString& dir, bool play) {
+  play_when_loaded_ = play;
+  controller_.OpenRecording(dir);
+}
+
+void MainWindow::SourceChosen(int index) {
+  const QString data = source_->itemData(index).toString();
+  if (data == kPickScenarioFile) {
+    open_scenario_->trigger();
+  } else if (data == kPickRecording) {
+    open_recording_->trigger();
+  } else if (data == kPickCameras) {
+    ChooseCameras();
+  } else if (!data.isEmpty()) {
+    OpenScenario(data, false);
+  }
+}
+
+void MainWindow::ChooseCameras() {
+  bool ok = false;
+  const QString text = QInputDialog::getText(
+      this, tr("Cameras"),
+      tr("Two device numbers (0,1), two video files (left.avi,right.avi),\n"
+         "or one side-by-side stream (a file or a device number):"),
+      QLineEdit::Normal, "0,1", &ok);
+  if (!ok || text.trimmed().isEmpty()) return;
+  const QStringList parts = text.split(',', Qt::SkipEmptyParts);
+  OpenCvStereoSpec spec;
+  bool left_number = false, right_number = false;
+  if (parts.size() == 2) {
+    spec.left_device = parts[0].trimmed().toInt(&left_number);
+    spec.right_device = parts[1].trimmed().toInt(&right_number);
+    if (left_number && right_number) {
+      spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;
+    } else {
+      spec.kind = OpenCvStereoSpec::Kind::kTwoFiles;
+      spec.left_file = parts[0].trimmed().toStdString();
+      spec.right_file = parts[1].trimmed().toStdString();
+    }
+  } else {
+    spec.kind = OpenCvStereoSpec::Kind::kSideBySide;
+    spec.left_file = text.trimmed().toStdString();
+  }
+  play_when_loaded_ = true;
+  controller_.OpenCameras(spec, QString());
+}
+
+void MainWindow::RefreshAll() {
+  bridge_.PollNow();
+  if (const auto s = bridge_.Latest()) {
+    stereo_->ShowSnapshot(s);
+    scene_->ShowSnapshot(s);
+  }
+  ncc_->ShowHistory(bridge_.History());
+  sigma_->ShowHistory(bridge_.History());
+  scene_->Render();
+}
+
+void MainWindow::UpdateRunActions() {
+  const auto mode = controller_.Mode();
+  const bool have = mode.has_value() && !controller_.Loading();
+  const bool playing = have && *mode == SessionRunner::Mode::kPlaying;
+  const bool paused = have && *mode == SessionRunner::Mode::kPaused;
+  start_->setEnabled(paused);
+  pause_->setEnabled(playing);
+  step_->setEnabled(paused && controller_.Stepped());
+  stop_->setEnabled(have);
+  QString text;
+  if (!have) {
+    text = controller_.Loading() ? tr("loading") : tr("no run");
+  } else {
+    switch (*mode) {
+      case SessionRunner::Mode::kPaused: text = tr("paused"); break;
+      case SessionRunner::Mode::kPlaying: text = tr("running"); break;
+      case SessionRunner::Mode::kEnded: text = tr("ended"); break;
+      case SessionRunner::Mode::kFailed: text = tr("failed"); break;
+    }
+  }
+  const Session* session = controller_.CurrentSession();
+  status_label_->setText(session ? QString("%1 — %2").arg(QString::fromStdString(session->Describe()), text)
+                                 : text);
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) Retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  controller_.Close();  // stops the runner and the motors before the window goes
+  event->accept();
+}
+
+void MainWindow::Retranslate() {
+  setWindowTitle(tr("ActiveGaze"));
+  start_->setText(tr("Start"));
+  pause_->setText(tr("Pause"));
+  step_->setText(tr("Step"));
+  stop_->setText(tr("Stop"));
+  start_->setToolTip(tr("Run (F5)"));
+  pause_->setToolTip(tr("Pause between frames (F6)"));
+  step_->setToolTip(tr("One frame (F10)"));
+  stop_->setToolTip(tr("Stop the motors and pause (Esc)"));
+  open_scenario_->setText(tr("Open scenario..."));
+  open_recording_->setText(tr("Open recording..."));
+  open_cameras_->setText(tr("Cameras..."));
+  quit_->setText(tr("Quit"));
+  reset_view_->setText(tr("Reset views"));
+  file_menu_->setTitle(tr("&File"));
+  run_menu_->setTitle(tr("&Run"));
+  view_menu_->setTitle(tr("&View"));
+  language_menu_->setTitle(tr("&Language"));
+  source_label_->setText(tr(" Source: "));
+  speed_label_->setText(tr(" Speed: "));
+  speed_->setItemText(speed_->count() - 1, tr("as fast as possible"));
+  const int n = source_->count();
+  source_->setItemText(n - 3, tr("Scenario file..."));
+  source_->setItemText(n - 2, tr("Recording..."));
+  source_->setItemText(n - 1, tr("Cameras..."));
+  behaviour_dock_->setWindowTitle(tr("Behaviour"));
+  motors_dock_->setWindowTitle(tr("Motors"));
+  parameters_dock_->setWindowTitle(tr("Parameters"));
+  log_dock_->setWindowTitle(tr("Log"));
+  if (const auto s = bridge_.Latest()) {
+    state_label_->setText(StateDisplayName(s->state));
+  } else {
+    state_label_->setText(StateDisplayName(BehaviourState::kIdle));
+  }
+  UpdateRunActions();
+}
+
+}  // namespace ag

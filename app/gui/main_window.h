@@ -1,0 +1,99 @@
+// The operator's main window: assembles the views and panels (widgets/) around one
+// SessionController and CoreBridge, and owns the toolbar (start, pause, step, stop, the source
+// picker, speed, the behaviour state) and the menus (file, run, view, language). Holds no logic of
+// its own beyond wiring.
+#pragma once
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QMainWindow>
+#include <QProgressDialog>
+#include <QSettings>
+
+#include <memory>
+
+#include "widgets/behaviour_panel.h"
+#include "widgets/core_bridge.h"
+#include "widgets/language.h"
+#include "widgets/log_panel.h"
+#include "widgets/motor_panel.h"
+#include "widgets/ncc_plot.h"
+#include "widgets/parameter_panel.h"
+#include "widgets/scene_view.h"
+#include "widgets/session_controller.h"
+#include "widgets/sigma_plot.h"
+#include "widgets/stereo_view.h"
+
+namespace ag {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  MainWindow(const QString& resource_dir, LanguageManager* languages, QSettings* settings);
+  ~MainWindow() override;
+
+  // Opens a scenario file; with `play` it starts as soon as it is loaded.
+  void OpenScenario(const QString& path, bool play);
+  void OpenRecording(const QString& dir, bool play);
+  // Polls the engine now and renders every view (before a screenshot).
+  void RefreshAll();
+
+  CoreBridge* Bridge() { return &bridge_; }
+  SessionController* Controller() { return &controller_; }
+  StereoView* Stereo() { return stereo_; }
+  SceneView* Scene() { return scene_; }
+  NccPlot* Ncc() { return ncc_; }
+  SigmaPlot* Sigma() { return sigma_; }
+  BehaviourPanel* Behaviour() { return behaviour_; }
+  MotorPanel* Motors() { return motors_; }
+  QString StateText() const { return state_label_->text(); }
+
+ protected:
+  void changeEvent(QEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void BuildActions();
+  void BuildToolBar();
+  void BuildMenus();
+  void BuildDocks();
+  void Wire();
+  void Retranslate();
+  void UpdateRunActions();
+  void SourceChosen(int index);
+  void ChooseCameras();
+
+  QString resource_dir_;
+  LanguageManager* languages_;
+  QSettings* settings_;
+  CoreBridge bridge_;
+  SessionController controller_;
+  bool play_when_loaded_ = false;
+
+  StereoView* stereo_;
+  SceneView* scene_;
+  NccPlot* ncc_;
+  SigmaPlot* sigma_;
+  BehaviourPanel* behaviour_;
+  MotorPanel* motors_;
+  ParameterPanel* parameters_;
+  LogPanel* log_;
+  QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
+
+  QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
+      *quit_, *reset_view_;
+  QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
+  std::vector<QAction*> language_actions_;
+  QComboBox* source_;
+  QComboBox* speed_;
+  QLabel* source_label_;
+  QLabel* speed_label_;
+  QLabel* state_label_;
+  QLabel* status_label_;
+  QProgressDialog* progress_ = nullptr;
+  QString loading_what_;
+};
+
+}  // namespace ag

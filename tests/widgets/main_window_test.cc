@@ -1,0 +1,123 @@
+// The whole window on the real engine: look_at_cup runs with the GUI up and the event loop stays
+// responsive; play, pause and step drive the run; the language menu retranslates the window.
+#include <QAction>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QSettings>
+#include <QTemporaryDir>
+
+#include "app/gui/main_window.h"
+#include "tests/widgets/qtest_support.h"
+
+namespace ag {
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init() {
+    settings_ = std::make_unique<QSettings>(dir_.filePath("ag.ini"), QSettings::IniFormat);
+    languages_ = std::make_unique<LanguageManager>();
+    window_ = std::make_unique<MainWindow>(AG_RESOURCE_DIR, languages_.get(), settings_.get());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() {
+    window_.reset();
+    languages_.reset();
+    settings_.reset();
+  }
+
+  void StaysResponsiveWhileTheEngineRuns() {
+    window_->Controller()->SetSpeed(2.0);  // 8 simulated seconds in about 4
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", true);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 30000);
+    Session* session = window_->Controller()->CurrentSession();
+    // Event-loop latency: a 10 ms timer's largest gap while the engine renders and searches.
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = 0, worst = 0;
+    int ticks = 0;
+    QTimer probe;
+    probe.setInterval(10);
+    connect(&probe, &QTimer::timeout, [&] {
+      const qint64 now = clock.elapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+      ++ticks;
+    });
+    probe.start();
+    // A plain event loop (QTest::qWait sleeps between its event processing, hiding the latency).
+    QEventLoop loop;
+    QTimer done;
+    connect(&done, &QTimer::timeout, [&] {
+      if (session->NowSeconds() >= 8.0 || clock.elapsed() > 60000) loop.quit();
+    });
+    done.start(50);
+    loop.exec();
+    probe.stop();
+    qInfo("event loop: %d ticks, largest gap %lld ms, %.1f simulated s in %.1f s", ticks, worst,
+          session->NowSeconds(), clock.elapsed() / 1000.0);
+    QVERIFY(session->NowSeconds() >= 8.0);
+    // 250 ms: about what an operator notices as a stall. The GUI thread only converts images,
+    // paints and renders the 3-D view (software GL under Xvfb); a GUI that waited on the engine
+    // would stall for whole frames of rendering and search, and over a pause for seconds.
+    QVERIFY2(worst < 250, qPrintable(QString::number(worst)));
+    // The views followed the run: by 8 s the head has tracked the face and waits for, or has
+    // seen, a steady gaze (it comes at about 5 s in look_at_cup).
+    QVERIFY(window_->Stereo()->Left()->Image().width() == 320);
+    QVERIFY(window_->Behaviour()->EventCount() >= 3);
+    QVERIFY(window_->Ncc()->TimePoints() > 100);
+    QVERIFY(window_->Sigma()->Points() > 100);
+    QVERIFY(window_->StateText() != StateDisplayName(BehaviourState::kIdle));
+    QVERIFY(window_->Scene()->TrueObjectCount() >= 2);  // the table and the cup
+  }
+
+  void PauseHoldsAndStepAdvancesOneFrame() {
+    window_->Controller()->SetSpeed(1.0);
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", true);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 30000);
+    Engine& engine = window_->Controller()->CurrentSession()->GetEngine();
+    QTRY_VERIFY_WITH_TIMEOUT(engine.Frames() >= 5, 20000);
+    window_->Controller()->Pause();
+    QTRY_COMPARE_WITH_TIMEOUT(*window_->Controller()->Mode(), SessionRunner::Mode::kPaused, 5000);
+    QTest::qWait(100);  // a frame in flight when pausing finishes
+    const auto frames = engine.Frames();
+    QTest::qWait(300);
+    QCOMPARE(engine.Frames(), frames);
+    window_->Controller()->Step();
+    QTRY_COMPARE_WITH_TIMEOUT(engine.Frames(), frames + 1, 5000);
+    window_->Controller()->Stop();  // stop the motors: manual control holds the head
+    QVERIFY(engine.Manual());
+    QTRY_VERIFY(window_->Motors()->JogEnabled());
+  }
+
+  void TheLanguageMenuRetranslatesTheWindow() {
+    auto dock_title = [this] {
+      return window_->findChild<QDockWidget*>("behaviour_dock")->windowTitle();
+    };
+    QCOMPARE(dock_title(), QString("Behaviour"));
+    QVERIFY(languages_->SetLanguage("de"));
+    QTRY_COMPARE(dock_title(), QString("Verhalten"));
+    QCOMPARE(window_->StateText(), QString("Ruhezustand"));
+    QVERIFY(languages_->SetLanguage("sv"));
+    QTRY_COMPARE(dock_title(), QString("Beteende"));
+    QVERIFY(languages_->SetLanguage("ja"));
+    QTRY_COMPARE(dock_title(), QString::fromUtf8("行動"));
+    QVERIFY(!languages_->SetLanguage("xx"));
+    QCOMPARE(languages_->Language(), QString("ja"));
+    QVERIFY(languages_->SetLanguage("en"));
+    QTRY_COMPARE(dock_title(), QString("Behaviour"));
+  }
+
+ private:
+  QTemporaryDir dir_;
+  std::unique_ptr<QSettings> settings_;
+  std::unique_ptr<LanguageManager> languages_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+}  // namespace ag
+
+AG_QTEST_MAIN(ag::MainWindowTest)
+#include "main_window_test.moc"

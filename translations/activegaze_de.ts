@@ -1,0 +1,605 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>Parameters</name>
+    <message>
+        <source>Steady gaze</source>
+        <translation>Ruhiger Blick</translation>
+    </message>
+    <message>
+        <source>Window t0</source>
+        <translation>Fenster t0</translation>
+    </message>
+    <message>
+        <source>Yaw threshold</source>
+        <translation>Schwelle Gierwinkel</translation>
+    </message>
+    <message>
+        <source>Pitch threshold</source>
+        <translation>Schwelle Nickwinkel</translation>
+    </message>
+    <message>
+        <source>Zero-disparity filter</source>
+        <translation>Nulldisparitätsfilter</translation>
+    </message>
+    <message>
+        <source>Fovea radius at 320 px</source>
+        <translation>Fovea-Radius bei 320 px</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suche</translation>
+    </message>
+    <message>
+        <source>Stepping search from</source>
+        <translation>Schrittweise Suche ab</translation>
+    </message>
+    <message>
+        <source>Stepping search to</source>
+        <translation>Schrittweise Suche bis</translation>
+    </message>
+    <message>
+        <source>Step along the line</source>
+        <translation>Schritt entlang der Linie</translation>
+    </message>
+    <message>
+        <source>Fast search from</source>
+        <translation>Schnelle Suche ab</translation>
+    </message>
+    <message>
+        <source>Fast search to</source>
+        <translation>Schnelle Suche bis</translation>
+    </message>
+    <message>
+        <source>Show the object for</source>
+        <translation>Objekt zeigen für</translation>
+    </message>
+    <message>
+        <source>Settle timeout</source>
+        <translation>Einschwingzeit</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>Regelung</translation>
+    </message>
+    <message>
+        <source>Watchdog</source>
+        <translation>Watchdog</translation>
+    </message>
+    <message>
+        <source>Joint limit margin</source>
+        <translation>Abstand zu Gelenkgrenzen</translation>
+    </message>
+</context>
+<context>
+    <name>ag::BehaviourPanel</name>
+    <message>
+        <source>Idle</source>
+        <translation>Ruhezustand</translation>
+    </message>
+    <message>
+        <source>Tracking the head</source>
+        <translation>Kopf wird verfolgt</translation>
+    </message>
+    <message>
+        <source>Waiting for a steady gaze</source>
+        <translation>Warten auf ruhigen Blick</translation>
+    </message>
+    <message>
+        <source>Moving to the gaze line</source>
+        <translation>Fahrt zur Blicklinie</translation>
+    </message>
+    <message>
+        <source>Searching the gaze line</source>
+        <translation>Suche entlang der Blicklinie</translation>
+    </message>
+    <message>
+        <source>Showing the object</source>
+        <translation>Objekt wird gezeigt</translation>
+    </message>
+    <message>
+        <source>Returning to the face</source>
+        <translation>Rückkehr zum Gesicht</translation>
+    </message>
+    <message>
+        <source>state: %1</source>
+        <translation>Zustand: %1</translation>
+    </message>
+    <message>
+        <source>steady gaze</source>
+        <translation>ruhiger Blick</translation>
+    </message>
+    <message>
+        <source>gaze no longer steady</source>
+        <translation>Blick nicht mehr ruhig</translation>
+    </message>
+    <message>
+        <source>motion onset</source>
+        <translation>Bewegung beginnt</translation>
+    </message>
+    <message>
+        <source>motion done</source>
+        <translation>Bewegung beendet</translation>
+    </message>
+    <message>
+        <source>search started</source>
+        <translation>Suche gestartet</translation>
+    </message>
+    <message>
+        <source>object found</source>
+        <translation>Objekt gefunden</translation>
+    </message>
+    <message>
+        <source>joint limit</source>
+        <translation>Gelenkgrenze</translation>
+    </message>
+    <message>
+        <source>watchdog: holding</source>
+        <translation>Watchdog: Position gehalten</translation>
+    </message>
+    <message>
+        <source>settle timeout</source>
+        <translation>Einschwingzeit überschritten</translation>
+    </message>
+    <message>
+        <source>manual control</source>
+        <translation>manuelle Steuerung</translation>
+    </message>
+    <message>
+        <source>behaviour in control</source>
+        <translation>Verhalten steuert</translation>
+    </message>
+    <message>
+        <source>motors stopped</source>
+        <translation>Motoren gestoppt</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>Ereignis</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>Detail</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ImageView</name>
+    <message>
+        <source>No image</source>
+        <translation>Kein Bild</translation>
+    </message>
+</context>
+<context>
+    <name>ag::LogPanel</name>
+    <message>
+        <source>Debug and above</source>
+        <translation>Debug und höher</translation>
+    </message>
+    <message>
+        <source>Info and above</source>
+        <translation>Info und höher</translation>
+    </message>
+    <message>
+        <source>Warnings and errors</source>
+        <translation>Warnungen und Fehler</translation>
+    </message>
+    <message>
+        <source>Errors only</source>
+        <translation>Nur Fehler</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MainWindow</name>
+    <message>
+        <source>Open a scenario</source>
+        <translation>Szenario öffnen</translation>
+    </message>
+    <message>
+        <source>Scenarios (*.json)</source>
+        <translation>Szenarien (*.json)</translation>
+    </message>
+    <message>
+        <source>Open a recording</source>
+        <translation>Aufzeichnung öffnen</translation>
+    </message>
+    <message>
+        <source>Loading %1 ...</source>
+        <translation>%1 wird geladen ...</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>%1 konnte nicht geöffnet werden:
+%2</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>Lauf angehalten</translation>
+    </message>
+    <message>
+        <source>The run stopped with an error; the motors were stopped.
+%1</source>
+        <translation>Der Lauf wurde mit einem Fehler beendet; die Motoren wurden gestoppt.
+%1</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Kameras</translation>
+    </message>
+    <message>
+        <source>Two device numbers (0,1), two video files (left.avi,right.avi),
+or one side-by-side stream (a file or a device number):</source>
+        <translation>Zwei Gerätenummern (0,1), zwei Videodateien (links.avi,rechts.avi)
+oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>wird geladen</translation>
+    </message>
+    <message>
+        <source>no run</source>
+        <translation>kein Lauf</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>pausiert</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>ActiveGaze</source>
+        <translation>ActiveGaze</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>Run (F5)</source>
+        <translation>Ausführen (F5)</translation>
+    </message>
+    <message>
+        <source>Pause between frames (F6)</source>
+        <translation>Zwischen Bildern pausieren (F6)</translation>
+    </message>
+    <message>
+        <source>One frame (F10)</source>
+        <translation>Ein Bild (F10)</translation>
+    </message>
+    <message>
+        <source>Stop the motors and pause (Esc)</source>
+        <translation>Motoren stoppen und pausieren (Esc)</translation>
+    </message>
+    <message>
+        <source>Open scenario...</source>
+        <translation>Szenario öffnen ...</translation>
+    </message>
+    <message>
+        <source>Open recording...</source>
+        <translation>Aufzeichnung öffnen ...</translation>
+    </message>
+    <message>
+        <source>Cameras...</source>
+        <translation>Kameras ...</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>Reset views</source>
+        <translation>Ansichten zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Lauf</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source> Source: </source>
+        <translation> Quelle: </translation>
+    </message>
+    <message>
+        <source> Speed: </source>
+        <translation> Tempo: </translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>so schnell wie möglich</translation>
+    </message>
+    <message>
+        <source>Scenario file...</source>
+        <translation>Szenariodatei ...</translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation>Aufzeichnung ...</translation>
+    </message>
+    <message>
+        <source>Behaviour</source>
+        <translation>Verhalten</translation>
+    </message>
+    <message>
+        <source>Motors</source>
+        <translation>Motoren</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MotorPanel</name>
+    <message>
+        <source>Pan</source>
+        <translation>Schwenken</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Neigen</translation>
+    </message>
+    <message>
+        <source>Left vergence</source>
+        <translation>Vergenz links</translation>
+    </message>
+    <message>
+        <source>Right vergence</source>
+        <translation>Vergenz rechts</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>Jog step</source>
+        <translation>Tippschritt</translation>
+    </message>
+    <message>
+        <source>Manual control (suspends the behaviour)</source>
+        <translation>Manuelle Steuerung (setzt das Verhalten aus)</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Grundstellung</translation>
+    </message>
+    <message>
+        <source>Stop motors</source>
+        <translation>Motoren stoppen</translation>
+    </message>
+</context>
+<context>
+    <name>ag::NccPlot</name>
+    <message>
+        <source>Fovea NCC over time</source>
+        <translation>Fovea-NCC über der Zeit</translation>
+    </message>
+    <message>
+        <source>NCC along the gaze line</source>
+        <translation>NCC entlang der Blicklinie</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>NCC</source>
+        <translation>NCC</translation>
+    </message>
+    <message>
+        <source>distance from the person (m)</source>
+        <translation>Abstand von der Person (m)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ParameterPanel</name>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht übernommen: %1</translation>
+    </message>
+    <message>
+        <source>Applied; used from the next run.</source>
+        <translation>Übernommen; gilt ab dem nächsten Lauf.</translation>
+    </message>
+    <message>
+        <source>Search method</source>
+        <translation>Suchverfahren</translation>
+    </message>
+    <message>
+        <source>fast (score from one stereo pair)</source>
+        <translation>schnell (Bewertung aus einem Stereopaar)</translation>
+    </message>
+    <message>
+        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <translation>schrittweise (wie im Artikel, 7,5-mm-Schritte)</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>Standardwerte</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SceneView</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Back to the default viewpoint (drag to orbit, wheel to zoom)</source>
+        <translation>Zurück zur Standardansicht (Ziehen dreht, Mausrad zoomt)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SessionController</name>
+    <message>
+        <source>scenario %1</source>
+        <translation>Szenario %1</translation>
+    </message>
+    <message>
+        <source>recording %1</source>
+        <translation>Aufzeichnung %1</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>Kameras</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SigmaPlot</name>
+    <message>
+        <source>Steady gaze: running standard deviations</source>
+        <translation>Ruhiger Blick: gleitende Standardabweichungen</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>sigma (deg)</source>
+        <translation>Sigma (Grad)</translation>
+    </message>
+    <message>
+        <source>sigma yaw</source>
+        <translation>Sigma Gieren</translation>
+    </message>
+    <message>
+        <source>sigma pitch</source>
+        <translation>Sigma Nicken</translation>
+    </message>
+    <message>
+        <source>yaw threshold</source>
+        <translation>Schwelle Gieren</translation>
+    </message>
+    <message>
+        <source>pitch threshold</source>
+        <translation>Schwelle Nicken</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>ruhig</translation>
+    </message>
+</context>
+<context>
+    <name>ag::StereoView</name>
+    <message>
+        <source>Left camera</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <source>No frame yet</source>
+        <translation>Noch kein Bild</translation>
+    </message>
+    <message>
+        <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
+        <translation>t %1 s  Bild %2  Schwenk %3°  Neigung %4°  Vergenz %5° / %6°  Zoom %7x  Erfassung %8 ms  Verhalten %9 ms</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>ActiveGaze: the operator GUI for an active stereo head</source>
+        <translation>ActiveGaze: die Bedienoberfläche für einen aktiven Stereokopf</translation>
+    </message>
+    <message>
+        <source>Run this scenario (JSON).</source>
+        <translation>Dieses Szenario ausführen (JSON).</translation>
+    </message>
+    <message>
+        <source>Replay this recording.</source>
+        <translation>Diese Aufzeichnung abspielen.</translation>
+    </message>
+    <message>
+        <source>Save the window here before quitting.</source>
+        <translation>Das Fenster vor dem Beenden hier speichern.</translation>
+    </message>
+    <message>
+        <source>Quit after this many seconds.</source>
+        <translation>Nach so vielen Sekunden beenden.</translation>
+    </message>
+    <message>
+        <source>User interface language: en, de, ja, sv.</source>
+        <translation>Sprache der Oberfläche: en, de, ja, sv.</translation>
+    </message>
+    <message>
+        <source>Simulation speed (1 = real time, 0 = fastest).</source>
+        <translation>Simulationstempo (1 = Echtzeit, 0 = so schnell wie möglich).</translation>
+    </message>
+    <message>
+        <source>--quit-after needs a number of seconds &gt;= 0</source>
+        <translation>--quit-after braucht eine Sekundenzahl &gt;= 0</translation>
+    </message>
+    <message>
+        <source>--speed needs a number &gt;= 0</source>
+        <translation>--speed braucht eine Zahl &gt;= 0</translation>
+    </message>
+    <message>
+        <source>no such scenario file: %1</source>
+        <translation>Szenariodatei nicht gefunden: %1</translation>
+    </message>
+    <message>
+        <source>unknown language '%1' (en, de, ja, sv)</source>
+        <translation>unbekannte Sprache '%1' (en, de, ja, sv)</translation>
+    </message>
+    <message>
+        <source>--screenshot needs --quit-after</source>
+        <translation>--screenshot braucht --quit-after</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,605 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja_JP">
+<context>
+    <name>Parameters</name>
+    <message>
+        <source>Steady gaze</source>
+        <translation>視線の安定</translation>
+    </message>
+    <message>
+        <source>Window t0</source>
+        <translation>窓 t0</translation>
+    </message>
+    <message>
+        <source>Yaw threshold</source>
+        <translation>ヨーのしきい値</translation>
+    </message>
+    <message>
+        <source>Pitch threshold</source>
+        <translation>ピッチのしきい値</translation>
+    </message>
+    <message>
+        <source>Zero-disparity filter</source>
+        <translation>ゼロ視差フィルター</translation>
+    </message>
+    <message>
+        <source>Fovea radius at 320 px</source>
+        <translation>中心窩半径 (幅 320 px 時)</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>探索</translation>
+    </message>
+    <message>
+        <source>Stepping search from</source>
+        <translation>ステップ探索の開始</translation>
+    </message>
+    <message>
+        <source>Stepping search to</source>
+        <translation>ステップ探索の終了</translation>
+    </message>
+    <message>
+        <source>Step along the line</source>
+        <translation>視線方向の刻み</translation>
+    </message>
+    <message>
+        <source>Fast search from</source>
+        <translation>高速探索の開始</translation>
+    </message>
+    <message>
+        <source>Fast search to</source>
+        <translation>高速探索の終了</translation>
+    </message>
+    <message>
+        <source>Show the object for</source>
+        <translation>対象物の提示時間</translation>
+    </message>
+    <message>
+        <source>Settle timeout</source>
+        <translation>整定タイムアウト</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>制御</translation>
+    </message>
+    <message>
+        <source>Watchdog</source>
+        <translation>ウォッチドッグ</translation>
+    </message>
+    <message>
+        <source>Joint limit margin</source>
+        <translation>関節限界の余裕</translation>
+    </message>
+</context>
+<context>
+    <name>ag::BehaviourPanel</name>
+    <message>
+        <source>Idle</source>
+        <translation>待機</translation>
+    </message>
+    <message>
+        <source>Tracking the head</source>
+        <translation>頭部を追跡中</translation>
+    </message>
+    <message>
+        <source>Waiting for a steady gaze</source>
+        <translation>視線の安定を待機中</translation>
+    </message>
+    <message>
+        <source>Moving to the gaze line</source>
+        <translation>視線へ移動中</translation>
+    </message>
+    <message>
+        <source>Searching the gaze line</source>
+        <translation>視線に沿って探索中</translation>
+    </message>
+    <message>
+        <source>Showing the object</source>
+        <translation>対象物を提示中</translation>
+    </message>
+    <message>
+        <source>Returning to the face</source>
+        <translation>顔に戻っています</translation>
+    </message>
+    <message>
+        <source>state: %1</source>
+        <translation>状態: %1</translation>
+    </message>
+    <message>
+        <source>steady gaze</source>
+        <translation>視線が安定</translation>
+    </message>
+    <message>
+        <source>gaze no longer steady</source>
+        <translation>視線が不安定に</translation>
+    </message>
+    <message>
+        <source>motion onset</source>
+        <translation>動作開始</translation>
+    </message>
+    <message>
+        <source>motion done</source>
+        <translation>動作完了</translation>
+    </message>
+    <message>
+        <source>search started</source>
+        <translation>探索開始</translation>
+    </message>
+    <message>
+        <source>object found</source>
+        <translation>対象物を発見</translation>
+    </message>
+    <message>
+        <source>joint limit</source>
+        <translation>関節の限界</translation>
+    </message>
+    <message>
+        <source>watchdog: holding</source>
+        <translation>ウォッチドッグ: 位置を保持</translation>
+    </message>
+    <message>
+        <source>settle timeout</source>
+        <translation>整定タイムアウト</translation>
+    </message>
+    <message>
+        <source>manual control</source>
+        <translation>手動操作</translation>
+    </message>
+    <message>
+        <source>behaviour in control</source>
+        <translation>行動制御に復帰</translation>
+    </message>
+    <message>
+        <source>motors stopped</source>
+        <translation>モーター停止</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>エラー</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (秒)</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>イベント</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>詳細</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ImageView</name>
+    <message>
+        <source>No image</source>
+        <translation>画像なし</translation>
+    </message>
+</context>
+<context>
+    <name>ag::LogPanel</name>
+    <message>
+        <source>Debug and above</source>
+        <translation>デバッグ以上</translation>
+    </message>
+    <message>
+        <source>Info and above</source>
+        <translation>情報以上</translation>
+    </message>
+    <message>
+        <source>Warnings and errors</source>
+        <translation>警告とエラー</translation>
+    </message>
+    <message>
+        <source>Errors only</source>
+        <translation>エラーのみ</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MainWindow</name>
+    <message>
+        <source>Open a scenario</source>
+        <translation>シナリオを開く</translation>
+    </message>
+    <message>
+        <source>Scenarios (*.json)</source>
+        <translation>シナリオ (*.json)</translation>
+    </message>
+    <message>
+        <source>Open a recording</source>
+        <translation>記録を開く</translation>
+    </message>
+    <message>
+        <source>Loading %1 ...</source>
+        <translation>%1 を読み込み中 ...</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>開けません</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>%1 を開けませんでした:
+%2</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>実行停止</translation>
+    </message>
+    <message>
+        <source>The run stopped with an error; the motors were stopped.
+%1</source>
+        <translation>エラーにより実行が停止し、モーターを停止しました。
+%1</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>Two device numbers (0,1), two video files (left.avi,right.avi),
+or one side-by-side stream (a file or a device number):</source>
+        <translation>デバイス番号 2 つ (0,1)、動画ファイル 2 つ (left.avi,right.avi)、
+またはサイドバイサイドのストリーム 1 つ (ファイルかデバイス番号):</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>読み込み中</translation>
+    </message>
+    <message>
+        <source>no run</source>
+        <translation>実行なし</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>一時停止中</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>実行中</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>終了</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失敗</translation>
+    </message>
+    <message>
+        <source>ActiveGaze</source>
+        <translation>ActiveGaze</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>1 コマ</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Run (F5)</source>
+        <translation>実行 (F5)</translation>
+    </message>
+    <message>
+        <source>Pause between frames (F6)</source>
+        <translation>フレームの間で一時停止 (F6)</translation>
+    </message>
+    <message>
+        <source>One frame (F10)</source>
+        <translation>1 フレーム進める (F10)</translation>
+    </message>
+    <message>
+        <source>Stop the motors and pause (Esc)</source>
+        <translation>モーターを停止して一時停止 (Esc)</translation>
+    </message>
+    <message>
+        <source>Open scenario...</source>
+        <translation>シナリオを開く...</translation>
+    </message>
+    <message>
+        <source>Open recording...</source>
+        <translation>記録を開く...</translation>
+    </message>
+    <message>
+        <source>Cameras...</source>
+        <translation>カメラ...</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>終了</translation>
+    </message>
+    <message>
+        <source>Reset views</source>
+        <translation>表示をリセット</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>実行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>言語(&amp;L)</translation>
+    </message>
+    <message>
+        <source> Source: </source>
+        <translation> 入力: </translation>
+    </message>
+    <message>
+        <source> Speed: </source>
+        <translation> 速度: </translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>最高速</translation>
+    </message>
+    <message>
+        <source>Scenario file...</source>
+        <translation>シナリオファイル...</translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation>記録...</translation>
+    </message>
+    <message>
+        <source>Behaviour</source>
+        <translation>行動</translation>
+    </message>
+    <message>
+        <source>Motors</source>
+        <translation>モーター</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>パラメーター</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>ログ</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MotorPanel</name>
+    <message>
+        <source>Pan</source>
+        <translation>パン</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>チルト</translation>
+    </message>
+    <message>
+        <source>Left vergence</source>
+        <translation>左輻輳</translation>
+    </message>
+    <message>
+        <source>Right vergence</source>
+        <translation>右輻輳</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>ズーム</translation>
+    </message>
+    <message>
+        <source>Jog step</source>
+        <translation>ジョグ量</translation>
+    </message>
+    <message>
+        <source>Manual control (suspends the behaviour)</source>
+        <translation>手動操作 (行動を中断)</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>原点へ</translation>
+    </message>
+    <message>
+        <source>Stop motors</source>
+        <translation>モーター停止</translation>
+    </message>
+</context>
+<context>
+    <name>ag::NccPlot</name>
+    <message>
+        <source>Fovea NCC over time</source>
+        <translation>中心窩 NCC の時間変化</translation>
+    </message>
+    <message>
+        <source>NCC along the gaze line</source>
+        <translation>視線に沿った NCC</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>時間 (秒)</translation>
+    </message>
+    <message>
+        <source>NCC</source>
+        <translation>NCC</translation>
+    </message>
+    <message>
+        <source>distance from the person (m)</source>
+        <translation>人からの距離 (m)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ParameterPanel</name>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>適用されません: %1</translation>
+    </message>
+    <message>
+        <source>Applied; used from the next run.</source>
+        <translation>適用しました。次の実行から有効です。</translation>
+    </message>
+    <message>
+        <source>Search method</source>
+        <translation>探索方法</translation>
+    </message>
+    <message>
+        <source>fast (score from one stereo pair)</source>
+        <translation>高速 (1 組のステレオ画像から評価)</translation>
+    </message>
+    <message>
+        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <translation>ステップ (論文の方法、7.5 mm 刻み)</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>適用</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>既定値に戻す</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SceneView</name>
+    <message>
+        <source>Reset view</source>
+        <translation>視点をリセット</translation>
+    </message>
+    <message>
+        <source>Back to the default viewpoint (drag to orbit, wheel to zoom)</source>
+        <translation>既定の視点に戻す (ドラッグで回転、ホイールでズーム)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SessionController</name>
+    <message>
+        <source>scenario %1</source>
+        <translation>シナリオ %1</translation>
+    </message>
+    <message>
+        <source>recording %1</source>
+        <translation>記録 %1</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>カメラ</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SigmaPlot</name>
+    <message>
+        <source>Steady gaze: running standard deviations</source>
+        <translation>視線の安定: 移動標準偏差</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>時間 (秒)</translation>
+    </message>
+    <message>
+        <source>sigma (deg)</source>
+        <translation>σ (度)</translation>
+    </message>
+    <message>
+        <source>sigma yaw</source>
+        <translation>σ ヨー</translation>
+    </message>
+    <message>
+        <source>sigma pitch</source>
+        <translation>σ ピッチ</translation>
+    </message>
+    <message>
+        <source>yaw threshold</source>
+        <translation>ヨーしきい値</translation>
+    </message>
+    <message>
+        <source>pitch threshold</source>
+        <translation>ピッチしきい値</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>安定</translation>
+    </message>
+</context>
+<context>
+    <name>ag::StereoView</name>
+    <message>
+        <source>Left camera</source>
+        <translation>左カメラ</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>右カメラ</translation>
+    </message>
+    <message>
+        <source>No frame yet</source>
+        <translation>まだフレームがありません</translation>
+    </message>
+    <message>
+        <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
+        <translation>t %1 秒  フレーム %2  パン %3°  チルト %4°  輻輳 %5° / %6°  ズーム %7x  取得 %8 ms  行動 %9 ms</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>ActiveGaze: the operator GUI for an active stereo head</source>
+        <translation>ActiveGaze: 能動ステレオヘッドの操作画面</translation>
+    </message>
+    <message>
+        <source>Run this scenario (JSON).</source>
+        <translation>このシナリオを実行 (JSON)。</translation>
+    </message>
+    <message>
+        <source>Replay this recording.</source>
+        <translation>この記録を再生。</translation>
+    </message>
+    <message>
+        <source>Save the window here before quitting.</source>
+        <translation>終了前にウィンドウをここに保存。</translation>
+    </message>
+    <message>
+        <source>Quit after this many seconds.</source>
+        <translation>指定秒数後に終了。</translation>
+    </message>
+    <message>
+        <source>User interface language: en, de, ja, sv.</source>
+        <translation>表示言語: en, de, ja, sv。</translation>
+    </message>
+    <message>
+        <source>Simulation speed (1 = real time, 0 = fastest).</source>
+        <translation>シミュレーション速度 (1 = 実時間、0 = 最高速)。</translation>
+    </message>
+    <message>
+        <source>--quit-after needs a number of seconds &gt;= 0</source>
+        <translation>--quit-after には 0 以上の秒数が必要です</translation>
+    </message>
+    <message>
+        <source>--speed needs a number &gt;= 0</source>
+        <translation>--speed には 0 以上の数値が必要です</translation>
+    </message>
+    <message>
+        <source>no such scenario file: %1</source>
+        <translation>シナリオファイルがありません: %1</translation>
+    </message>
+    <message>
+        <source>unknown language '%1' (en, de, ja, sv)</source>
+        <translation>不明な言語 '%1' (en, de, ja, sv)</translation>
+    </message>
+    <message>
+        <source>--screenshot needs --quit-after</source>
+        <translation>--screenshot には --quit-after が必要です</translation>
+    </message>
+</context>
+</TS>

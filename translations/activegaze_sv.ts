@@ -1,0 +1,605 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="sv_SE">
+<context>
+    <name>Parameters</name>
+    <message>
+        <source>Steady gaze</source>
+        <translation>Stadig blick</translation>
+    </message>
+    <message>
+        <source>Window t0</source>
+        <translation>Fönster t0</translation>
+    </message>
+    <message>
+        <source>Yaw threshold</source>
+        <translation>Tröskel för gir</translation>
+    </message>
+    <message>
+        <source>Pitch threshold</source>
+        <translation>Tröskel för tippning</translation>
+    </message>
+    <message>
+        <source>Zero-disparity filter</source>
+        <translation>Nolldisparitetsfilter</translation>
+    </message>
+    <message>
+        <source>Fovea radius at 320 px</source>
+        <translation>Fovearadie vid 320 px</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Sökning</translation>
+    </message>
+    <message>
+        <source>Stepping search from</source>
+        <translation>Stegvis sökning från</translation>
+    </message>
+    <message>
+        <source>Stepping search to</source>
+        <translation>Stegvis sökning till</translation>
+    </message>
+    <message>
+        <source>Step along the line</source>
+        <translation>Steg längs linjen</translation>
+    </message>
+    <message>
+        <source>Fast search from</source>
+        <translation>Snabb sökning från</translation>
+    </message>
+    <message>
+        <source>Fast search to</source>
+        <translation>Snabb sökning till</translation>
+    </message>
+    <message>
+        <source>Show the object for</source>
+        <translation>Visa föremålet i</translation>
+    </message>
+    <message>
+        <source>Settle timeout</source>
+        <translation>Insvängningstid</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>Reglering</translation>
+    </message>
+    <message>
+        <source>Watchdog</source>
+        <translation>Vakthund</translation>
+    </message>
+    <message>
+        <source>Joint limit margin</source>
+        <translation>Marginal till ledgränser</translation>
+    </message>
+</context>
+<context>
+    <name>ag::BehaviourPanel</name>
+    <message>
+        <source>Idle</source>
+        <translation>Vila</translation>
+    </message>
+    <message>
+        <source>Tracking the head</source>
+        <translation>Följer huvudet</translation>
+    </message>
+    <message>
+        <source>Waiting for a steady gaze</source>
+        <translation>Väntar på en stadig blick</translation>
+    </message>
+    <message>
+        <source>Moving to the gaze line</source>
+        <translation>Rör sig till blicklinjen</translation>
+    </message>
+    <message>
+        <source>Searching the gaze line</source>
+        <translation>Söker längs blicklinjen</translation>
+    </message>
+    <message>
+        <source>Showing the object</source>
+        <translation>Visar föremålet</translation>
+    </message>
+    <message>
+        <source>Returning to the face</source>
+        <translation>Återvänder till ansiktet</translation>
+    </message>
+    <message>
+        <source>state: %1</source>
+        <translation>tillstånd: %1</translation>
+    </message>
+    <message>
+        <source>steady gaze</source>
+        <translation>stadig blick</translation>
+    </message>
+    <message>
+        <source>gaze no longer steady</source>
+        <translation>blicken inte längre stadig</translation>
+    </message>
+    <message>
+        <source>motion onset</source>
+        <translation>rörelse börjar</translation>
+    </message>
+    <message>
+        <source>motion done</source>
+        <translation>rörelse klar</translation>
+    </message>
+    <message>
+        <source>search started</source>
+        <translation>sökning startad</translation>
+    </message>
+    <message>
+        <source>object found</source>
+        <translation>föremål hittat</translation>
+    </message>
+    <message>
+        <source>joint limit</source>
+        <translation>ledgräns</translation>
+    </message>
+    <message>
+        <source>watchdog: holding</source>
+        <translation>vakthund: håller läget</translation>
+    </message>
+    <message>
+        <source>settle timeout</source>
+        <translation>insvängningstiden överskriden</translation>
+    </message>
+    <message>
+        <source>manual control</source>
+        <translation>manuell styrning</translation>
+    </message>
+    <message>
+        <source>behaviour in control</source>
+        <translation>beteendet styr</translation>
+    </message>
+    <message>
+        <source>motors stopped</source>
+        <translation>motorerna stoppade</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>fel</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>händelse</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>detalj</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ImageView</name>
+    <message>
+        <source>No image</source>
+        <translation>Ingen bild</translation>
+    </message>
+</context>
+<context>
+    <name>ag::LogPanel</name>
+    <message>
+        <source>Debug and above</source>
+        <translation>Felsökning och uppåt</translation>
+    </message>
+    <message>
+        <source>Info and above</source>
+        <translation>Info och uppåt</translation>
+    </message>
+    <message>
+        <source>Warnings and errors</source>
+        <translation>Varningar och fel</translation>
+    </message>
+    <message>
+        <source>Errors only</source>
+        <translation>Endast fel</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MainWindow</name>
+    <message>
+        <source>Open a scenario</source>
+        <translation>Öppna ett scenario</translation>
+    </message>
+    <message>
+        <source>Scenarios (*.json)</source>
+        <translation>Scenarier (*.json)</translation>
+    </message>
+    <message>
+        <source>Open a recording</source>
+        <translation>Öppna en inspelning</translation>
+    </message>
+    <message>
+        <source>Loading %1 ...</source>
+        <translation>Läser in %1 ...</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Kan inte öppna</translation>
+    </message>
+    <message>
+        <source>%1 could not be opened:
+%2</source>
+        <translation>%1 kunde inte öppnas:
+%2</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>Körningen stoppad</translation>
+    </message>
+    <message>
+        <source>The run stopped with an error; the motors were stopped.
+%1</source>
+        <translation>Körningen avbröts av ett fel; motorerna stoppades.
+%1</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Kameror</translation>
+    </message>
+    <message>
+        <source>Two device numbers (0,1), two video files (left.avi,right.avi),
+or one side-by-side stream (a file or a device number):</source>
+        <translation>Två enhetsnummer (0,1), två videofiler (vanster.avi,hoger.avi)
+eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>läser in</translation>
+    </message>
+    <message>
+        <source>no run</source>
+        <translation>ingen körning</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>pausad</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>körs</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>avslutad</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>misslyckad</translation>
+    </message>
+    <message>
+        <source>ActiveGaze</source>
+        <translation>ActiveGaze</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starta</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Steg</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stoppa</translation>
+    </message>
+    <message>
+        <source>Run (F5)</source>
+        <translation>Kör (F5)</translation>
+    </message>
+    <message>
+        <source>Pause between frames (F6)</source>
+        <translation>Pausa mellan bilder (F6)</translation>
+    </message>
+    <message>
+        <source>One frame (F10)</source>
+        <translation>En bild (F10)</translation>
+    </message>
+    <message>
+        <source>Stop the motors and pause (Esc)</source>
+        <translation>Stoppa motorerna och pausa (Esc)</translation>
+    </message>
+    <message>
+        <source>Open scenario...</source>
+        <translation>Öppna scenario ...</translation>
+    </message>
+    <message>
+        <source>Open recording...</source>
+        <translation>Öppna inspelning ...</translation>
+    </message>
+    <message>
+        <source>Cameras...</source>
+        <translation>Kameror ...</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Avsluta</translation>
+    </message>
+    <message>
+        <source>Reset views</source>
+        <translation>Återställ vyerna</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Arkiv</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Körning</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Visa</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Språk</translation>
+    </message>
+    <message>
+        <source> Source: </source>
+        <translation> Källa: </translation>
+    </message>
+    <message>
+        <source> Speed: </source>
+        <translation> Hastighet: </translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>så fort som möjligt</translation>
+    </message>
+    <message>
+        <source>Scenario file...</source>
+        <translation>Scenariofil ...</translation>
+    </message>
+    <message>
+        <source>Recording...</source>
+        <translation>Inspelning ...</translation>
+    </message>
+    <message>
+        <source>Behaviour</source>
+        <translation>Beteende</translation>
+    </message>
+    <message>
+        <source>Motors</source>
+        <translation>Motorer</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parametrar</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Logg</translation>
+    </message>
+</context>
+<context>
+    <name>ag::MotorPanel</name>
+    <message>
+        <source>Pan</source>
+        <translation>Panorering</translation>
+    </message>
+    <message>
+        <source>Tilt</source>
+        <translation>Lutning</translation>
+    </message>
+    <message>
+        <source>Left vergence</source>
+        <translation>Vänster vergens</translation>
+    </message>
+    <message>
+        <source>Right vergence</source>
+        <translation>Höger vergens</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>Jog step</source>
+        <translation>Stegstorlek</translation>
+    </message>
+    <message>
+        <source>Manual control (suspends the behaviour)</source>
+        <translation>Manuell styrning (pausar beteendet)</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Hemläge</translation>
+    </message>
+    <message>
+        <source>Stop motors</source>
+        <translation>Stoppa motorerna</translation>
+    </message>
+</context>
+<context>
+    <name>ag::NccPlot</name>
+    <message>
+        <source>Fovea NCC over time</source>
+        <translation>Fovea-NCC över tid</translation>
+    </message>
+    <message>
+        <source>NCC along the gaze line</source>
+        <translation>NCC längs blicklinjen</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tid (s)</translation>
+    </message>
+    <message>
+        <source>NCC</source>
+        <translation>NCC</translation>
+    </message>
+    <message>
+        <source>distance from the person (m)</source>
+        <translation>avstånd från personen (m)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ParameterPanel</name>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Inte tillämpat: %1</translation>
+    </message>
+    <message>
+        <source>Applied; used from the next run.</source>
+        <translation>Tillämpat; gäller från nästa körning.</translation>
+    </message>
+    <message>
+        <source>Search method</source>
+        <translation>Sökmetod</translation>
+    </message>
+    <message>
+        <source>fast (score from one stereo pair)</source>
+        <translation>snabb (poäng från ett stereopar)</translation>
+    </message>
+    <message>
+        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <translation>stegvis (artikelns, steg om 7,5 mm)</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Tillämpa</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>Återställ standardvärden</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SceneView</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Återställ vyn</translation>
+    </message>
+    <message>
+        <source>Back to the default viewpoint (drag to orbit, wheel to zoom)</source>
+        <translation>Tillbaka till standardvyn (dra för att rotera, hjulet zoomar)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SessionController</name>
+    <message>
+        <source>scenario %1</source>
+        <translation>scenario %1</translation>
+    </message>
+    <message>
+        <source>recording %1</source>
+        <translation>inspelning %1</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>kameror</translation>
+    </message>
+</context>
+<context>
+    <name>ag::SigmaPlot</name>
+    <message>
+        <source>Steady gaze: running standard deviations</source>
+        <translation>Stadig blick: löpande standardavvikelser</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tid (s)</translation>
+    </message>
+    <message>
+        <source>sigma (deg)</source>
+        <translation>sigma (grader)</translation>
+    </message>
+    <message>
+        <source>sigma yaw</source>
+        <translation>sigma gir</translation>
+    </message>
+    <message>
+        <source>sigma pitch</source>
+        <translation>sigma tippning</translation>
+    </message>
+    <message>
+        <source>yaw threshold</source>
+        <translation>tröskel gir</translation>
+    </message>
+    <message>
+        <source>pitch threshold</source>
+        <translation>tröskel tippning</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>stadig</translation>
+    </message>
+</context>
+<context>
+    <name>ag::StereoView</name>
+    <message>
+        <source>Left camera</source>
+        <translation>Vänster kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Höger kamera</translation>
+    </message>
+    <message>
+        <source>No frame yet</source>
+        <translation>Ingen bild än</translation>
+    </message>
+    <message>
+        <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
+        <translation>t %1 s  bild %2  panorering %3°  lutning %4°  vergens %5° / %6°  zoom %7x  inhämtning %8 ms  beteende %9 ms</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>ActiveGaze: the operator GUI for an active stereo head</source>
+        <translation>ActiveGaze: operatörsgränssnittet för ett aktivt stereohuvud</translation>
+    </message>
+    <message>
+        <source>Run this scenario (JSON).</source>
+        <translation>Kör detta scenario (JSON).</translation>
+    </message>
+    <message>
+        <source>Replay this recording.</source>
+        <translation>Spela upp denna inspelning.</translation>
+    </message>
+    <message>
+        <source>Save the window here before quitting.</source>
+        <translation>Spara fönstret här innan programmet avslutas.</translation>
+    </message>
+    <message>
+        <source>Quit after this many seconds.</source>
+        <translation>Avsluta efter så här många sekunder.</translation>
+    </message>
+    <message>
+        <source>User interface language: en, de, ja, sv.</source>
+        <translation>Gränssnittets språk: en, de, ja, sv.</translation>
+    </message>
+    <message>
+        <source>Simulation speed (1 = real time, 0 = fastest).</source>
+        <translation>Simuleringshastighet (1 = realtid, 0 = snabbast).</translation>
+    </message>
+    <message>
+        <source>--quit-after needs a number of seconds &gt;= 0</source>
+        <translation>--quit-after behöver ett antal sekunder &gt;= 0</translation>
+    </message>
+    <message>
+        <source>--speed needs a number &gt;= 0</source>
+        <translation>--speed behöver ett tal &gt;= 0</translation>
+    </message>
+    <message>
+        <source>no such scenario file: %1</source>
+        <translation>scenariofilen finns inte: %1</translation>
+    </message>
+    <message>
+        <source>unknown language '%1' (en, de, ja, sv)</source>
+        <translation>okänt språk '%1' (en, de, ja, sv)</translation>
+    </message>
+    <message>
+        <source>--screenshot needs --quit-after</source>
+        <translation>--screenshot behöver --quit-after</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,102 @@
+#include "widgets/behaviour_panel.h"
+
+#include <QCoreApplication>
+#include <QEvent>
+#include <QHeaderView>
+#include <QVBoxLayout>
+
+namespace ag {
+
+QString StateDisplayName(BehaviourState state) {
+  switch (state) {
+    case BehaviourState::kIdle: return BehaviourPanel::tr("Idle");
+    case BehaviourState::kTrackHead: return BehaviourPanel::tr("Tracking the head");
+    case BehaviourState::kWaitSteadyGaze: return BehaviourPanel::tr("Waiting for a steady gaze");
+    case BehaviourState::kToLineStart: return BehaviourPanel::tr("Moving to the gaze line");
+    case BehaviourState::kSearchLine: return BehaviourPanel::tr("Searching the gaze line");
+    case BehaviourState::kShowObject: return BehaviourPanel::tr("Showing the object");
+    case BehaviourState::kReturnToFace: return BehaviourPanel::tr("Returning to the face");
+  }
+  return QString();
+}
+
+QString EventDisplayName(const std::string& name) {
+  if (name.rfind("state:", 0) == 0) {
+    for (int i = 0; i <= static_cast<int>(BehaviourState::kReturnToFace); ++i) {
+      const auto state = static_cast<BehaviourState>(i);
+      if (name.substr(6) == BehaviourStateName(state))
+        return BehaviourPanel::tr("state: %1").arg(StateDisplayName(state));
+    }
+  }
+  if (name == "steady_gaze_on") return BehaviourPanel::tr("steady gaze");
+  if (name == "steady_gaze_off") return BehaviourPanel::tr("gaze no longer steady");
+  if (name == "motion_onset") return BehaviourPanel::tr("motion onset");
+  if (name == "motion_done") return BehaviourPanel::tr("motion done");
+  if (name == "search_started") return BehaviourPanel::tr("search started");
+  if (name == "object_found") return BehaviourPanel::tr("object found");
+  if (name == "ik_limit") return BehaviourPanel::tr("joint limit");
+  if (name == "watchdog_hold") return BehaviourPanel::tr("watchdog: holding");
+  if (name == "settle_timeout") return BehaviourPanel::tr("settle timeout");
+  if (name == "manual_on") return BehaviourPanel::tr("manual control");
+  if (name == "manual_off") return BehaviourPanel::tr("behaviour in control");
+  if (name == "emergency_stop") return BehaviourPanel::tr("motors stopped");
+  if (name == "error") return BehaviourPanel::tr("error");
+  return QString::fromStdString(name);
+}
+
+BehaviourPanel::BehaviourPanel(QWidget* parent)
+    : QWidget(parent), state_(new QLabel(this)), table_(new QTableWidget(0, 3, this)) {
+  QFont big = state_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.4);
+  big.setBold(true);
+  state_->setFont(big);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(state_);
+  layout->addWidget(table_, 1);
+  Retranslate();
+}
+
+void BehaviourPanel::SetState(BehaviourState state) {
+  current_ = state;
+  state_->setText(StateDisplayName(state));
+}
+
+void BehaviourPanel::AddEvent(const EngineEvent& event) {
+  const int row = table_->rowCount();
+  table_->insertRow(row);
+  table_->setItem(row, 0, new QTableWidgetItem(QString::number(event.t_s, 'f', 2)));
+  auto* name = new QTableWidgetItem(EventDisplayName(event.name));
+  name->setData(Qt::UserRole, QString::fromStdString(event.name));
+  if (event.name == "error" || event.name == "emergency_stop") name->setForeground(Qt::red);
+  if (event.name == "object_found") name->setForeground(QColor(0, 140, 0));
+  table_->setItem(row, 1, name);
+  table_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(event.detail)));
+  table_->scrollToBottom();
+}
+
+void BehaviourPanel::Clear() {
+  table_->setRowCount(0);
+  SetState(BehaviourState::kIdle);
+}
+
+void BehaviourPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) Retranslate();
+  QWidget::changeEvent(event);
+}
+
+void BehaviourPanel::Retranslate() {
+  table_->setHorizontalHeaderLabels({tr("t (s)"), tr("event"), tr("detail")});
+  SetState(current_);
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    QTableWidgetItem* item = table_->item(row, 1);
+    item->setText(EventDisplayName(item->data(Qt::UserRole).toString().toStdString()));
+  }
+}
+
+}  // namespace ag

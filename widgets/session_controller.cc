@@ -1,0 +1,168 @@
+#include "widgets/session_controller.h"
+
+#include <QMetaObject>
+#include <QPointer>
+
+#include "core/pipeline/camera_session.h"
+#include "core/pipeline/replay_session.h"
+#include "core/pipeline/sim_session.h"
+#include "core/sim/scenario.h"
+#include "core/util/logging.h"
+
+namespace ag {
+
+SessionController::SessionController(CoreBridge* bridge, QObject* parent)
+    : QObject(parent), bridge_(bridge) {
+  connect(&mode_timer_, &QTimer::timeout, this, [this] { PollMode(); });
+  mode_timer_.start(100);
+}
+
+SessionController::~SessionController() {
+  ++generation_;
+  if (load_thread_.joinable()) load_thread_.join();
+  Close();
+}
+
+void SessionController::SetSpeed(double factor) {
+  speed_ = factor;
+  if (runner_) runner_->SetSpeed(factor);
+}
+
+void SessionController::OpenScenario(const QString& path) {
+  const std::string p = path.toStdString(), face = face_photo_;
+  const EngineOptions options = options_;
+  Open(tr("scenario %1").arg(path), [p, face, options] {
+    SimRunOptions run;
+    run.engine = options;
+    return std::make_unique<SimSession>(sim::LoadScenario(p), face, run);
+  });
+}
+
+void SessionController::OpenRecording(const QString& dir) {
+  const std::string d = dir.toStdString(), face = face_photo_;
+  const EngineOptions options = options_;
+  Open(tr("recording %1").arg(dir),
+       [d, face, options] { return std::make_unique<ReplaySession>(d, face, options); });
+}
+
+void SessionController::OpenCameras(const OpenCvStereoSpec& spec, const QString& calibration) {
+  const std::string c = calibration.toStdString();
+  const EngineOptions options = options_;
+  Open(tr("cameras"),
+       [spec, c, options] { return std::make_unique<CameraSession>(spec, c, options); });
+}
+
+void SessionController::Open(const QString& description, Factory factory) {
+  Close();
+  loading_ = true;
+  const int generation = ++generation_;
+  emit loadingStarted(description);
+  QPointer<SessionController> self(this);
+  // Building a session loads the face photo, the scenario and the first renders (or opens
+  // devices): off the GUI thread, so the window stays live and shows progress.
+  if (load_thread_.joinable()) load_thread_.join();
+  load_thread_ = std::thread([self, generation, factory = std::move(factory)] {
+    std::shared_ptr<Session> made;
+    QString error;
+    try {
+      made = factory();
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QObject* target = self.data();
+    if (!target) return;
+    QMetaObject::invokeMethod(
+        target,
+        [self, generation, made, error]() mutable {
+          if (!self || generation != self->generation_) return;  // superseded or gone
+          self->loading_ = false;
+          if (!made) {
+            AG_LOG(ERROR) << "cannot open: " << error.toStdString();
+            emit self->openFailed(error);
+            return;
+          }
+          self->session_ = std::move(made);
+          self->runner_ = std::make_unique<SessionRunner>(self->session_.get(), self->speed_);
+          self->bridge_->SetFeed(SnapshotFeed::FromEngine(&self->session_->GetEngine()));
+          self->last_mode_ = -1;
+          AG_LOG(INFO) << "opened " << self->session_->Describe();
+          emit self->sessionOpened(self->session_.get());
+          emit self->manualChanged(false);
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void SessionController::Close() {
+  if (!session_) return;
+  emit sessionClosing();
+  bridge_->SetFeed(SnapshotFeed());
+  runner_.reset();  // joins the runner thread (and stops a live session)
+  session_.reset();
+  manual_target_.reset();
+  last_mode_ = -1;
+}
+
+void SessionController::Play() {
+  if (runner_) runner_->Play();
+}
+void SessionController::Pause() {
+  if (runner_) runner_->Pause();
+}
+void SessionController::Step() {
+  if (runner_) runner_->Step();
+}
+
+void SessionController::Stop() {
+  if (!session_) return;
+  if (runner_) runner_->Pause();
+  session_->GetEngine().EmergencyStop();
+  manual_target_ = session_->GetEngine().Controller().Setpoint();
+  emit manualChanged(true);
+}
+
+void SessionController::SetManual(bool manual) {
+  if (!session_) return;
+  Engine& engine = session_->GetEngine();
+  if (manual) {
+    const auto latest = engine.Latest();
+    manual_target_ = latest ? latest->joints : session_->HomeJoints();
+    engine.SetManualTarget(manual_target_);
+  } else {
+    manual_target_.reset();
+    engine.SetManualTarget(std::nullopt);
+  }
+  emit manualChanged(manual);
+}
+
+void SessionController::Jog(Joint joint, double delta_rad) {
+  if (!session_ || !manual_target_) return;
+  JointState target = *manual_target_;
+  const JointLimit& limit = session_->Kinematics().Geometry().limits[static_cast<int>(joint)];
+  target[joint] = std::clamp(target[joint] + delta_rad, limit.min_rad, limit.max_rad);
+  manual_target_ = target;
+  session_->GetEngine().SetManualTarget(target);
+}
+
+void SessionController::Home() {
+  if (!session_ || !manual_target_) return;
+  manual_target_ = session_->HomeJoints();
+  session_->GetEngine().SetManualTarget(manual_target_);
+}
+
+std::optional<SessionRunner::Mode> SessionController::Mode() const {
+  if (!runner_) return std::nullopt;
+  return runner_->GetMode();
+}
+
+void SessionController::PollMode() {
+  if (!runner_) return;
+  const int mode = static_cast<int>(runner_->GetMode());
+  if (mode == last_mode_) return;
+  last_mode_ = mode;
+  emit modeChanged(mode);
+  if (mode == static_cast<int>(SessionRunner::Mode::kFailed))
+    emit runFailed(QString::fromStdString(runner_->Error()));
+}
+
+}  // namespace ag

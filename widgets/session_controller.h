@@ -1,0 +1,83 @@
+// Owns the run the GUI shows: opens a session (a scenario, a recording, cameras) off the GUI
+// thread with progress feedback, drives it with a SessionRunner (play, pause, step, stop), hands
+// its engine to the CoreBridge, and carries out the motor panel's requests (manual control, jog,
+// home, stop). GUI thread only; nothing here waits on a worker except closing a run.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "core/pipeline/session.h"
+#include "core/pipeline/session_runner.h"
+#include "core/sensors/opencv_camera_source.h"
+#include "widgets/core_bridge.h"
+
+namespace ag {
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  using Factory = std::function<std::unique_ptr<Session>()>;
+
+  SessionController(CoreBridge* bridge, QObject* parent = nullptr);
+  ~SessionController() override;
+
+  void SetOptions(const EngineOptions& options) { options_ = options; }
+  void SetFacePhotoPath(const std::string& path) { face_photo_ = path; }
+  void SetSpeed(double factor);
+
+  // Each builds the session on a worker thread; sessionOpened or openFailed follows.
+  void OpenScenario(const QString& path);
+  void OpenRecording(const QString& dir);
+  void OpenCameras(const OpenCvStereoSpec& spec, const QString& calibration_path);
+  void Open(const QString& description, Factory factory);
+  void Close();
+
+  void Play();
+  void Pause();
+  void Step();
+  void Stop();  // stops the motors and pauses
+
+  void SetManual(bool manual);
+  void Jog(Joint joint, double delta_rad);
+  void Home();
+
+  Session* CurrentSession() const { return session_.get(); }
+  bool Loading() const { return loading_; }
+  std::optional<SessionRunner::Mode> Mode() const;
+  bool Stepped() const { return session_ && session_->Stepped(); }
+
+ signals:
+  void loadingStarted(const QString& what);
+  void sessionOpened(ag::Session* session);
+  void openFailed(const QString& message);
+  void sessionClosing();
+  void modeChanged(int mode);  // SessionRunner::Mode
+  void runFailed(const QString& message);
+  void manualChanged(bool manual);
+
+ private:
+  void PollMode();
+
+  CoreBridge* bridge_;
+  EngineOptions options_;
+  std::string face_photo_;
+  double speed_ = 1.0;
+  std::shared_ptr<Session> session_;  // shared only to cross from the loading thread
+  std::unique_ptr<SessionRunner> runner_;
+  std::optional<JointState> manual_target_;
+  QTimer mode_timer_;
+  int last_mode_ = -1;
+  bool loading_ = false;
+  int generation_ = 0;  // drops the result of a load that was superseded
+  std::thread load_thread_;
+};
+
+}  // namespace ag

@@ -47,6 +47,8 @@ void CoreBridge::SetFeed(SnapshotFeed feed) {
   latest_.reset();
   history_.clear();
   events_.clear();
+  chart_.clear();
+  have_chart_frame_ = false;
   last_history_frame_ = ~0ull;
   have_state_ = false;
   emit reset();
@@ -93,6 +95,15 @@ void CoreBridge::PollCharts() {
   if (newest == last_history_frame_ && h.size() == history_.size()) return;
   last_history_frame_ = newest;
   history_ = std::move(h);
+  for (const auto& s : history_) {
+    if (have_chart_frame_ && s->frame <= last_chart_frame_) continue;
+    have_chart_frame_ = true;
+    last_chart_frame_ = s->frame;
+    chart_.push_back({s->t_s, s->zdf, s->sigma.sigma_yaw_deg, s->sigma.sigma_pitch_deg,
+                      s->sigma.steady, s->state});
+  }
+  while (!chart_.empty() && chart_.back().t_s - chart_.front().t_s > chart_span_s_)
+    chart_.pop_front();
   emit historyChanged();
 }
 

@@ -7,7 +7,9 @@
 #include <QObject>
 #include <QTimer>
 
+#include <deque>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -30,6 +32,16 @@ struct SnapshotFeed {
   static SnapshotFeed FromEngine(const Engine* engine);
 };
 
+// The scalars the charts plot, one per frame: kept by the bridge for much longer than the engine's
+// snapshot history (which holds images), so the plots can show a whole run.
+struct ChartSample {
+  double t_s = 0.0;
+  std::optional<double> zdf;
+  double sigma_yaw_deg = 0.0, sigma_pitch_deg = 0.0;
+  bool steady = false;
+  BehaviourState state = BehaviourState::kIdle;
+};
+
 class CoreBridge : public QObject {
   Q_OBJECT
 
@@ -47,11 +59,15 @@ class CoreBridge : public QObject {
   std::shared_ptr<const Snapshot> Latest() const { return latest_; }
   const std::vector<std::shared_ptr<const Snapshot>>& History() const { return history_; }
   const std::vector<EngineEvent>& Events() const { return events_; }
+  // Every frame's chart scalars seen so far, oldest first, at most ChartSpanSeconds() long.
+  const std::deque<ChartSample>& Chart() const { return chart_; }
+  void SetChartSpanSeconds(double s) { chart_span_s_ = s; }
+  double ChartSpanSeconds() const { return chart_span_s_; }
 
  signals:
   void reset();
   void snapshotChanged(std::shared_ptr<const ag::Snapshot> snapshot);  // a new frame (~30 Hz)
-  void historyChanged();                                               // History() (~10 Hz)
+  void historyChanged();  // History() and Chart() (~10 Hz)
   void eventLogged(const ag::EngineEvent& event);                      // every new event
   void stateChanged(ag::BehaviourState state);
   void logMessage(int level, const QString& text);  // the core log (any thread, queued)
@@ -66,7 +82,11 @@ class CoreBridge : public QObject {
   std::shared_ptr<const Snapshot> latest_;
   std::vector<std::shared_ptr<const Snapshot>> history_;
   std::vector<EngineEvent> events_;
+  std::deque<ChartSample> chart_;
+  double chart_span_s_ = 60.0;
   std::uint64_t last_history_frame_ = ~0ull;
+  bool have_chart_frame_ = false;
+  std::uint64_t last_chart_frame_ = 0;
   bool have_state_ = false;
   BehaviourState state_ = BehaviourState::kIdle;
   int log_sink_ = -1;

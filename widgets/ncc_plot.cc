@@ -58,21 +58,18 @@ NccPlot::NccPlot(QWidget* parent) : QWidget(parent) {
   Retranslate();
 }
 
-void NccPlot::ShowHistory(const std::vector<std::shared_ptr<const Snapshot>>& history) {
+void NccPlot::ShowChart(const std::deque<ChartSample>& chart,
+                        const std::shared_ptr<const Snapshot>& latest) {
   QVector<QPointF> points;
-  points.reserve(static_cast<int>(history.size()));
-  for (const auto& s : history)
-    if (s->zdf) points.append(QPointF(s->t_s, *s->zdf));
+  points.reserve(static_cast<int>(chart.size()));
+  for (const ChartSample& c : chart)
+    if (c.zdf) points.append(QPointF(c.t_s, *c.zdf));
   ncc_time_->replace(points);
-  if (!history.empty()) {
-    const double t1 = history.back()->t_s;
-    time_x_->setRange(std::max(0.0, std::min(history.front()->t_s, t1 - 10.0)),
-                      std::max(t1, 1.0));
-  }
+  if (!chart.empty()) time_x_->setRange(chart.front().t_s, std::max(chart.back().t_s, 1.0));
   QVector<QPointF> curve;
   maximum_.reset();
-  if (!history.empty()) {
-    for (const auto& [d, score] : history.back()->ncc_curve) {
+  if (latest) {
+    for (const auto& [d, score] : latest->ncc_curve) {
       curve.append(QPointF(d, score));
       if (!maximum_ || score > maximum_->y()) maximum_ = QPointF(d, score);
     }
@@ -83,7 +80,7 @@ void NccPlot::ShowHistory(const std::vector<std::shared_ptr<const Snapshot>>& hi
   if (maximum_) max_marker_->append(*maximum_);
 }
 
-void NccPlot::Clear() { ShowHistory({}); }
+void NccPlot::Clear() { ShowChart({}, nullptr); }
 
 int NccPlot::TimePoints() const { return ncc_time_->count(); }
 int NccPlot::DistancePoints() const { return ncc_distance_->count(); }

@@ -9,10 +9,13 @@
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 
+#include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/pipeline/snapshot.h"
+#include "widgets/core_bridge.h"
 
 namespace ag {
 
@@ -22,7 +25,8 @@ class NccPlot : public QWidget {
  public:
   explicit NccPlot(QWidget* parent = nullptr);
 
-  void ShowHistory(const std::vector<std::shared_ptr<const Snapshot>>& history);
+  // NCC against time from the chart samples; NCC against distance from the newest snapshot.
+  void ShowChart(const std::deque<ChartSample>& chart, const std::shared_ptr<const Snapshot>& latest);
   void Clear();
 
   // For tests and the status line.

@@ -2,6 +2,7 @@
 
 #include <QEvent>
 #include <QVBoxLayout>
+#include <QtCharts/QLegendMarker>
 
 #include <algorithm>
 
@@ -60,29 +61,26 @@ void SigmaPlot::SetThresholds(const SteadyGazeOptions& options) {
       QVector<QPointF>{{t0, options.pitch_threshold_deg}, {t1, options.pitch_threshold_deg}});
 }
 
-void SigmaPlot::ShowHistory(const std::vector<std::shared_ptr<const Snapshot>>& history) {
+void SigmaPlot::ShowChart(const std::deque<ChartSample>& chart) {
   QVector<QPointF> yaw, pitch, upper, lower;
   steady_points_ = 0;
-  for (const auto& s : history) {
-    const double t = s->t_s;
-    yaw.append(QPointF(t, std::min(s->sigma.sigma_yaw_deg, kYMaxDeg)));
-    pitch.append(QPointF(t, std::min(s->sigma.sigma_pitch_deg, kYMaxDeg)));
-    upper.append(QPointF(t, s->sigma.steady ? kYMaxDeg : 0.0));
+  for (const ChartSample& c : chart) {
+    const double t = c.t_s;
+    yaw.append(QPointF(t, std::min(c.sigma_yaw_deg, kYMaxDeg)));
+    pitch.append(QPointF(t, std::min(c.sigma_pitch_deg, kYMaxDeg)));
+    upper.append(QPointF(t, c.steady ? kYMaxDeg : 0.0));
     lower.append(QPointF(t, 0.0));
-    steady_points_ += s->sigma.steady;
+    steady_points_ += c.steady;
   }
   yaw_->replace(yaw);
   pitch_->replace(pitch);
   steady_upper_->replace(upper);
   steady_lower_->replace(lower);
-  if (!history.empty()) {
-    const double t1 = history.back()->t_s;
-    x_->setRange(std::max(0.0, std::min(history.front()->t_s, t1 - 10.0)), std::max(t1, 1.0));
-  }
+  if (!chart.empty()) x_->setRange(chart.front().t_s, std::max(chart.back().t_s, 1.0));
   SetThresholds(options_);
 }
 
-void SigmaPlot::Clear() { ShowHistory({}); }
+void SigmaPlot::Clear() { ShowChart({}); }
 
 int SigmaPlot::Points() const { return yaw_->count(); }
 
@@ -97,6 +95,9 @@ void SigmaPlot::Retranslate() {
   y_->setTitleText(tr("sigma (deg)"));
   yaw_->setName(tr("sigma yaw"));
   pitch_->setName(tr("sigma pitch"));
+  // The thresholds are drawn in their series' colours; the legend keeps to the three curves.
+  for (QLineSeries* limit : {yaw_limit_, pitch_limit_})
+    for (QLegendMarker* m : view_->chart()->legend()->markers(limit)) m->setVisible(false);
   yaw_limit_->setName(tr("yaw threshold"));
   pitch_limit_->setName(tr("pitch threshold"));
   steady_->setName(tr("steady"));

@@ -9,11 +9,13 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
+#include <deque>
 #include <memory>
 #include <vector>
 
 #include "core/estimation/steady_gaze.h"
 #include "core/pipeline/snapshot.h"
+#include "widgets/core_bridge.h"
 
 namespace ag {
 
@@ -24,7 +26,7 @@ class SigmaPlot : public QWidget {
   explicit SigmaPlot(QWidget* parent = nullptr);
 
   void SetThresholds(const SteadyGazeOptions& options);
-  void ShowHistory(const std::vector<std::shared_ptr<const Snapshot>>& history);
+  void ShowChart(const std::deque<ChartSample>& chart);
   void Clear();
 
   int Points() const;

@@ -202,8 +202,8 @@ void MainWindow::Wire() {
             motors_->ShowJoints(s->joints, s->zoom);
           });
   connect(&bridge_, &CoreBridge::historyChanged, this, [this] {
-    ncc_->ShowHistory(bridge_.History());
-    sigma_->ShowHistory(bridge_.History());
+    ncc_->ShowChart(bridge_.Chart(), bridge_.Latest());
+    sigma_->ShowChart(bridge_.Chart());
   });
   connect(&bridge_, &CoreBridge::eventLogged, behaviour_, &BehaviourPanel::AddEvent);
   connect(&bridge_, &CoreBridge::stateChanged, this, [this](BehaviourState state) {
@@ -328,8 +328,8 @@ void MainWindow::RefreshAll() {
     stereo_->ShowSnapshot(s);
     scene_->ShowSnapshot(s);
   }
-  ncc_->ShowHistory(bridge_.History());
-  sigma_->ShowHistory(bridge_.History());
+  ncc_->ShowChart(bridge_.Chart(), bridge_.Latest());
+  sigma_->ShowChart(bridge_.Chart());
   scene_->Render();
 }
 

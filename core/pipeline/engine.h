@@ -35,7 +35,9 @@ struct EngineOptions {
   HeadControllerOptions control;
   SafetyOptions safety;
   double control_rate_hz = 100.0;  // the control loop's fixed rate (100-200 Hz)
-  std::size_t history = 300;       // snapshots kept (10 s at 30 Hz)
+  // Snapshots kept: 3 s at 30 Hz, ~40 MB of 320x240 images. The GUI polls it at 10 Hz and keeps
+  // its own long chart series (widgets/core_bridge.h).
+  std::size_t history = 90;
   bool Check() const;
 };
 

@@ -54,6 +54,33 @@ class CoreBridgeTest : public QObject {
     QCOMPARE(bridge.History().size(), std::size_t(3));
   }
 
+  void ChartKeepsMoreThanTheEngineHistory() {
+    std::vector<std::shared_ptr<const Snapshot>> history;  // the engine keeps the last 3
+    std::uint64_t frame = 0;
+    SnapshotFeed feed;
+    feed.latest = [&] { return history.empty() ? nullptr : history.back(); };
+    feed.history = [&] { return history; };
+    feed.events = [] { return std::vector<EngineEvent>{}; };
+    CoreBridge bridge;
+    bridge.SetChartSpanSeconds(1.0);
+    bridge.SetFeed(feed);
+    for (int poll = 0; poll < 20; ++poll) {
+      for (int k = 0; k < 2; ++k) {  // two new frames between polls
+        ++frame;
+        history.push_back(testing::MakeSnapshot(frame, frame / 30.0, BehaviourState::kTrackHead,
+                                                0.01 * frame));
+        if (history.size() > 3) history.erase(history.begin());
+      }
+      bridge.PollNow();
+    }
+    // Every frame once, in order, none twice; trimmed to the 1 s span (31 samples at 30 Hz).
+    const auto& chart = bridge.Chart();
+    QCOMPARE(static_cast<int>(chart.size()), 31);
+    for (std::size_t i = 1; i < chart.size(); ++i)
+      QVERIFY(std::abs(chart[i].t_s - chart[i - 1].t_s - 1.0 / 30) < 1e-9);
+    QVERIFY(std::abs(chart.back().t_s - 40.0 / 30) < 1e-9);
+  }
+
   void TimersPollWithoutBeingAsked() {
     auto snap = testing::MakeSnapshot(7, 0.2, BehaviourState::kIdle, std::nullopt);
     SnapshotFeed feed;

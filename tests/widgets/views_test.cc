@@ -90,32 +90,32 @@ class ViewsTest : public QObject {
     QCOMPARE(view.ViewZoom(), 1.0);
   }
 
-  void NccPlotTakesTheHistoryAndMarksTheMaximum() {
+  void NccPlotTakesTheChartAndMarksTheMaximum() {
     NccPlot plot;
-    std::vector<std::shared_ptr<const Snapshot>> history;
+    std::deque<ChartSample> chart;
     for (int i = 0; i < 30; ++i)
-      history.push_back(testing::MakeSnapshot(i, i / 30.0, BehaviourState::kTrackHead,
-                                              i % 3 ? std::optional<double>(0.4) : std::nullopt));
+      chart.push_back({i / 30.0, i % 3 ? std::optional<double>(0.4) : std::nullopt, 1, 1, false,
+                       BehaviourState::kTrackHead});
     const HeadKinematics kin(HeadGeometry::Default());
     Eigen::Vector3d p;
-    history.push_back(SearchSnapshot(kin, &p));
-    plot.ShowHistory(history);
-    QCOMPARE(plot.TimePoints(), 21);  // 20 of the 30 have an NCC, and the search frame
+    const auto search = SearchSnapshot(kin, &p);
+    plot.ShowChart(chart, search);
+    QCOMPARE(plot.TimePoints(), 20);  // 20 of the 30 have an NCC
     QCOMPARE(plot.DistancePoints(), 21);
     QVERIFY(plot.Maximum().has_value());
     QCOMPARE(plot.Maximum()->y(), 0.8);
-    QVERIFY(std::abs(plot.Maximum()->x() - history.back()->ncc_curve[10].first) < 1e-12);
+    QVERIFY(std::abs(plot.Maximum()->x() - search->ncc_curve[10].first) < 1e-12);
     plot.Clear();
     QCOMPARE(plot.TimePoints(), 0);
   }
 
   void SigmaPlotShadesTheSteadyPeriods() {
     SigmaPlot plot;
-    std::vector<std::shared_ptr<const Snapshot>> history;
+    std::deque<ChartSample> chart;
     for (int i = 0; i < 90; ++i)
-      history.push_back(testing::MakeSnapshot(i, i / 30.0, BehaviourState::kWaitSteadyGaze, 0.3,
-                                              i < 60 ? 8.0 : 2.0, 1.0, i >= 60));
-    plot.ShowHistory(history);
+      chart.push_back({i / 30.0, 0.3, i < 60 ? 8.0 : 2.0, 1.0, i >= 60,
+                       BehaviourState::kWaitSteadyGaze});
+    plot.ShowChart(chart);
     QCOMPARE(plot.Points(), 90);
     QCOMPARE(plot.SteadyPoints(), 30);
   }

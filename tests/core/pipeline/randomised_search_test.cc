@@ -1,6 +1,6 @@
 // 50 randomised variants of look_at_cup (person and cup positions, gaze-sensor noise, seed; the
 // same as `./build/bench/search_sweep --variants 50`). The issue asks for 95%; the fast search
-// reaches 37 of 50 (74%) today, so this test guards that level against regressions (at least 36)
+// reaches 39 of 50 (78%) today, so this test guards that level against regressions (at least 38)
 // until the search is improved: the misses are ZDF peaks on the person's own chest near the start
 // of the segment and on the table around the cup (docs/report.md).
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ TEST(RandomisedSearchTest, FastSearchFindsTheCupInMostVariants) {
   }
   std::printf("fast search: %d of %d variants found the cup within 3 cm\n", found, kVariants);
   RecordProperty("found", found);
-  EXPECT_GE(found, 36);  // measured 37; the issue's target is 48 (95%)
+  EXPECT_GE(found, 38);  // measured 39; the issue's target is 48 (95%)
 }
 
 }  // namespace

@@ -377,6 +377,10 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
+    <message>
+        <source>%1 of %2 s</source>
+        <translation>%1 von %2 s</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>

@@ -377,6 +377,10 @@ or one side-by-side stream (a file or a device number):</source>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
+    <message>
+        <source>%1 of %2 s</source>
+        <translation>%1 / %2 秒</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>

@@ -377,6 +377,10 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>Log</source>
         <translation>Logg</translation>
     </message>
+    <message>
+        <source>%1 of %2 s</source>
+        <translation>%1 av %2 s</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>

@@ -13,6 +13,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include <cmath>
+
 namespace ag {
 namespace {
 
@@ -53,6 +55,10 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages,
   BuildMenus();
   status_label_ = new QLabel;
   statusBar()->addWidget(status_label_, 1);
+  run_progress_ = new QProgressBar;
+  run_progress_->setMaximumWidth(260);
+  run_progress_->setVisible(false);
+  statusBar()->addPermanentWidget(run_progress_);
   Wire();
   controller_.SetOptions(parameters_->Options());
   sigma_->SetThresholds(parameters_->Options().behaviour.steady);
@@ -200,6 +206,14 @@ void MainWindow::Wire() {
             stereo_->ShowSnapshot(s);
             scene_->ShowSnapshot(s);
             motors_->ShowJoints(s->joints, s->zoom);
+            const Session* session = controller_.CurrentSession();
+            if (session && session->Stepped() && std::isfinite(session->DurationSeconds())) {
+              run_progress_->setVisible(true);
+              run_progress_->setRange(0, static_cast<int>(session->DurationSeconds() * 10));
+              run_progress_->setValue(static_cast<int>(s->t_s * 10));
+              run_progress_->setFormat(tr("%1 of %2 s").arg(s->t_s, 0, 'f', 1)
+                                           .arg(session->DurationSeconds(), 0, 'f', 1));
+            }
           });
   connect(&bridge_, &CoreBridge::historyChanged, this, [this] {
     ncc_->ShowChart(bridge_.Chart(), bridge_.Latest());
@@ -248,6 +262,7 @@ void MainWindow::Wire() {
                                                       .arg(loading_what_, message));
   });
   connect(&controller_, &SessionController::sessionClosing, this, [this] {
+    run_progress_->setVisible(false);
     scene_->SetWorld(nullptr);
     motors_->SetEnabledForRun(false);
   });

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QMainWindow>
+#include <QProgressBar>
 #include <QProgressDialog>
 #include <QSettings>
 
@@ -92,6 +93,7 @@ class MainWindow : public QMainWindow {
   QLabel* speed_label_;
   QLabel* state_label_;
   QLabel* status_label_;
+  QProgressBar* run_progress_;  // simulated or replayed time of a stepped run
   QProgressDialog* progress_ = nullptr;
   QString loading_what_;
 };

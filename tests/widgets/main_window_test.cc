@@ -73,6 +73,37 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->Scene()->TrueObjectCount() >= 2);  // the table and the cup
   }
 
+  void SyntheticSnapshotsThroughTheBridgeReachEveryView() {
+    std::vector<std::shared_ptr<const Snapshot>> history;
+    std::vector<EngineEvent> events;
+    SnapshotFeed feed;
+    feed.latest = [&] { return history.empty() ? nullptr : history.back(); };
+    feed.history = [&] { return history; };
+    feed.events = [&] { return events; };
+    window_->Bridge()->SetFeed(feed);
+    for (int i = 0; i < 40; ++i) {
+      auto s = testing::MakeSnapshot(i, i / 30.0, i < 20 ? BehaviourState::kTrackHead
+                                                         : BehaviourState::kSearchLine,
+                                     0.3 + 0.01 * i, 6.0 - 0.1 * i, 2.0, i >= 30);
+      s->search_line = GazeLine::FromPoints(Eigen::Vector3d(0, 0, 1.2), Eigen::Vector3d(0, -0.3, 0.6));
+      s->ncc_curve = {{0.3, 0.2}, {0.5, 0.7}, {0.7, 0.4}};
+      s->found_points_m = {Eigen::Vector3d(0, -0.2, 0.7)};
+      history.push_back(s);
+    }
+    events = {{0.0, "state:TrackHead", ""}, {0.66, "state:SearchLine", ""},
+              {1.2, "object_found", "d = 0.50 m"}};
+    window_->RefreshAll();
+    QCOMPARE(window_->StateText(), StateDisplayName(BehaviourState::kSearchLine));
+    QCOMPARE(window_->Behaviour()->EventCount(), 3);
+    QCOMPARE(window_->Ncc()->TimePoints(), 40);
+    QCOMPARE(window_->Ncc()->Maximum()->x(), 0.5);
+    QCOMPARE(window_->Sigma()->SteadyPoints(), 10);
+    QCOMPARE(window_->Scene()->CandidateCount(), 3);
+    QCOMPARE(window_->Scene()->FoundCount(), 1);
+    QVERIFY(window_->Stereo()->Caption().contains("39"));
+    QCOMPARE(static_cast<int>(window_->Stereo()->Left()->Overlay().candidates_px.size()), 3);
+  }
+
   void PauseHoldsAndStepAdvancesOneFrame() {
     window_->Controller()->SetSpeed(1.0);
     window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", true);

@@ -22,4 +22,10 @@ extern const char kRunUsage[];
 int ReplayCommand(const std::vector<std::string>& args);
 extern const char kReplayUsage[];
 
+int SkinChartCommand(const std::vector<std::string>& args);
+extern const char kSkinChartUsage[];
+
+int AttendCommand(const std::vector<std::string>& args);
+extern const char kAttendUsage[];
+
 }  // namespace ag::cli

@@ -18,11 +18,15 @@ void PrintUsage() {
             << "  landmarks    dlib face detection and 68 landmarks on an image\n"
             << "  render       render a scenario's stereo images and ground truth\n"
             << "  run          run a scenario through the engine and write a report\n"
-            << "  replay       feed a recording back through the engine\n\n"
+            << "  replay       feed a recording back through the engine\n"
+            << "  attend       motion + skin attention on one camera's images or video\n"
+            << "  skin-chart   build the skin chrominance chart from labelled pixels\n\n"
             << "  --help, --version\n\n"
             << ag::cli::kKinematicsUsage << "\n"
             << ag::cli::kLandmarksUsage << "\n"
-            << ag::cli::kRenderUsage;
+            << ag::cli::kRenderUsage << "\n"
+            << ag::cli::kAttendUsage << "\n"
+            << ag::cli::kSkinChartUsage;
 }
 
 }  // namespace
@@ -48,6 +52,8 @@ int main(int argc, char** argv) {
     if (command == "render") return ag::cli::RenderCommand(args);
     if (command == "run") return ag::cli::RunCommand(args);
     if (command == "replay") return ag::cli::ReplayCommand(args);
+    if (command == "attend") return ag::cli::AttendCommand(args);
+    if (command == "skin-chart") return ag::cli::SkinChartCommand(args);
     std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -21,6 +21,8 @@ std::optional<GazeMeasurement> SimulatedGazeSensor::Sample(long n) const {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);
   if (unit(rng) < noise.gaze_sensor_dropout) return std::nullopt;
+  if ((s.person.HeadOrigin() - world_.RobotHeadPoint()).norm() > noise.gaze_sensor_range_m)
+    return std::nullopt;
 
   // Confidence falls as the face turns away from the robot head (trackers lose the eyes beyond
   // ~60 deg) and varies a little from sample to sample.

@@ -273,6 +273,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
       s.noise.gaze_sensor_sigma_deg = n.Number("gaze_sensor_sigma_deg", 1.0, 0.0, 45.0);
       s.noise.gaze_sensor_head_sigma_m = n.Number("gaze_sensor_head_sigma_m", 0.005, 0.0, 1.0);
       s.noise.gaze_sensor_dropout = n.Number("gaze_sensor_dropout", 0.02, 0.0, 1.0);
+      s.noise.gaze_sensor_range_m = n.Number("gaze_sensor_range_m", 1.6, 0.1, 10.0);
     });
   }
   // Cross-references.

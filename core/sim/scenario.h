@@ -82,6 +82,9 @@ struct NoiseSpec {
   double gaze_sensor_sigma_deg = 1.0;  // gaze-sensor direction noise
   double gaze_sensor_head_sigma_m = 0.005;
   double gaze_sensor_dropout = 0.02;  // probability a 60 Hz sample is missing
+  // The gaze sensor's working range: no samples when the person's head is farther from the robot
+  // head than this (commercial trackers such as faceLAB work within about 0.5-1.5 m).
+  double gaze_sensor_range_m = 1.6;
 };
 
 struct Scenario {

@@ -1,0 +1,51 @@
+// The Kalman filter of the active-gaze paper (eq 13-14): the person's 3-D position as three
+// independent constant-velocity axes, process covariance Q = sigma_v [dt^4/4, dt^3/2; dt^3/2, dt^2]
+// per axis, and measurement deviations from the stereo field of view (Fig. 8): sigma_mx = w z /
+// (2 fx), sigma_my = h z / (2 fy), sigma_mz = b/4 (tan(gamma + theta) - tan(gamma - theta)) with
+// theta = atan(w / (2 fx)) and gamma = atan(2 z / b). Not thread-safe.
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+namespace ag {
+
+struct KalmanOptions {
+  double sigma_v = 4.0;  // the paper's sigma_v: process noise, (m/s^2)^2 (a person's accelerations)
+  bool Check() const { return sigma_v > 0; }
+};
+
+class ConstantVelocityKalman3 {
+ public:
+  explicit ConstantVelocityKalman3(const KalmanOptions& options = {});
+
+  bool Initialised() const { return initialised_; }
+  // Starts at a measurement with zero velocity (velocity variance `velocity_sigma`^2).
+  void Reset(const Eigen::Vector3d& position_m, const Eigen::Vector3d& sigma_m,
+             double velocity_sigma_m_s = 1.0);
+  void Predict(double dt_s);
+  // Per-axis measurement standard deviations (m). A non-finite measurement is ignored (false).
+  bool Update(const Eigen::Vector3d& measurement_m, const Eigen::Vector3d& sigma_m);
+
+  Eigen::Vector3d Position() const;
+  Eigen::Vector3d Velocity() const;
+  Eigen::Vector3d PositionSigma() const;
+  // Where the filter expects the person dt ahead, without changing its state.
+  Eigen::Vector3d PredictedPosition(double dt_s) const { return Position() + Velocity() * dt_s; }
+
+ private:
+  struct Axis {
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();  // position, velocity
+    Eigen::Matrix2d p = Eigen::Matrix2d::Identity();
+  };
+  KalmanOptions options_;
+  std::array<Axis, 3> axes_;
+  bool initialised_ = false;
+};
+
+// Fig. 8's measurement standard deviations for a point at depth z (m) seen by the stereo pair.
+Eigen::Vector3d FieldOfViewMeasurementSigmas(double z_m, int width, int height, double fx,
+                                             double fy, double baseline_m);
+
+}  // namespace ag

@@ -60,8 +60,23 @@ void HeadController::Tick(double t, double dt) {
   // Per joint: the fastest speed that still stops at the target, limited by the acceleration.
   Eigen::Vector4d q = setpoint_.AsVector();
   const Eigen::Vector4d goal = target->joints.AsVector();
+  const Eigen::Vector4d rates(target->rates.pan_rad_s, target->rates.tilt_rad_s,
+                              target->rates.left_vergence_rad_s, target->rates.right_vergence_rad_s);
   for (int i = 0; i < kNumJoints; ++i) {
     const double vmax = options_.max_velocity_rad_s[i], amax = options_.max_acceleration_rad_s2[i];
+    if (target->velocity_mode[i]) {
+      const double v_des = std::isfinite(rates(i)) ? std::clamp(rates(i), -vmax, vmax) : 0.0;
+      velocity_(i) += std::clamp(v_des - velocity_(i), -amax * dt, amax * dt);
+      q(i) += velocity_(i) * dt;
+      if (options_.velocity_limits) {
+        const JointLimit& l = (*options_.velocity_limits)[i];
+        if (q(i) <= l.min_rad || q(i) >= l.max_rad) {
+          q(i) = std::clamp(q(i), l.min_rad, l.max_rad);
+          velocity_(i) = 0.0;
+        }
+      }
+      continue;
+    }
     const double e = goal(i) - q(i);
     const double v_des = std::copysign(std::min(vmax, BrakingSpeed(std::abs(e), amax, dt)), e);
     velocity_(i) += std::clamp(v_des - velocity_(i), -amax * dt, amax * dt);

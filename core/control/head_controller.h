@@ -16,12 +16,20 @@ namespace ag {
 struct JointTarget {
   JointState joints;
   double t_s = 0.0;  // when the behaviour issued it
+  // Joints driven by velocity instead of position (the attention tracker's pan and tilt velocity
+  // controllers, section 3.4): the controller ramps to `rates` within the acceleration limit and
+  // ignores `joints` for them.
+  std::array<bool, kNumJoints> velocity_mode = {false, false, false, false};
+  JointRates rates;
 };
 
 struct HeadControllerOptions {
   double watchdog_s = 0.2;  // hold the head when the newest target is older than this
   std::array<double, kNumJoints> max_velocity_rad_s = {3.5, 3.5, 5.0, 5.0};
   std::array<double, kNumJoints> max_acceleration_rad_s2 = {18.0, 18.0, 35.0, 35.0};
+  // Velocity-driven joints stop at these (no wind-up past what the safety layer lets through);
+  // unset: no limit here. The engine sets them to the safety layer's ranges.
+  std::optional<std::array<JointLimit, kNumJoints>> velocity_limits;
   bool Check() const;
 };
 

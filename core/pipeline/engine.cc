@@ -7,6 +7,16 @@
 #include "core/util/logging.h"
 
 namespace ag {
+namespace {
+
+HeadControllerOptions WithVelocityLimits(HeadControllerOptions o, const SafeMotorDriver& safe) {
+  std::array<JointLimit, kNumJoints> limits;
+  for (int j = 0; j < kNumJoints; ++j) limits[j] = safe.SafeRange(static_cast<Joint>(j));
+  o.velocity_limits = limits;
+  return o;
+}
+
+}  // namespace
 
 bool EngineOptions::Check() const {
   return behaviour.Check() && control.Check() && safety.Check() && control_rate_hz >= 10 &&
@@ -98,7 +108,7 @@ Engine::Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
       clock_(clock),
       options_(options),
       safe_(motors, kinematics, options.safety),
-      controller_(&safe_, options.control),
+      controller_(&safe_, WithVelocityLimits(options.control, safe_)),
       behaviour_(kinematics, camera, options.behaviour) {
   THROW_CHECK_MSG(options_.Check(), "invalid engine options");
   THROW_CHECK_MSG(source_ && gaze_ && clock_,

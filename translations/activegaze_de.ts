@@ -170,6 +170,26 @@
         <source>detail</source>
         <translation>Detail</translation>
     </message>
+    <message>
+        <source>Gaining attention</source>
+        <translation>Aufmerksamkeit wird gewonnen</translation>
+    </message>
+    <message>
+        <source>Tracking the person</source>
+        <translation>Person wird verfolgt</translation>
+    </message>
+    <message>
+        <source>attention: a person</source>
+        <translation>Aufmerksamkeit: eine Person</translation>
+    </message>
+    <message>
+        <source>person lost</source>
+        <translation>Person verloren</translation>
+    </message>
+    <message>
+        <source>gaze measurements lost</source>
+        <translation>Blickmessung verloren</translation>
+    </message>
 </context>
 <context>
     <name>ag::ImageView</name>

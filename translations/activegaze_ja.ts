@@ -170,6 +170,26 @@
         <source>detail</source>
         <translation>詳細</translation>
     </message>
+    <message>
+        <source>Gaining attention</source>
+        <translation>注意を向けています</translation>
+    </message>
+    <message>
+        <source>Tracking the person</source>
+        <translation>人物を追跡中</translation>
+    </message>
+    <message>
+        <source>attention: a person</source>
+        <translation>注意: 人物を検出</translation>
+    </message>
+    <message>
+        <source>person lost</source>
+        <translation>人物を見失いました</translation>
+    </message>
+    <message>
+        <source>gaze measurements lost</source>
+        <translation>視線計測が途絶えました</translation>
+    </message>
 </context>
 <context>
     <name>ag::ImageView</name>

@@ -170,6 +170,26 @@
         <source>detail</source>
         <translation>detalj</translation>
     </message>
+    <message>
+        <source>Gaining attention</source>
+        <translation>Fångar uppmärksamhet</translation>
+    </message>
+    <message>
+        <source>Tracking the person</source>
+        <translation>Följer personen</translation>
+    </message>
+    <message>
+        <source>attention: a person</source>
+        <translation>uppmärksamhet: en person</translation>
+    </message>
+    <message>
+        <source>person lost</source>
+        <translation>personen borta</translation>
+    </message>
+    <message>
+        <source>gaze measurements lost</source>
+        <translation>blickmätningen förlorad</translation>
+    </message>
 </context>
 <context>
     <name>ag::ImageView</name>

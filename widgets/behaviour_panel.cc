@@ -16,13 +16,15 @@ QString StateDisplayName(BehaviourState state) {
     case BehaviourState::kSearchLine: return BehaviourPanel::tr("Searching the gaze line");
     case BehaviourState::kShowObject: return BehaviourPanel::tr("Showing the object");
     case BehaviourState::kReturnToFace: return BehaviourPanel::tr("Returning to the face");
+    case BehaviourState::kAttention: return BehaviourPanel::tr("Gaining attention");
+    case BehaviourState::kTrackPerson: return BehaviourPanel::tr("Tracking the person");
   }
   return QString();
 }
 
 QString EventDisplayName(const std::string& name) {
   if (name.rfind("state:", 0) == 0) {
-    for (int i = 0; i <= static_cast<int>(BehaviourState::kReturnToFace); ++i) {
+    for (int i = 0; i <= static_cast<int>(BehaviourState::kTrackPerson); ++i) {
       const auto state = static_cast<BehaviourState>(i);
       if (name.substr(6) == BehaviourStateName(state))
         return BehaviourPanel::tr("state: %1").arg(StateDisplayName(state));
@@ -41,6 +43,9 @@ QString EventDisplayName(const std::string& name) {
   if (name == "manual_off") return BehaviourPanel::tr("behaviour in control");
   if (name == "emergency_stop") return BehaviourPanel::tr("motors stopped");
   if (name == "error") return BehaviourPanel::tr("error");
+  if (name == "attention") return BehaviourPanel::tr("attention: a person");
+  if (name == "person_lost") return BehaviourPanel::tr("person lost");
+  if (name == "gaze_lost") return BehaviourPanel::tr("gaze measurements lost");
   return QString::fromStdString(name);
 }
 

@@ -114,6 +114,17 @@ void ImageView::DrawOverlay(QPainter* painter) const {
     painter->setPen(QPen(QColor(0, 255, 255), 1.5));
     painter->drawPath(path);
   }
+  // Attention: the particles (yellow) and their centroid (magenta when a person is present).
+  painter->setPen(Qt::NoPen);
+  painter->setBrush(QColor(255, 230, 0, 150));
+  for (const auto& p : overlay_.particles_px) painter->drawEllipse(at(p), 1.2, 1.2);
+  if (overlay_.attention_px) {
+    painter->setPen(QPen(overlay_.person_present ? QColor(255, 0, 255) : QColor(120, 120, 255), 2));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawEllipse(at(*overlay_.attention_px), 7.0, 7.0);
+    painter->drawText(at(*overlay_.attention_px) + QPointF(9, -9),
+                      QString("p_o %1").arg(overlay_.p_o, 0, 'f', 2));
+  }
   painter->setPen(Qt::NoPen);
   for (const auto& [px, score] : overlay_.candidates_px) {
     painter->setBrush(ScoreColour(score, score_min_, score_max_));

@@ -25,6 +25,10 @@ const char* BehaviourStateName(BehaviourState s) {
       return "ShowObject";
     case BehaviourState::kReturnToFace:
       return "ReturnToFace";
+    case BehaviourState::kAttention:
+      return "Attention";
+    case BehaviourState::kTrackPerson:
+      return "TrackPerson";
   }
   return "?";
 }
@@ -38,14 +42,21 @@ bool BehaviourOptions::Check() const {
          line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
          fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
-         joint_margin_rad >= 0 && settle_timeout_s > 0;
+         joint_margin_rad >= 0 && settle_timeout_s > 0 && person.Check() &&
+         attention_hold_s >= 0 && lost_hold_s > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
                      const BehaviourOptions& options)
     : kinematics_(kinematics), camera_(camera), options_(options), detector_(options.steady) {
   THROW_CHECK_MSG(options_.Check(), "invalid behaviour options");
+  if (!options_.skin_chart_path.empty()) {
+    person_ = std::make_unique<PersonTracker>(
+        kinematics_, camera_, SkinChart::Load(options_.skin_chart_path), options_.person);
+  }
 }
+
+Behaviour::~Behaviour() = default;
 
 void Behaviour::AddEvent(double t, const std::string& name, const std::string& detail) {
   events_.push_back({t, name, detail});
@@ -150,8 +161,8 @@ void Behaviour::FinishSearch(double t, double found_d, double score) {
   Enter(BehaviourState::kShowObject, t);
 }
 
-std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
-                                             const std::vector<GazeSample>& gaze) {
+std::optional<JointState> Behaviour::GazeStep(const StereoFrame& frame,
+                                              const std::vector<GazeSample>& gaze) {
   const double t = frame.t_s;
   now_s_ = t;
   for (const GazeSample& g : gaze) {
@@ -176,9 +187,6 @@ std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
   last_zdf_ = CentreZdf(left, right, options_.zdf);
 
   switch (state_) {
-    case BehaviourState::kIdle:
-      if (face_m_) Enter(BehaviourState::kTrackHead, t);
-      break;
     case BehaviourState::kTrackHead:
     case BehaviourState::kWaitSteadyGaze: {
       if (steady && armed_) {
@@ -196,7 +204,9 @@ std::optional<JointState> Behaviour::OnFrame(const StereoFrame& frame,
 
   switch (state_) {
     case BehaviourState::kIdle:
-      return std::nullopt;
+    case BehaviourState::kAttention:
+    case BehaviourState::kTrackPerson:
+      return std::nullopt;  // OnFrame and AttentionStep drive these
     case BehaviourState::kTrackHead:
     case BehaviourState::kWaitSteadyGaze:
       return face_m_ ? Fixate(*face_m_, t) : target_joints_;

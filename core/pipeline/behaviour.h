@@ -7,6 +7,7 @@
 // thread owns it).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,6 +16,8 @@
 #include "core/estimation/steady_gaze.h"
 #include "core/geometry/camera_model.h"
 #include "core/geometry/head_ik.h"
+#include "core/control/head_controller.h"
+#include "core/pipeline/person_tracker.h"
 #include "core/sensors/camera_source.h"
 #include "core/vision/zdf.h"
 
@@ -27,7 +30,9 @@ enum class BehaviourState {
   kToLineStart,
   kSearchLine,
   kShowObject,
-  kReturnToFace
+  kReturnToFace,
+  kAttention,   // motion and skin in both cameras: starting to track (Fig. 9 process A)
+  kTrackPerson  // tracking the person in 3-D with motion, skin and the Kalman filter
 };
 const char* BehaviourStateName(BehaviourState state);
 
@@ -55,6 +60,11 @@ struct BehaviourOptions {
                                      // layer's margin), so the head can always settle on them
   double first_peak_margin = 0.01;   // fast search: the nearest peak within this of the best score
   double settle_timeout_s = 1.0;     // a move that has not settled by then counts as done
+  // Attention (Fig. 9 process A): on when a skin chart is given (empty path: no attention).
+  std::string skin_chart_path;
+  PersonTrackerOptions person;
+  double attention_hold_s = 0.2;  // p_o above threshold in both cameras this long -> Attention
+  double lost_hold_s = 1.0;       // person (or gaze) gone this long -> back to the default pose
   bool Check() const;
 };
 
@@ -84,9 +94,15 @@ class Behaviour {
   Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
             const BehaviourOptions& options);
 
+  Behaviour(const Behaviour&) = delete;
+  Behaviour& operator=(const Behaviour&) = delete;
+  ~Behaviour();
+
   // One frame, with the gaze samples that arrived since the previous one; returns the joint target
   // to pursue (nullopt: hold).
-  std::optional<JointState> OnFrame(const StereoFrame& frame, const std::vector<GazeSample>& gaze);
+  std::optional<JointTarget> OnFrame(const StereoFrame& frame, const std::vector<GazeSample>& gaze);
+  // What attention measured on the last frame (nullptr without a skin chart).
+  const PersonTrack* Person() const { return person_ ? &person_->Track() : nullptr; }
 
   BehaviourState State() const { return state_; }
   const std::vector<EngineEvent>& Events() const { return events_; }
@@ -100,6 +116,8 @@ class Behaviour {
 
  private:
   void Enter(BehaviourState state, double t);
+  std::optional<JointState> GazeStep(const StereoFrame& frame, const std::vector<GazeSample>& gaze);
+  std::optional<JointTarget> AttentionStep(const StereoFrame& frame);
   std::optional<JointState> Fixate(const Eigen::Vector3d& point, double t);
   bool Settled(const StereoFrame& frame);
   bool Reachable(const Eigen::Vector3d& point) const;
@@ -122,6 +140,9 @@ class Behaviour {
   double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)
   bool confirming_ = false;
+  std::unique_ptr<PersonTracker> person_;  // attention; null without a skin chart
+  std::optional<JointState> default_pose_;  // the head's pose on the first frame
+  std::optional<double> last_gaze_s_, present_since_s_, absent_since_s_;
 };
 
 }  // namespace ag

@@ -127,7 +127,7 @@ void Engine::Fail(const std::string& message) {
 void Engine::ProcessFrame(const StereoFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
   auto snap = std::make_shared<Snapshot>();
-  std::optional<JointState> target;
+  std::optional<JointTarget> target;
   std::optional<JointState> manual;
   {
     std::lock_guard<std::mutex> lock(manual_mutex_);
@@ -137,7 +137,11 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     const std::vector<GazeSample> gaze = gaze_->SamplesUntil(frame.t_s);
     const auto behaviour_start = std::chrono::steady_clock::now();
-    target = manual ? manual : behaviour_.OnFrame(frame, gaze);
+    if (manual) {
+      target = JointTarget{*manual, frame.t_s};
+    } else {
+      target = behaviour_.OnFrame(frame, gaze);
+    }
     snap->behaviour_ms = std::chrono::duration<double, std::milli>(
                              std::chrono::steady_clock::now() - behaviour_start)
                              .count();
@@ -155,8 +159,12 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     if (const auto face = behaviour_.Face()) snap->face_m = *face;
     for (const auto& s : behaviour_.Searches())
       if (s.completed) snap->found_points_m.push_back(s.found_point_m);
+    if (const PersonTrack* p = behaviour_.Person()) snap->person = *p;
   }
-  if (target) controller_.SetTarget({*target, frame.t_s});
+  if (target) {
+    target->t_s = frame.t_s;
+    controller_.SetTarget(*target);
+  }
   snap->frame = frame.index;
   snap->t_s = frame.t_s;
   snap->left = frame.left;  // frames are never written again after capture

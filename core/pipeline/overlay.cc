@@ -39,6 +39,13 @@ ImageOverlay OverlayFor(Eye eye, const Snapshot& s, const HeadKinematics& kin,
   for (const auto& p : s.found_points_m)
     if (auto px = ProjectWorld(camera_from_world, k, p)) o.found_px.push_back(*px);
   o.face_px = ProjectWorld(camera_from_world, k, s.face_m);
+  if (s.person) {
+    const AttentionEstimate& e = eye == Eye::kLeft ? s.person->left : s.person->right;
+    o.particles_px = eye == Eye::kLeft ? s.person->left_particles : s.person->right_particles;
+    o.attention_px = e.centroid_px;
+    o.p_o = e.p_o;
+    o.person_present = e.present;
+  }
   return o;
 }
 

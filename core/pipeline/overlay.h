@@ -23,6 +23,10 @@ struct ImageOverlay {
   std::vector<std::pair<Eigen::Vector2d, double>> candidates_px;  // (pixel, score)
   std::vector<Eigen::Vector2d> found_px;             // found objects
   std::optional<Eigen::Vector2d> face_px;            // the last face position
+  std::vector<Eigen::Vector2d> particles_px;         // attention: the particle filter's particles
+  std::optional<Eigen::Vector2d> attention_px;       // attention: the centroid
+  double p_o = 0.0;
+  bool person_present = false;
 };
 
 struct StereoOverlay {

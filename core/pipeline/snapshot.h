@@ -37,6 +37,7 @@ struct Snapshot {
   double behaviour_ms = 0.0;
   double vision_ms = 0.0;
   Eigen::Vector3d face_m = Eigen::Vector3d::Constant(std::nan(""));  // last face position seen
+  std::optional<PersonTrack> person;  // attention: p_o, centroids, particles, 3-D (with a chart)
 };
 
 }  // namespace ag

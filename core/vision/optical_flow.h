@@ -21,7 +21,7 @@ namespace ag {
 
 struct FlowOptions {
   double patch_px = 4.0;         // grid spacing at 320 px width (80x60 for 320x240); scaled
-  double window_sigma_px = 3.0;  // Gaussian LK window at 320 px width; scaled
+  double window_sigma_px = 2.0;  // Gaussian LK window at 320 px width; scaled
   int pyramid_levels = 3;        // coarse-to-fine levels (3: flows up to ~10 px/frame)
   double noise_sigma = 4.0;      // sigma_n: temporal-derivative noise, grey levels
   double prior_sigma_px = 8.0;   // sigma_p: prior velocity std dev, px/frame (at 320 px)

@@ -34,14 +34,14 @@ TEST(BehaviourTest, TracksTheHeadSearchesOnSteadyGazeShowsAndReturns) {
     frame.right = image;
     const Eigen::Vector3d face(0.0, 1.22, 1.15);
     const Eigen::Vector3d gaze = GazeDirectionFromYawPitch(DegToRad(10), DegToRad(-40));
-    std::optional<JointState> target;
+    std::optional<JointTarget> target;
     double t = 0;
     for (int n = 0; n < 30 * 12; ++n, t = n / 30.0) {
       std::vector<GazeSample> samples;
       for (int k = 0; k < 2; ++k) samples.push_back({t + k / 60.0, face, gaze, 0.9});
       frame.index = n;
       frame.t_s = t;
-      if (target) frame.joints = *target;  // perfect motors: settled on every frame
+      if (target) frame.joints = target->joints;  // perfect motors: settled on every frame
       target = b.OnFrame(frame, samples);
       ASSERT_TRUE(n == 0 || target.has_value()) << "frame " << n;
     }
@@ -75,7 +75,11 @@ TEST(BehaviourTest, IdleWithoutGaze) {
   Behaviour b(kin, DefaultZoomCamera(), BehaviourOptions());
   StereoFrame frame;
   frame.left = frame.right = cv::Mat(240, 320, CV_8UC3, cv::Scalar(100, 100, 100));
-  EXPECT_FALSE(b.OnFrame(frame, {}).has_value());
+  frame.joints.pan_rad = 0.1;
+  // Idle holds the head at its default pose: where it was on the first frame.
+  const auto target = b.OnFrame(frame, {});
+  ASSERT_TRUE(target.has_value());
+  EXPECT_EQ(target->joints.AsVector(), frame.joints.AsVector());
   EXPECT_EQ(b.State(), BehaviourState::kIdle);
   BehaviourOptions bad;
   bad.line_end_m = 0.1;  // before the start

@@ -138,6 +138,7 @@ TEST(EngineModesTest, TargetsBeyondTheJointLimitsNeverReachTheDriver) {
                    {1.5, Eigen::Vector3d(0.3, 0.0, 0.6), 0.0}};
   s.table.present = false;
   s.duration_s = 3.0;
+  s.noise.gaze_sensor_range_m = 10.0;  // the face is measured all the way in
   const sim::World world(s, kFace);
   const HeadKinematics kin = sim::ScenarioKinematics(s);
   const ZoomCameraModel camera = sim::ScenarioCamera(s);

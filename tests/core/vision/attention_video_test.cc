@@ -50,7 +50,7 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   RecordProperty("presence", std::to_string(presence));
   RecordProperty("on_person", std::to_string(on));
   EXPECT_EQ(frames, 795);
-  // Measured 92.4% and 97.6% (the centre point: see the output). The bounds leave a few points for
+  // Measured 90.3% and 97.9% (the centre point: 14.5%). The bounds leave a few points for
   // other builds' video decoding; the control shows the criterion is not met by chance.
   EXPECT_GT(presence, 0.85);  // people walk through the whole clip
   EXPECT_GT(on, 0.90);

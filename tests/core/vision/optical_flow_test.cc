@@ -50,16 +50,18 @@ TEST_P(FlowTranslationTest, RecoversAKnownTranslation) {
     for (int c = 6; c < f.cols - 6; ++c) {
       const FlowPatch& p = f.At(c, r);
       errors.push_back((p.flow_px - Eigen::Vector2d(t.dx, t.dy)).norm());
-      EXPECT_GT(p.p_m, 0.5);
+      // Textured everywhere: the flow is known to within ~1.5-2 px in its worst direction even in
+      // the weakest patches (p_m = lambda_min / (1 / px^2) >= 0.25 with the 2 px window).
+      EXPECT_GT(p.p_m, 0.25);
     }
   std::sort(errors.begin(), errors.end());
   std::printf("shift (%.1f, %.1f): median error %.3f px, 95th percentile %.3f px\n", t.dx, t.dy,
               errors[errors.size() / 2], errors[errors.size() * 95 / 100]);
-  // Measured: medians 0.03-0.06 px, 95th percentiles 0.07-0.14 px. The bounds (0.1, 0.25 px) leave
-  // room for the bilinear warps' interpolation error on other textures; a wrong pyramid level or
-  // sign shows up as whole pixels.
-  EXPECT_LT(errors[errors.size() / 2], 0.1) << t.dx << "," << t.dy;
-  EXPECT_LT(errors[errors.size() * 95 / 100], 0.25) << t.dx << "," << t.dy;
+  // Measured (window sigma 2 px): medians 0.06-0.12 px, 95th percentiles 0.18-0.33 px. The bounds
+  // (0.2, 0.5 px) leave room for the bilinear warps' interpolation error on other textures; a wrong
+  // pyramid level or sign shows up as whole pixels.
+  EXPECT_LT(errors[errors.size() / 2], 0.2) << t.dx << "," << t.dy;
+  EXPECT_LT(errors[errors.size() * 95 / 100], 0.5) << t.dx << "," << t.dy;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shifts, FlowTranslationTest,

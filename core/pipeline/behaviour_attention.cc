@@ -1,0 +1,109 @@
+// Behaviour, part 2: the frame entry point and Fig. 9 process A (gaining attention and tracking
+// the person with motion and skin), and the hand-over to and from the gaze states (process B).
+#include <cmath>
+#include <sstream>
+
+#include "core/pipeline/behaviour.h"
+
+namespace ag {
+namespace {
+
+bool AttentionState(BehaviourState s) {
+  return s == BehaviourState::kIdle || s == BehaviourState::kAttention ||
+         s == BehaviourState::kTrackPerson;
+}
+
+}  // namespace
+
+std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
+                                              const std::vector<GazeSample>& gaze) {
+  const double t = frame.t_s;
+  if (!default_pose_) default_pose_ = frame.joints;
+  for (const GazeSample& g : gaze)
+    if (g.origin_m.allFinite()) last_gaze_s_ = g.t_s;
+  const bool gaze_live = last_gaze_s_ && t - *last_gaze_s_ <= options_.lost_hold_s;
+  // Head and gaze measurements take over from motion and skin (Fig. 9 B)...
+  if (AttentionState(state_) && gaze_live) {
+    if (person_) person_->ResetTracking();
+    present_since_s_.reset();
+    absent_since_s_.reset();
+  }
+  // ... and when they stop, the head goes back to finding the person by itself.
+  if ((state_ == BehaviourState::kTrackHead || state_ == BehaviourState::kWaitSteadyGaze) &&
+      !gaze_live) {
+    AddEvent(t, "gaze_lost", "no head or gaze measurements");
+    face_m_.reset();
+    Enter(BehaviourState::kIdle, t);
+  }
+  std::optional<JointState> q = GazeStep(frame, gaze);
+  if (AttentionState(state_) && gaze_live && face_m_) {
+    Enter(BehaviourState::kTrackHead, t);
+    q = Fixate(*face_m_, t);
+  }
+  if (AttentionState(state_)) return AttentionStep(frame);
+  if (!q) return std::nullopt;
+  JointTarget target;
+  target.joints = *q;
+  target.t_s = t;
+  return target;
+}
+
+std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
+  const double t = frame.t_s;
+  auto home = [&]() -> std::optional<JointTarget> {
+    if (!default_pose_) return std::nullopt;
+    JointTarget target;
+    target.joints = *default_pose_;
+    target.t_s = t;
+    return target;
+  };
+  if (!person_) return state_ == BehaviourState::kIdle ? home() : std::nullopt;
+  const bool tracking = state_ != BehaviourState::kIdle;
+  person_->Observe(frame, tracking);
+  const bool present = person_->Present();
+  if (present) {
+    if (!present_since_s_) present_since_s_ = t;
+    absent_since_s_.reset();
+  } else {
+    present_since_s_.reset();
+    if (!absent_since_s_) absent_since_s_ = t;
+  }
+  switch (state_) {
+    case BehaviourState::kIdle:
+      if (present_since_s_ && t - *present_since_s_ >= options_.attention_hold_s) {
+        const PersonTrack& p = person_->Track();
+        std::ostringstream detail;
+        detail << "p_o " << p.left.p_o << " / " << p.right.p_o;
+        AddEvent(t, "attention", detail.str());
+        Enter(BehaviourState::kAttention, t);
+        person_->ResetTracking();
+      }
+      return home();
+    case BehaviourState::kAttention:
+    case BehaviourState::kTrackPerson: {
+      if (absent_since_s_ && t - *absent_since_s_ >= options_.lost_hold_s) {
+        AddEvent(t, "person_lost", "no motion and skin in both cameras");
+        person_->ResetTracking();
+        Enter(BehaviourState::kIdle, t);
+        AddEvent(t, "motion_onset", "to the default pose");
+        return home();
+      }
+      auto command = person_->Command(frame);
+      if (command && state_ == BehaviourState::kAttention) Enter(BehaviourState::kTrackPerson, t);
+      if (command) {
+        command->t_s = t;
+        fixation_ = person_->Track().filtered_m;
+        return command;
+      }
+      // No 3-D estimate yet: hold still (a fresh target keeps the watchdog quiet).
+      JointTarget hold;
+      hold.joints = frame.joints;
+      hold.t_s = t;
+      return hold;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+}  // namespace ag

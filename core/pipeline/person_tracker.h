@@ -1,0 +1,70 @@
+// Gaining attention and tracking a person in 3-D (active-gaze paper section 3, Fig. 9 process A):
+// the attention pipeline in each camera (flow with the head's own motion removed, skin colour,
+// particle filter), the person's 3-D position from the two centroids, the Kalman filter (eq 13-14,
+// in the world frame, where a walking person does move at a constant velocity; the paper's O_t
+// turns with the head), and the controllers of section 3.4: pan and tilt velocity commands
+// proportional to the angle between the head's line of sight and the person (the paper's
+// atan(x/z), atan(y/z)), plus a feed-forward of the person's angular velocity from the Kalman
+// velocity, and the vergence position for the person's depth. Driven by the behaviour, one frame
+// at a time; not thread-safe.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "core/control/head_controller.h"
+#include "core/estimation/kalman.h"
+#include "core/geometry/camera_model.h"
+#include "core/geometry/head_kinematics.h"
+#include "core/sensors/camera_source.h"
+#include "core/vision/attention_tracker.h"
+
+namespace ag {
+
+struct PersonTrackerOptions {
+  AttentionOptions attention;
+  KalmanOptions kalman;
+  double gain_per_s = 6.0;         // pan/tilt rate = gain * angle error (1/s)
+  bool feed_forward = true;        // add the person's angular velocity (Kalman)
+  double lead_s = 0.05;            // aim where the Kalman filter expects the person this far ahead
+  double max_ray_gap_m = 0.15;     // left and right centroids must triangulate within this
+  double min_depth_m = 0.3, max_depth_m = 8.0;  // plausible distances of a person
+  bool Check() const;
+};
+
+// What the tracker measured on a frame (for the snapshot, the report and the GUI).
+struct PersonTrack {
+  AttentionEstimate left, right;
+  std::optional<Eigen::Vector3d> raw_m;       // triangulated from the centroids, world
+  std::optional<Eigen::Vector3d> filtered_m;  // Kalman
+  std::vector<Eigen::Vector2d> left_particles, right_particles;
+};
+
+class PersonTracker {
+ public:
+  PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+                const SkinChart& chart, const PersonTrackerOptions& options);
+  ~PersonTracker();
+
+  // Runs the attention pipeline of both cameras on the frame (ego-motion from the joints'
+  // change since the previous frame) and, once tracking, the 3-D estimate and the Kalman filter.
+  void Observe(const StereoFrame& frame, bool tracking);
+  // Both cameras see a person (p_o above the threshold).
+  bool Present() const { return track_.left.present && track_.right.present; }
+  // The joint command for the frame while tracking (nullopt before a 3-D estimate exists).
+  std::optional<JointTarget> Command(const StereoFrame& frame) const;
+  void ResetTracking();
+  const PersonTrack& Track() const { return track_; }
+
+ private:
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  PersonTrackerOptions options_;
+  std::unique_ptr<AttentionTracker> left_, right_;
+  ConstantVelocityKalman3 kalman_;
+  std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
+  double last_kalman_t_s_ = 0.0;
+  PersonTrack track_;
+};
+
+}  // namespace ag

@@ -8,6 +8,8 @@
 namespace ag {
 namespace {
 
+constexpr double kAtHomeRad = 0.0087;  // 0.5 deg: the head counts as at its default pose
+
 bool AttentionState(BehaviourState s) {
   return s == BehaviourState::kIdle || s == BehaviourState::kAttention ||
          s == BehaviourState::kTrackPerson;
@@ -70,6 +72,14 @@ std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
   }
   switch (state_) {
     case BehaviourState::kIdle:
+      // Attention is gained at the default pose, with the head still: while it is still moving
+      // there, what ego-motion compensation leaves on a skin-coloured background looks like a
+      // person.
+      if (default_pose_ &&
+          (frame.joints.AsVector() - default_pose_->AsVector()).cwiseAbs().maxCoeff() >
+              kAtHomeRad) {
+        present_since_s_.reset();
+      }
       if (present_since_s_ && t - *present_since_s_ >= options_.attention_hold_s) {
         const PersonTrack& p = person_->Track();
         std::ostringstream detail;

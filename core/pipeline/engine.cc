@@ -187,6 +187,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
         frame, {BehaviourStateName(published->state), published->sigma.sigma_yaw_deg,
                 published->sigma.sigma_pitch_deg, published->sigma.steady, published->zdf});
   }
+  if (snapshot_observer_) snapshot_observer_(*published);
   if (frame_callback_) frame_callback_(frame, *published);
 }
 

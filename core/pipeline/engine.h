@@ -75,6 +75,12 @@ class Engine {
     frame_callback_ = std::move(callback);
   }
 
+  // Also called on the vision thread after each frame, for the session's own bookkeeping (the
+  // frame callback stays free for the session's user).
+  void SetSnapshotObserver(std::function<void(const Snapshot&)> observer) {
+    snapshot_observer_ = std::move(observer);
+  }
+
   std::shared_ptr<const Snapshot> Latest() const { return latest_.Get(); }
   std::vector<std::shared_ptr<const Snapshot>> History() const;
   std::vector<EngineEvent> Events() const;
@@ -106,6 +112,7 @@ class Engine {
   mutable std::mutex history_mutex_;
   std::deque<std::shared_ptr<const Snapshot>> history_;
   std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
+  std::function<void(const Snapshot&)> snapshot_observer_;
   RecordingWriter* recorder_ = nullptr;
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<bool> running_{false};

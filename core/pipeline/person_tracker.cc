@@ -11,7 +11,8 @@ namespace ag {
 
 bool PersonTrackerOptions::Check() const {
   return attention.Check() && kalman.Check() && gain_per_s > 0 && lead_s >= 0 &&
-         max_ray_gap_m > 0 && min_depth_m > 0 && max_depth_m > min_depth_m;
+         max_ray_gap_m > 0 && min_depth_m > 0 && max_depth_m > min_depth_m && gate_m > 0 &&
+         regate_frames >= 1 && coast_s > 0;
 }
 
 PersonTracker::PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -29,6 +30,8 @@ PersonTracker::~PersonTracker() = default;
 
 void PersonTracker::ResetTracking() {
   kalman_ = ConstantVelocityKalman3(options_.kalman);
+  rejected_in_a_row_ = 0;
+  last_measurement_t_s_ = -1e9;
   track_.raw_m.reset();
   track_.filtered_m.reset();
 }
@@ -78,7 +81,22 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   }
   if (kalman_.Initialised()) kalman_.Predict(std::max(0.0, frame.t_s - last_kalman_t_s_));
   last_kalman_t_s_ = frame.t_s;
+  // Gating: a measurement far from where the filter expects the person is the attention filter
+  // jumping to something else (a still person's p_o falls and the particles wander); many in a
+  // row mean the person really is there, and the filter restarts.
+  if (track_.raw_m && kalman_.Initialised() &&
+      (*track_.raw_m - kalman_.Position()).norm() > options_.gate_m) {
+    if (++rejected_in_a_row_ < options_.regate_frames) {
+      track_.raw_m.reset();
+    } else {
+      kalman_ = ConstantVelocityKalman3(options_.kalman);
+      rejected_in_a_row_ = 0;
+    }
+  } else if (track_.raw_m) {
+    rejected_in_a_row_ = 0;
+  }
   if (track_.raw_m) {
+    last_measurement_t_s_ = frame.t_s;
     const Eigen::Vector3d head = kinematics_.WorldFromTilt(frame.joints).translation();
     const double depth = std::max(options_.min_depth_m, (*track_.raw_m - head).norm());
     const double baseline = (kinematics_.WorldFromCamera(frame.joints, Eye::kLeft).translation() -
@@ -102,6 +120,10 @@ std::optional<JointTarget> PersonTracker::Command(const StereoFrame& frame) cons
   JointTarget t;
   t.joints = ik.joints;  // the vergence position commands (and pan/tilt for reference)
   t.velocity_mode = {true, true, false, false};
+  if (frame.t_s - last_measurement_t_s_ > options_.coast_s) {
+    t.joints = frame.joints;  // nothing seen lately: hold still rather than follow a guess
+    return t;                 // (zero rates)
+  }
   double ff_pan = 0, ff_tilt = 0;
   if (options_.feed_forward) {
     constexpr double kDt = 0.05;

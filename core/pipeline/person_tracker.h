@@ -29,6 +29,9 @@ struct PersonTrackerOptions {
   double lead_s = 0.05;            // aim where the Kalman filter expects the person this far ahead
   double max_ray_gap_m = 0.15;     // left and right centroids must triangulate within this
   double min_depth_m = 0.3, max_depth_m = 8.0;  // plausible distances of a person
+  double gate_m = 0.6;       // a 3-D measurement this far from the Kalman prediction is rejected
+  int regate_frames = 15;    // ... unless this many in a row are: the filter restarts there
+  double coast_s = 0.3;      // without an accepted measurement this long, the head holds still
   bool Check() const;
 };
 
@@ -64,6 +67,8 @@ class PersonTracker {
   ConstantVelocityKalman3 kalman_;
   std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
   double last_kalman_t_s_ = 0.0;
+  double last_measurement_t_s_ = -1e9;
+  int rejected_in_a_row_ = 0;
   PersonTrack track_;
 };
 

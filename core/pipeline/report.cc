@@ -96,6 +96,21 @@ std::string ReportToJson(const RunReport& r) {
   j["object_error_m"] = num(r.object_error_m);
   j["t_search_s"] = num(r.t_search_s);
   j["watchdog_holds"] = r.watchdog_holds;
+  if (r.attention.evaluated) {
+    const AttentionReport& a = r.attention;
+    auto stats = [](const MeanStd& m) {
+      return m.n == 0 ? json(nullptr) : json({{"mean", m.mean}, {"std", m.std}, {"n", m.n}});
+    };
+    j["t_attention_s"] = num(a.t_attention_s);
+    j["tracking_err_px"] = {{"left", stats(a.tracking_err_left_px)},
+                            {"right", stats(a.tracking_err_right_px)}};
+    j["tracking_truth_err_px"] = {{"left", stats(a.truth_err_left_px)},
+                                  {"right", stats(a.truth_err_right_px)}};
+    j["false_attention"] = a.false_attention;
+    j["depth_rmse_m"] = num(a.depth_rmse_m);
+    j["depth_raw_rmse_m"] = num(a.depth_raw_rmse_m);
+    j["tracking_fraction"] = a.tracking_fraction;
+  }
   j["safety_clamps"] = r.safety_clamps;
   return j.dump(2);
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pipeline/attention_report.h"
 #include "core/pipeline/behaviour.h"
 #include "core/sim/world.h"
 
@@ -32,6 +33,7 @@ struct RunReport {
   double t_search_s = -1.0;      // worst over the searches
   int watchdog_holds = 0;
   long safety_clamps = 0;
+  AttentionReport attention;  // written when evaluated (a simulated run with attention on)
 };
 
 SearchEvaluation EvaluateSearch(const sim::World& world, const SearchRecord& record);

@@ -36,6 +36,12 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
   gaze_ = std::make_unique<SimulatedGazeSource>(world_);
   engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_.get(),
                                      gaze_.get(), clock_.get(), options_.engine);
+  engine_->SetSnapshotObserver([this](const Snapshot& s) {
+    if (auto a = AttentionSampleOf(s)) {
+      std::lock_guard<std::mutex> lock(attention_mutex_);
+      attention_.push_back(*a);
+    }
+  });
 }
 
 SimSession::~SimSession() { engine_->Stop(); }
@@ -106,6 +112,12 @@ RunReport SimSession::Report() const {
   for (const auto& e : report.events) report.watchdog_holds += e.name == "watchdog_hold";
   report.safety_clamps = engine_->Safety().ClampedCommands();
   Summarise(world_, engine_->Searches(), &report);
+  std::vector<AttentionSample> samples;
+  {
+    std::lock_guard<std::mutex> lock(attention_mutex_);
+    samples = attention_;
+  }
+  report.attention = EvaluateAttention(world_, kinematics_, camera_, samples, report.events);
   return report;
 }
 

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "core/control/simulated_motor_driver.h"
@@ -67,6 +68,8 @@ class SimSession : public Session {
   std::unique_ptr<sim::SimCameraSource> source_;
   std::unique_ptr<SimulatedGazeSource> gaze_;
   std::unique_ptr<Engine> engine_;
+  mutable std::mutex attention_mutex_;
+  std::vector<AttentionSample> attention_;  // per frame, for the report
 };
 
 }  // namespace ag

@@ -102,8 +102,13 @@ AttentionEstimate AttentionFilter::Update(const FlowField& flow, const cv::Mat& 
     // Eq 9: constant velocity from the flow where the particle is, plus uniform noise.
     const FlowPatch& at = flow.Nearest(p.position_px.x(), p.position_px.y());
     p.position_px += at.flow_px * frames + Eigen::Vector2d(noise(rng_), noise(rng_));
-    p.position_px.x() = std::clamp(p.position_px.x(), 0.0, width_ - 1e-6);
-    p.position_px.y() = std::clamp(p.position_px.y(), 0.0, height_ - 1e-6);
+    // A particle that leaves the image is re-seeded uniformly (clamping would pile particles up on
+    // the border and make a mode there).
+    if (p.position_px.x() < 0 || p.position_px.x() >= width_ || p.position_px.y() < 0 ||
+        p.position_px.y() >= height_) {
+      std::uniform_real_distribution<double> ux(0, width_), uy(0, height_);
+      p.position_px = Eigen::Vector2d(ux(rng_), uy(rng_));
+    }
     // Eq 10 at the particle's new position.
     const FlowPatch& here = flow.Nearest(p.position_px.x(), p.position_px.y());
     const int c = std::clamp(static_cast<int>(p.position_px.x() / flow.spacing_px), 0,

@@ -160,6 +160,11 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
           Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(posterior_info).eigenvalues()(0) -
           last_prior;
       p.p_m = std::clamp(lambda_min / full, 0.0, 1.0);
+      // Near the border the window reaches past the image (replicated pixels): no evidence there.
+      const double margin = 2.0 * options.window_sigma_px * scale;
+      if (p.centre_px.x() < margin || p.centre_px.y() < margin ||
+          p.centre_px.x() > previous.cols - margin || p.centre_px.y() > previous.rows - margin)
+        p.p_m = 0.0;
       if (!p.flow_px.allFinite()) {
         p.flow_px.setZero();
         p.p_m = 0.0;
@@ -181,6 +186,13 @@ void CompensateEgoMotion(const CameraIntrinsics& intrinsics, const Eigen::Vector
     }
     p.flow_px -= k_v * vs;
     if (p.flow_px.norm() < v_min_px) p.p_m = 0.0;
+    // Where the head's turn brings new scene into view, a patch has no match in the previous frame:
+    // its flow is noise however textured the image is. Drop the strip the rotation uncovers.
+    const double strip = vs.norm() + 2.0;
+    if (vs.norm() > 0.1 &&
+        (p.centre_px.x() < strip || p.centre_px.y() < strip ||
+         p.centre_px.x() > intrinsics.width - strip || p.centre_px.y() > intrinsics.height - strip))
+      p.p_m = 0.0;
   }
 }
 

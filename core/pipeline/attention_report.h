@@ -1,0 +1,52 @@
+// The attention part of the run report (docs/report.md): per frame what the attention pipeline
+// measured, and the scores against ground truth: t_attention_s, tracking_err_px per camera (the
+// paper's measure: the tracked centroid's x against the image centre while tracking; and the
+// truth's: the person's true head projected), false_attention, depth_rmse_m (Kalman) and
+// depth_raw_rmse_m (triangulated, unfiltered).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/pipeline/snapshot.h"
+#include "core/sim/world.h"
+
+namespace ag {
+
+// One frame's attention measurements (kept by the session for the report and the telemetry).
+struct AttentionSample {
+  double t_s = 0.0;
+  BehaviourState state = BehaviourState::kIdle;
+  JointState joints;
+  double zoom = 1.0;
+  double p_o_left = 0.0, p_o_right = 0.0;
+  Eigen::Vector2d left_px = Eigen::Vector2d::Zero(), right_px = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector3d> raw_m, filtered_m;
+};
+
+std::optional<AttentionSample> AttentionSampleOf(const Snapshot& snapshot);
+
+struct MeanStd {
+  double mean = 0.0, std = 0.0;
+  int n = 0;
+};
+
+struct AttentionReport {
+  bool evaluated = false;
+  double t_attention_s = -1.0;  // first wave (or the person's entry) to TrackPerson; -1: never
+  MeanStd tracking_err_left_px, tracking_err_right_px;        // centroid x - cx while tracking
+  MeanStd truth_err_left_px, truth_err_right_px;              // true head x - cx while tracking
+  int false_attention = 0;       // attention events with no person in the world
+  double depth_rmse_m = -1.0;    // Kalman range to the head vs the true head range
+  double depth_raw_rmse_m = -1.0;
+  double tracking_fraction = 0.0;  // of the frames with a person, the share in TrackPerson
+};
+
+AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics& kinematics,
+                                  const ZoomCameraModel& camera,
+                                  const std::vector<AttentionSample>& samples,
+                                  const std::vector<EngineEvent>& events);
+
+}  // namespace ag

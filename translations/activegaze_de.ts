@@ -71,6 +71,46 @@
         <source>Joint limit margin</source>
         <translation>Abstand zu Gelenkgrenzen</translation>
     </message>
+    <message>
+        <source>Attention</source>
+        <translation>Aufmerksamkeit</translation>
+    </message>
+    <message>
+        <source>Attention after</source>
+        <translation>Aufmerksamkeit nach</translation>
+    </message>
+    <message>
+        <source>Person lost after</source>
+        <translation>Person verloren nach</translation>
+    </message>
+    <message>
+        <source>Particle noise w at 320 px</source>
+        <translation>Partikelrauschen w bei 320 px</translation>
+    </message>
+    <message>
+        <source>Presence threshold p_o</source>
+        <translation>Anwesenheitsschwelle p_o</translation>
+    </message>
+    <message>
+        <source>Keep tracking down to p_o</source>
+        <translation>Weiter verfolgen bis p_o</translation>
+    </message>
+    <message>
+        <source>Ego-motion gain k_v</source>
+        <translation>Eigenbewegungsfaktor k_v</translation>
+    </message>
+    <message>
+        <source>Pan/tilt gain</source>
+        <translation>Verstärkung Schwenken/Neigen</translation>
+    </message>
+    <message>
+        <source>Aim ahead by</source>
+        <translation>Vorhalt</translation>
+    </message>
+    <message>
+        <source>Kalman process noise</source>
+        <translation>Kalman-Prozessrauschen</translation>
+    </message>
 </context>
 <context>
     <name>ag::BehaviourPanel</name>

@@ -71,6 +71,46 @@
         <source>Joint limit margin</source>
         <translation>関節限界の余裕</translation>
     </message>
+    <message>
+        <source>Attention</source>
+        <translation>注意獲得</translation>
+    </message>
+    <message>
+        <source>Attention after</source>
+        <translation>注意獲得までの時間</translation>
+    </message>
+    <message>
+        <source>Person lost after</source>
+        <translation>人物消失の判定時間</translation>
+    </message>
+    <message>
+        <source>Particle noise w at 320 px</source>
+        <translation>粒子ノイズ w(320 px 時)</translation>
+    </message>
+    <message>
+        <source>Presence threshold p_o</source>
+        <translation>存在しきい値 p_o</translation>
+    </message>
+    <message>
+        <source>Keep tracking down to p_o</source>
+        <translation>追跡継続の下限 p_o</translation>
+    </message>
+    <message>
+        <source>Ego-motion gain k_v</source>
+        <translation>自己運動補償ゲイン k_v</translation>
+    </message>
+    <message>
+        <source>Pan/tilt gain</source>
+        <translation>パン/チルトゲイン</translation>
+    </message>
+    <message>
+        <source>Aim ahead by</source>
+        <translation>先読み時間</translation>
+    </message>
+    <message>
+        <source>Kalman process noise</source>
+        <translation>カルマン過程ノイズ</translation>
+    </message>
 </context>
 <context>
     <name>ag::BehaviourPanel</name>

@@ -71,6 +71,46 @@
         <source>Joint limit margin</source>
         <translation>Marginal till ledgränser</translation>
     </message>
+    <message>
+        <source>Attention</source>
+        <translation>Uppmärksamhet</translation>
+    </message>
+    <message>
+        <source>Attention after</source>
+        <translation>Uppmärksamhet efter</translation>
+    </message>
+    <message>
+        <source>Person lost after</source>
+        <translation>Person förlorad efter</translation>
+    </message>
+    <message>
+        <source>Particle noise w at 320 px</source>
+        <translation>Partikelbrus w vid 320 px</translation>
+    </message>
+    <message>
+        <source>Presence threshold p_o</source>
+        <translation>Närvarotröskel p_o</translation>
+    </message>
+    <message>
+        <source>Keep tracking down to p_o</source>
+        <translation>Fortsätt följa ned till p_o</translation>
+    </message>
+    <message>
+        <source>Ego-motion gain k_v</source>
+        <translation>Egenrörelseförstärkning k_v</translation>
+    </message>
+    <message>
+        <source>Pan/tilt gain</source>
+        <translation>Förstärkning panorering/lutning</translation>
+    </message>
+    <message>
+        <source>Aim ahead by</source>
+        <translation>Sikta före med</translation>
+    </message>
+    <message>
+        <source>Kalman process noise</source>
+        <translation>Kalman-processbrus</translation>
+    </message>
 </context>
 <context>
     <name>ag::BehaviourPanel</name>

@@ -1,5 +1,6 @@
 // `activegaze-cli run --scenario FILE [--search stepping|fast] [--seed N] [--realtime]
-//  [--record DIR] --report OUT.json`: runs a scenario to its end through the engine (stepped on a
+//  [--record DIR | --telemetry OUT.csv] --report OUT.json`: runs a scenario to its end through the
+//  engine (stepped on a
 // virtual clock by default, or threaded in real time) and writes the JSON report (docs/report.md).
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
+#include "core/pipeline/engine_parameters.h"
 #include "core/pipeline/sim_session.h"
 
 namespace ag::cli {
@@ -18,12 +20,40 @@ const char kRunUsage[] =
     "  --scenario FILE        scenario JSON\n"
     "  --search stepping|fast the gaze-line search (default fast)\n"
     "  --seed N               override the scenario's seed\n"
+    "  --set KEY=V[,KEY=V..]  engine parameters (the GUI's parameter keys, docs/cli.md)\n"
     "  --realtime             threaded real-time mode (default: deterministic stepped mode)\n"
     "  --record DIR           write frames (PNG), telemetry.csv and events.json\n"
+    "  --telemetry OUT.csv    write only the per-frame telemetry (no images)\n"
     "  --report OUT.json      the run report (required)\n";
 
+static void ApplyParameterSettings(const std::string& list, EngineOptions* options) {
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string item = list.substr(begin, end - begin);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--set: expected KEY=VALUE, got '" + item + "'");
+    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
+    double value = 0;
+    std::size_t used = 0;
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || text.empty())
+      throw std::invalid_argument("--set " + key + ": not a number: '" + text + "'");
+    std::string error;
+    if (!SetEngineParameter(options, key, value, &error))
+      throw std::invalid_argument("--set " + error);
+    begin = end + 1;
+  }
+}
+
 int RunCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"scenario", "search", "seed", "record", "report"}, {"realtime"});
+  const CommandLine cl(args, {"scenario", "search", "seed", "set", "record", "telemetry", "report"},
+                       {"realtime"});
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
@@ -42,6 +72,7 @@ int RunCommand(const std::vector<std::string>& args) {
   options.engine.behaviour.search =
       search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   options.realtime = cl.Has("realtime");
+  if (const auto set = cl.Value("set")) ApplyParameterSettings(*set, &options.engine);
   SimSession session(scenario, FaceTexturePath(), options);
   std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record")) {
@@ -49,6 +80,9 @@ int RunCommand(const std::vector<std::string>& args) {
     // The scenario goes with the recording, so a replay can be scored against the same truth.
     std::filesystem::copy_file(*scenario_path, *dir + "/scenario.json",
                                std::filesystem::copy_options::overwrite_existing);
+    session.GetEngine().SetRecorder(recorder.get());
+  } else if (const auto csv = cl.Value("telemetry")) {
+    recorder = RecordingWriter::TelemetryOnly(*csv);
     session.GetEngine().SetRecorder(recorder.get());
   }
   const RunReport report = session.Run();

@@ -6,8 +6,7 @@
 
 namespace ag {
 
-ConstantVelocityKalman3::ConstantVelocityKalman3(const KalmanOptions& options)
-    : options_(options) {
+ConstantVelocityKalman3::ConstantVelocityKalman3(const KalmanOptions& options) : options_(options) {
   THROW_CHECK_MSG(options_.Check(), "invalid Kalman options");
 }
 
@@ -55,6 +54,16 @@ bool ConstantVelocityKalman3::Update(const Eigen::Vector3d& m, const Eigen::Vect
 Eigen::Vector3d ConstantVelocityKalman3::Position() const {
   return {axes_[0].x(0), axes_[1].x(0), axes_[2].x(0)};
 }
+void ConstantVelocityKalman3::StopMotion(double velocity_sigma_m_s) {
+  THROW_CHECK_MSG(std::isfinite(velocity_sigma_m_s) && velocity_sigma_m_s > 0,
+                  "a velocity deviation must be positive");
+  for (auto& a : axes_) {
+    a.x(1) = 0;
+    a.p(0, 1) = a.p(1, 0) = 0;
+    a.p(1, 1) = velocity_sigma_m_s * velocity_sigma_m_s;
+  }
+}
+
 Eigen::Vector3d ConstantVelocityKalman3::Velocity() const {
   return {axes_[0].x(1), axes_[1].x(1), axes_[2].x(1)};
 }

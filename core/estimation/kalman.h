@@ -12,7 +12,11 @@
 namespace ag {
 
 struct KalmanOptions {
-  double sigma_v = 4.0;  // the paper's sigma_v: process noise, (m/s^2)^2 (a person's accelerations)
+  // The paper's sigma_v (process noise, (m/s^2)^2) is not given. With Fig. 8's measurement
+  // deviations (the field of view's size: about 1.2 m across at 2 m) a small sigma_v leaves the
+  // filter coasting on for a second after a walking person stops; 200 follows a 3 km/h walk and
+  // its stops (walk_3kmh: depth RMSE 0.12 m Kalman vs 0.13 m raw; with 4: 0.15 vs 0.09).
+  double sigma_v = 200.0;
   bool Check() const { return sigma_v > 0; }
 };
 
@@ -27,6 +31,11 @@ class ConstantVelocityKalman3 {
   void Predict(double dt_s);
   // Per-axis measurement standard deviations (m). A non-finite measurement is ignored (false).
   bool Update(const Eigen::Vector3d& measurement_m, const Eigen::Vector3d& sigma_m);
+
+  // Without measurements for a while the person has most likely stopped (a still person gives no
+  // motion cue): the velocity is set to zero and its covariance to `velocity_sigma`^2, the
+  // position and its covariance stay.
+  void StopMotion(double velocity_sigma_m_s = 1.0);
 
   Eigen::Vector3d Position() const;
   Eigen::Vector3d Velocity() const;

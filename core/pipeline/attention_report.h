@@ -36,10 +36,10 @@ struct MeanStd {
 struct AttentionReport {
   bool evaluated = false;
   double t_attention_s = -1.0;  // first wave (or the person's entry) to TrackPerson; -1: never
-  MeanStd tracking_err_left_px, tracking_err_right_px;        // centroid x - cx while tracking
-  MeanStd truth_err_left_px, truth_err_right_px;              // true head x - cx while tracking
-  int false_attention = 0;       // attention events with no person in the world
-  double depth_rmse_m = -1.0;    // Kalman range to the head vs the true head range
+  MeanStd tracking_err_left_px, tracking_err_right_px;  // centroid x - cx while tracking
+  MeanStd truth_err_left_px, truth_err_right_px;        // true head x - cx while tracking
+  int false_attention = 0;     // attention events with no person in the world
+  double depth_rmse_m = -1.0;  // Kalman range to the head vs the true head range
   double depth_raw_rmse_m = -1.0;
   double tracking_fraction = 0.0;  // of the frames with a person, the share in TrackPerson
 };

@@ -42,8 +42,8 @@ bool BehaviourOptions::Check() const {
          line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
          fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
-         joint_margin_rad >= 0 && settle_timeout_s > 0 && person.Check() &&
-         attention_hold_s >= 0 && lost_hold_s > 0;
+         joint_margin_rad >= 0 && settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 &&
+         lost_hold_s > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,

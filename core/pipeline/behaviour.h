@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/control/head_controller.h"
 #include "core/estimation/steady_gaze.h"
 #include "core/geometry/camera_model.h"
 #include "core/geometry/head_ik.h"
-#include "core/control/head_controller.h"
 #include "core/pipeline/person_tracker.h"
 #include "core/sensors/camera_source.h"
 #include "core/vision/zdf.h"
@@ -63,7 +63,7 @@ struct BehaviourOptions {
   // Attention (Fig. 9 process A): on when a skin chart is given (empty path: no attention).
   std::string skin_chart_path;
   PersonTrackerOptions person;
-  double attention_hold_s = 0.2;  // p_o above threshold in both cameras this long -> Attention
+  double attention_hold_s = 0.2;  // p_o above threshold (either camera) this long -> Attention
   double lost_hold_s = 1.0;       // person (or gaze) gone this long -> back to the default pose
   bool Check() const;
 };
@@ -140,9 +140,9 @@ class Behaviour {
   double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)
   bool confirming_ = false;
-  std::unique_ptr<PersonTracker> person_;  // attention; null without a skin chart
+  std::unique_ptr<PersonTracker> person_;   // attention; null without a skin chart
   std::optional<JointState> default_pose_;  // the head's pose on the first frame
-  std::optional<double> last_gaze_s_, present_since_s_, absent_since_s_;
+  std::optional<double> last_gaze_s_, present_since_s_, last_present_s_, absent_since_s_;
 };
 
 }  // namespace ag

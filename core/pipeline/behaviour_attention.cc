@@ -8,7 +8,8 @@
 namespace ag {
 namespace {
 
-constexpr double kAtHomeRad = 0.0087;  // 0.5 deg: the head counts as at its default pose
+constexpr double kAtHomeRad = 0.0087;   // 0.5 deg: the head counts as at its default pose
+constexpr double kPresenceGapS = 0.15;  // absences this short do not restart the attention hold
 
 bool AttentionState(BehaviourState s) {
   return s == BehaviourState::kIdle || s == BehaviourState::kAttention ||
@@ -62,12 +63,16 @@ std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
   if (!person_) return state_ == BehaviourState::kIdle ? home() : std::nullopt;
   const bool tracking = state_ != BehaviourState::kIdle;
   person_->Observe(frame, tracking);
-  const bool present = person_->Present();
+  // A person in either camera; while tracking, a measurement the 3-D gate accepted (down to the
+  // keep threshold) counts too.
+  const bool present = person_->SeenByEither() || (tracking && person_->Measured());
   if (present) {
     if (!present_since_s_) present_since_s_ = t;
+    last_present_s_ = t;
     absent_since_s_.reset();
   } else {
-    present_since_s_.reset();
+    // A wave stops at each end of its swing: gaps up to kPresenceGapS keep the count going.
+    if (!last_present_s_ || t - *last_present_s_ > kPresenceGapS) present_since_s_.reset();
     if (!absent_since_s_) absent_since_s_ = t;
   }
   switch (state_) {
@@ -92,7 +97,7 @@ std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
     case BehaviourState::kAttention:
     case BehaviourState::kTrackPerson: {
       if (absent_since_s_ && t - *absent_since_s_ >= options_.lost_hold_s) {
-        AddEvent(t, "person_lost", "no motion and skin in both cameras");
+        AddEvent(t, "person_lost", "no motion and skin in either camera");
         person_->ResetTracking();
         Enter(BehaviourState::kIdle, t);
         AddEvent(t, "motion_onset", "to the default pose");

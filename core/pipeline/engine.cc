@@ -183,9 +183,25 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   }
   ++frames_;
   if (recorder_) {
-    recorder_->WriteFrame(
-        frame, {BehaviourStateName(published->state), published->sigma.sigma_yaw_deg,
-                published->sigma.sigma_pitch_deg, published->sigma.steady, published->zdf});
+    TelemetryExtras extras{BehaviourStateName(published->state),
+                           published->sigma.sigma_yaw_deg,
+                           published->sigma.sigma_pitch_deg,
+                           published->sigma.steady,
+                           published->zdf,
+                           std::nullopt};
+    if (const auto& p = published->person) {
+      TelemetryExtras::Attention a;
+      a.p_o_left = p->left.p_o;
+      a.p_o_right = p->right.p_o;
+      a.left_x_px = p->left.centroid_px.x();
+      a.left_y_px = p->left.centroid_px.y();
+      a.right_x_px = p->right.centroid_px.x();
+      a.right_y_px = p->right.centroid_px.y();
+      if (p->filtered_m)
+        a.person_m = {{p->filtered_m->x(), p->filtered_m->y(), p->filtered_m->z()}};
+      extras.attention = a;
+    }
+    recorder_->WriteFrame(frame, extras);
   }
   if (snapshot_observer_) snapshot_observer_(*published);
   if (frame_callback_) frame_callback_(frame, *published);

@@ -1,7 +1,8 @@
 // The Engine: capture -> vision/behaviour -> control, in two modes that run the same components.
 //  - Stepped (deterministic): RunStepped advances a VirtualClock through two merged schedules,
 //    control ticks at the control rate and frames at the camera's frame rate; the behaviour runs on
-//    each frame, the controller on every tick. As fast as the CPU allows; same inputs, same results.
+//    each frame, the controller on every tick. As fast as the CPU allows; same inputs, same
+//    results.
 //  - Threaded (real time): Start() runs a capture worker (frames into a one-slot drop-oldest
 //  queue),
 //    a vision worker (behaviour) and a control worker at a fixed rate on a real clock.

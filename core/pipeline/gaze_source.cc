@@ -11,7 +11,8 @@ constexpr double kSameInstantS = 1e-6;
 
 std::vector<GazeSample> SimulatedGazeSource::SamplesUntil(double t) {
   std::vector<GazeSample> out;
-  const long last = static_cast<long>(std::floor((t + kSameInstantS) * sim::SimulatedGazeSensor::kRateHz));
+  const long last =
+      static_cast<long>(std::floor((t + kSameInstantS) * sim::SimulatedGazeSensor::kRateHz));
   for (; next_ <= last; ++next_) {
     const auto m = sensor_.Sample(next_);
     if (!m) continue;

@@ -18,13 +18,13 @@ namespace ag {
 struct ImageOverlay {
   Eigen::Vector2d fovea_centre_px = Eigen::Vector2d::Zero();
   double fovea_radius_px = 0.0;
-  std::optional<Eigen::Vector2d> fixation_px;        // the fixation target, if in front
-  std::vector<Eigen::Vector2d> gaze_line_px;         // a polyline (the segments in front)
+  std::optional<Eigen::Vector2d> fixation_px;  // the fixation target, if in front
+  std::vector<Eigen::Vector2d> gaze_line_px;   // a polyline (the segments in front)
   std::vector<std::pair<Eigen::Vector2d, double>> candidates_px;  // (pixel, score)
-  std::vector<Eigen::Vector2d> found_px;             // found objects
-  std::optional<Eigen::Vector2d> face_px;            // the last face position
-  std::vector<Eigen::Vector2d> particles_px;         // attention: the particle filter's particles
-  std::optional<Eigen::Vector2d> attention_px;       // attention: the centroid
+  std::vector<Eigen::Vector2d> found_px;                          // found objects
+  std::optional<Eigen::Vector2d> face_px;                         // the last face position
+  std::vector<Eigen::Vector2d> particles_px;    // attention: the particle filter's particles
+  std::optional<Eigen::Vector2d> attention_px;  // attention: the centroid
   double p_o = 0.0;
   bool person_present = false;
 };

@@ -11,8 +11,10 @@ namespace ag {
 
 bool PersonTrackerOptions::Check() const {
   return attention.Check() && kalman.Check() && gain_per_s > 0 && lead_s >= 0 &&
-         max_ray_gap_m > 0 && min_depth_m > 0 && max_depth_m > min_depth_m && gate_m > 0 &&
-         regate_frames >= 1 && coast_s > 0;
+         keep_threshold > 0 && keep_threshold <= attention.filter.presence_threshold &&
+         max_ray_gap_m > 0 && assumed_depth_m > 0 && min_depth_m > 0 && max_depth_m > min_depth_m &&
+         gate_m > 0 && regate_frames >= 1 && confirm_updates >= 0 && max_rate_rad_s > 0 &&
+         coast_s > 0;
 }
 
 PersonTracker::PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -21,8 +23,8 @@ PersonTracker::PersonTracker(const HeadKinematics& kinematics, const ZoomCameraM
   THROW_CHECK_MSG(options_.Check(), "invalid person tracker options");
   AttentionOptions right = options_.attention;
   right.filter.seed += 1;  // independent noise in the two filters
-  left_ = std::make_unique<AttentionTracker>(camera.width, camera.height, chart,
-                                             options_.attention);
+  left_ =
+      std::make_unique<AttentionTracker>(camera.width, camera.height, chart, options_.attention);
   right_ = std::make_unique<AttentionTracker>(camera.width, camera.height, chart, right);
 }
 
@@ -31,9 +33,20 @@ PersonTracker::~PersonTracker() = default;
 void PersonTracker::ResetTracking() {
   kalman_ = ConstantVelocityKalman3(options_.kalman);
   rejected_in_a_row_ = 0;
+  updates_ = 0;
   last_measurement_t_s_ = -1e9;
   track_.raw_m.reset();
   track_.filtered_m.reset();
+  track_.bearing_m.reset();
+}
+
+std::optional<Eigen::Vector2d> PersonTracker::Projection(const StereoFrame& frame,
+                                                         const CameraIntrinsics& k, Eye eye,
+                                                         const Eigen::Vector3d& world) const {
+  const Eigen::Vector3d c = kinematics_.WorldFromCamera(frame.joints, eye).inverse() * world;
+  auto px = k.Project(c);
+  if (px && (px->x() < 0 || px->y() < 0 || px->x() >= k.width || px->y() >= k.height)) px.reset();
+  return px;
 }
 
 void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
@@ -45,8 +58,8 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
     const Eigen::Vector4d rate = (frame.joints.AsVector() - previous_->joints.AsVector()) / dt;
     const JointRates rates{rate(0), rate(1), rate(2), rate(3)};
     // The rotation between the two exposures, at the mid-point joint angles.
-    const JointState mid = JointState::FromVector(
-        0.5 * (frame.joints.AsVector() + previous_->joints.AsVector()));
+    const JointState mid =
+        JointState::FromVector(0.5 * (frame.joints.AsVector() + previous_->joints.AsVector()));
     for (int e = 0; e < 2; ++e) {
       CameraMotion m;
       m.intrinsics = k;
@@ -55,8 +68,15 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
       motion[e] = m;
     }
   }
-  track_.left = left_->Process(frame.left, motion[0]);
-  track_.right = right_->Process(frame.right, motion[1]);
+  std::optional<Eigen::Vector2d> focus[2];
+  if (tracking && kalman_.Initialised()) {
+    const Eigen::Vector3d expected =
+        kalman_.PredictedPosition(std::max(0.0, frame.t_s - last_kalman_t_s_));
+    focus[0] = Projection(frame, k, Eye::kLeft, expected);
+    focus[1] = Projection(frame, k, Eye::kRight, expected);
+  }
+  track_.left = left_->Process(frame.left, motion[0], focus[0]);
+  track_.right = right_->Process(frame.right, motion[1], focus[1]);
   track_.left_particles.clear();
   track_.right_particles.clear();
   for (const auto& p : left_->Filter().Particles()) track_.left_particles.push_back(p.position_px);
@@ -70,7 +90,7 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
 
   track_.raw_m.reset();
   if (!tracking) return;
-  if (Present()) {
+  if (track_.left.p_o > options_.keep_threshold && track_.right.p_o > options_.keep_threshold) {
     const auto p = TriangulateStereo(kinematics_, frame.joints, k, k, track_.left.centroid_px,
                                      track_.right.centroid_px);
     if (p && p->max_ray_distance_m <= options_.max_ray_gap_m) {
@@ -86,11 +106,16 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   // row mean the person really is there, and the filter restarts.
   if (track_.raw_m && kalman_.Initialised() &&
       (*track_.raw_m - kalman_.Position()).norm() > options_.gate_m) {
-    if (++rejected_in_a_row_ < options_.regate_frames) {
-      track_.raw_m.reset();
-    } else {
+    // Only strong evidence (p_o above the presence threshold in both cameras) counts towards a
+    // restart: weak evidence elsewhere is skin-coloured background.
+    if (!Present()) rejected_in_a_row_ = 0;
+    if (updates_ < options_.confirm_updates ||
+        (Present() && ++rejected_in_a_row_ >= options_.regate_frames)) {
       kalman_ = ConstantVelocityKalman3(options_.kalman);
       rejected_in_a_row_ = 0;
+      updates_ = 0;
+    } else {
+      track_.raw_m.reset();
     }
   } else if (track_.raw_m) {
     rejected_in_a_row_ = 0;
@@ -108,24 +133,40 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
     const Eigen::Vector3d sigma =
         FieldOfViewMeasurementSigmas(depth, k.width, k.height, k.fx, k.fy, baseline);
     kalman_.Update(*track_.raw_m, sigma);
+    ++updates_;
+  }
+  if (kalman_.Initialised() && frame.t_s - last_measurement_t_s_ > options_.coast_s)
+    kalman_.StopMotion();
+  // Before the first 3-D fix, one camera alone gives a bearing to turn along.
+  track_.bearing_m.reset();
+  if (!kalman_.Initialised() && SeenByEither()) {
+    const bool left =
+        track_.left.present && (!track_.right.present || track_.left.p_o >= track_.right.p_o);
+    const Eye eye = left ? Eye::kLeft : Eye::kRight;
+    const auto ray = k.Unproject(left ? track_.left.centroid_px : track_.right.centroid_px);
+    if (ray) {
+      const Eigen::Isometry3d world_from_camera = kinematics_.WorldFromCamera(frame.joints, eye);
+      track_.bearing_m = world_from_camera * (*ray * options_.assumed_depth_m);
+    }
   }
   if (kalman_.Initialised()) track_.filtered_m = kalman_.Position();
 }
 
 std::optional<JointTarget> PersonTracker::Command(const StereoFrame& frame) const {
-  if (!kalman_.Initialised()) return std::nullopt;
-  const Eigen::Vector3d aim = kalman_.PredictedPosition(options_.lead_s);
+  if (!kalman_.Initialised() && !track_.bearing_m) return std::nullopt;
+  const Eigen::Vector3d aim =
+      kalman_.Initialised() ? kalman_.PredictedPosition(options_.lead_s) : *track_.bearing_m;
   const IkResult ik = SolveFixationIk(kinematics_, aim, frame.joints);
   if (!ik.joints.AllFinite() || ik.status == IkStatus::kBehindHead) return std::nullopt;
   JointTarget t;
   t.joints = ik.joints;  // the vergence position commands (and pan/tilt for reference)
   t.velocity_mode = {true, true, false, false};
-  if (frame.t_s - last_measurement_t_s_ > options_.coast_s) {
+  if (kalman_.Initialised() && frame.t_s - last_measurement_t_s_ > options_.coast_s) {
     t.joints = frame.joints;  // nothing seen lately: hold still rather than follow a guess
     return t;                 // (zero rates)
   }
   double ff_pan = 0, ff_tilt = 0;
-  if (options_.feed_forward) {
+  if (options_.feed_forward && kalman_.Initialised()) {
     constexpr double kDt = 0.05;
     const IkResult ahead = SolveFixationIk(kinematics_, aim + kalman_.Velocity() * kDt, ik.joints);
     if (ahead.joints.AllFinite()) {
@@ -133,8 +174,11 @@ std::optional<JointTarget> PersonTracker::Command(const StereoFrame& frame) cons
       ff_tilt = (ahead.joints.tilt_rad - ik.joints.tilt_rad) / kDt;
     }
   }
-  t.rates.pan_rad_s = options_.gain_per_s * (ik.joints.pan_rad - frame.joints.pan_rad) + ff_pan;
-  t.rates.tilt_rad_s = options_.gain_per_s * (ik.joints.tilt_rad - frame.joints.tilt_rad) + ff_tilt;
+  const double limit = options_.max_rate_rad_s;
+  t.rates.pan_rad_s = std::clamp(
+      options_.gain_per_s * (ik.joints.pan_rad - frame.joints.pan_rad) + ff_pan, -limit, limit);
+  t.rates.tilt_rad_s = std::clamp(
+      options_.gain_per_s * (ik.joints.tilt_rad - frame.joints.tilt_rad) + ff_tilt, -limit, limit);
   return t;
 }
 

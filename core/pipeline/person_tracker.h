@@ -24,14 +24,24 @@ namespace ag {
 struct PersonTrackerOptions {
   AttentionOptions attention;
   KalmanOptions kalman;
-  double gain_per_s = 6.0;         // pan/tilt rate = gain * angle error (1/s)
-  bool feed_forward = true;        // add the person's angular velocity (Kalman)
-  double lead_s = 0.05;            // aim where the Kalman filter expects the person this far ahead
-  double max_ray_gap_m = 0.15;     // left and right centroids must triangulate within this
+  double gain_per_s = 6.0;   // pan/tilt rate = gain * angle error (1/s)
+  bool feed_forward = true;  // add the person's angular velocity (Kalman)
+  double lead_s = 0.05;      // aim where the Kalman filter expects the person this far ahead
+  // While tracking, a camera's centroid is used down to this p_o (hysteresis below the presence
+  // threshold): a person who stops walking gives no motion, only skin (eq 10: 0.1 per particle on
+  // skin), and the 3-D gate keeps the measurement on them.
+  double keep_threshold = 0.05;
+  double max_ray_gap_m = 0.15;  // left and right centroids must triangulate within this
   double min_depth_m = 0.3, max_depth_m = 8.0;  // plausible distances of a person
-  double gate_m = 0.6;       // a 3-D measurement this far from the Kalman prediction is rejected
-  int regate_frames = 15;    // ... unless this many in a row are: the filter restarts there
-  double coast_s = 0.3;      // without an accepted measurement this long, the head holds still
+  double gate_m = 0.6;     // a 3-D measurement this far from the Kalman prediction is rejected
+  int regate_frames = 15;  // ... unless this many in a row are: the filter restarts there
+  int confirm_updates = 5;  // until this many measurements agree, a disagreeing one restarts
+                            // the filter at once (a first fix on the wrong pair is common)
+  double max_rate_rad_s = 1.0;  // pan/tilt rate commands are clamped to this: fast turns leave
+                                // ego-motion residue that looks like a person
+  double assumed_depth_m = 2.0;  // one camera sees the person: aim along its ray at this depth
+  double coast_s = 0.3;          // without an accepted measurement this long, the head holds still
+                                 // and the Kalman velocity is zeroed (the person has stopped)
   bool Check() const;
 };
 
@@ -40,6 +50,7 @@ struct PersonTrack {
   AttentionEstimate left, right;
   std::optional<Eigen::Vector3d> raw_m;       // triangulated from the centroids, world
   std::optional<Eigen::Vector3d> filtered_m;  // Kalman
+  std::optional<Eigen::Vector3d> bearing_m;   // before a 3-D fix: one camera's ray, assumed depth
   std::vector<Eigen::Vector2d> left_particles, right_particles;
 };
 
@@ -50,10 +61,16 @@ class PersonTracker {
   ~PersonTracker();
 
   // Runs the attention pipeline of both cameras on the frame (ego-motion from the joints'
-  // change since the previous frame) and, once tracking, the 3-D estimate and the Kalman filter.
+  // change since the previous frame; the Kalman prediction, projected, as each filter's focus)
+  // and, once tracking, the 3-D estimate and the Kalman filter.
   void Observe(const StereoFrame& frame, bool tracking);
   // Both cameras see a person (p_o above the threshold).
   bool Present() const { return track_.left.present && track_.right.present; }
+  // At least one camera sees a person (attention may start from one: a hand waved at the edge of
+  // the view is often in only one image).
+  bool SeenByEither() const { return track_.left.present || track_.right.present; }
+  // While tracking: a 3-D measurement was accepted on the last frame.
+  bool Measured() const { return track_.raw_m.has_value(); }
   // The joint command for the frame while tracking (nullopt before a 3-D estimate exists).
   std::optional<JointTarget> Command(const StereoFrame& frame) const;
   void ResetTracking();
@@ -64,11 +81,14 @@ class PersonTracker {
   ZoomCameraModel camera_;
   PersonTrackerOptions options_;
   std::unique_ptr<AttentionTracker> left_, right_;
+  std::optional<Eigen::Vector2d> Projection(const StereoFrame& frame, const CameraIntrinsics& k,
+                                            Eye eye, const Eigen::Vector3d& world) const;
   ConstantVelocityKalman3 kalman_;
   std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
   double last_kalman_t_s_ = 0.0;
   double last_measurement_t_s_ = -1e9;
   int rejected_in_a_row_ = 0;
+  int updates_ = 0;  // measurements the current filter has taken
   PersonTrack track_;
 };
 

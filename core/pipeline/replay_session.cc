@@ -13,15 +13,14 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
   source_ = std::make_unique<RecordingSource>(dir);
   gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
   if (std::filesystem::exists(dir + "/scenario.json")) {
-    world_ = std::make_unique<sim::World>(sim::LoadScenario(dir + "/scenario.json"),
-                                          face_photo_path);
+    world_ =
+        std::make_unique<sim::World>(sim::LoadScenario(dir + "/scenario.json"), face_photo_path);
     kinematics_ = sim::ScenarioKinematics(world_->GetScenario());
     camera_ = sim::ScenarioCamera(world_->GetScenario());
   }
   duration_s_ = static_cast<double>(source_->FrameCount()) / source_->FrameRateHz();
-  engine_ =
-      std::make_unique<Engine>(kinematics_, camera_, source_.get(), &motors_, gaze_.get(), &clock_,
-                               options_);
+  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), &motors_, gaze_.get(),
+                                     &clock_, options_);
 }
 
 ReplaySession::~ReplaySession() = default;

@@ -12,10 +12,14 @@ using SteadyClock = std::chrono::steady_clock;
 
 const char* SessionRunnerModeName(SessionRunner::Mode mode) {
   switch (mode) {
-    case SessionRunner::Mode::kPaused: return "paused";
-    case SessionRunner::Mode::kPlaying: return "playing";
-    case SessionRunner::Mode::kEnded: return "ended";
-    case SessionRunner::Mode::kFailed: return "failed";
+    case SessionRunner::Mode::kPaused:
+      return "paused";
+    case SessionRunner::Mode::kPlaying:
+      return "playing";
+    case SessionRunner::Mode::kEnded:
+      return "ended";
+    case SessionRunner::Mode::kFailed:
+      return "failed";
   }
   return "?";
 }

@@ -28,7 +28,7 @@ class SessionRunner {
   void Step();                   // stepped sessions only; stays paused
   void SetSpeed(double factor);  // >= 0
   Mode GetMode() const;
-  std::string Error() const;     // when kFailed
+  std::string Error() const;  // when kFailed
   int PendingSteps() const;
   // Blocks until the runner is paused with no step pending, or ended; false on timeout.
   bool WaitUntilIdle(double timeout_s);

@@ -15,7 +15,8 @@ namespace {
 
 constexpr char kTelemetryHeader[] =
     "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom,state,sigma_yaw_deg,"
-    "sigma_pitch_deg,steady,zdf";
+    "sigma_pitch_deg,steady,zdf,p_o_left,p_o_right,left_x_px,left_y_px,right_x_px,right_y_px,"
+    "person_x_m,person_y_m,person_z_m";
 constexpr char kGazeHeader[] =
     "t_s,origin_x_m,origin_y_m,origin_z_m,direction_x,direction_y,direction_z,confidence";
 
@@ -59,20 +60,43 @@ RecordingWriter::RecordingWriter(const std::string& dir) : dir_(dir) {
   gaze_ << kGazeHeader << "\n" << std::setprecision(17);
 }
 
+std::unique_ptr<RecordingWriter> RecordingWriter::TelemetryOnly(const std::string& csv_path) {
+  std::unique_ptr<RecordingWriter> w(new RecordingWriter());
+  w->images_ = false;
+  w->dir_ = std::filesystem::path(csv_path).parent_path().string();
+  w->telemetry_.open(csv_path, std::ios::trunc);
+  THROW_CHECK_MSG(w->telemetry_.good(), csv_path << ": cannot write the telemetry here");
+  w->telemetry_ << kTelemetryHeader << "\n" << std::setprecision(17);
+  return w;
+}
+
 void RecordingWriter::WriteFrame(const StereoFrame& f, const TelemetryExtras& x) {
-  THROW_CHECK_MSG(cv::imwrite(FramePath(dir_, "left", f.index), f.left) &&
-                      cv::imwrite(FramePath(dir_, "right", f.index), f.right),
+  THROW_CHECK_MSG(!images_ || (cv::imwrite(FramePath(dir_, "left", f.index), f.left) &&
+                               cv::imwrite(FramePath(dir_, "right", f.index), f.right)),
                   dir_ << ": cannot write frame " << f.index);
   telemetry_ << f.index << ',' << f.t_s << ',' << RadToDeg(f.joints.pan_rad) << ','
              << RadToDeg(f.joints.tilt_rad) << ',' << RadToDeg(f.joints.left_vergence_rad) << ','
              << RadToDeg(f.joints.right_vergence_rad) << ',' << f.zoom << ',' << x.state << ','
              << x.sigma_yaw_deg << ',' << x.sigma_pitch_deg << ',' << (x.steady ? 1 : 0) << ',';
   if (x.zdf) telemetry_ << *x.zdf;
+  if (x.attention) {
+    const auto& a = *x.attention;
+    telemetry_ << ',' << a.p_o_left << ',' << a.p_o_right << ',' << a.left_x_px << ','
+               << a.left_y_px << ',' << a.right_x_px << ',' << a.right_y_px << ',';
+    if (a.person_m) {
+      telemetry_ << (*a.person_m)[0] << ',' << (*a.person_m)[1] << ',' << (*a.person_m)[2];
+    } else {
+      telemetry_ << ",,";
+    }
+  } else {
+    telemetry_ << ",,,,,,,,,";
+  }
   telemetry_ << '\n';
   telemetry_.flush();
 }
 
 void RecordingWriter::WriteGaze(const std::vector<GazeSample>& samples) {
+  if (!gaze_.is_open()) return;
   for (const auto& g : samples) {
     gaze_ << g.t_s << ',' << g.origin_m.x() << ',' << g.origin_m.y() << ',' << g.origin_m.z() << ','
           << g.direction.x() << ',' << g.direction.y() << ',' << g.direction.z() << ','

@@ -5,7 +5,9 @@
 // same pipeline (`activegaze-cli replay`). Format: docs/file_formats.md.
 #pragma once
 
+#include <array>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,18 +23,30 @@ struct TelemetryExtras {
   double sigma_yaw_deg = 0.0, sigma_pitch_deg = 0.0;
   bool steady = false;
   std::optional<double> zdf;
+  // Attention (empty cells when the engine has no attention pipeline): p_o and centroid per
+  // camera, the person's Kalman-filtered world position.
+  struct Attention {
+    double p_o_left = 0.0, p_o_right = 0.0;
+    double left_x_px = 0.0, left_y_px = 0.0, right_x_px = 0.0, right_y_px = 0.0;
+    std::optional<std::array<double, 3>> person_m;
+  };
+  std::optional<Attention> attention;
 };
 
 class RecordingWriter {
  public:
   // Creates the folder; throws CheckError if it cannot be written.
   explicit RecordingWriter(const std::string& dir);
+  // Telemetry only: one CSV file, no images and no gaze file (`activegaze-cli run --telemetry`).
+  static std::unique_ptr<RecordingWriter> TelemetryOnly(const std::string& csv_path);
   void WriteFrame(const StereoFrame& frame, const TelemetryExtras& extras);
   void WriteGaze(const std::vector<GazeSample>& samples);
   const std::string& Dir() const { return dir_; }
 
  private:
+  RecordingWriter() = default;
   std::string dir_;
+  bool images_ = true;
   std::ofstream telemetry_, gaze_;
 };
 

@@ -70,7 +70,12 @@ Eigen::Vector2d AttentionFilter::Mode(double radius_px) const {
     cells[r * cols + c] += p.weight;
   }
   const auto best = std::max_element(cells.begin(), cells.end()) - cells.begin();
-  Eigen::Vector2d centre(((best % cols) + 0.5) * radius_px, ((best / cols) + 0.5) * radius_px);
+  return MeanShift(
+      Eigen::Vector2d(((best % cols) + 0.5) * radius_px, ((best / cols) + 0.5) * radius_px),
+      radius_px);
+}
+
+Eigen::Vector2d AttentionFilter::MeanShift(Eigen::Vector2d centre, double radius_px) const {
   for (int iteration = 0; iteration < 10; ++iteration) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     double weight = 0;
@@ -88,10 +93,17 @@ Eigen::Vector2d AttentionFilter::Mode(double radius_px) const {
   return centre;
 }
 
-AttentionEstimate AttentionFilter::Update(const FlowField& flow, const cv::Mat& skin_grid,
-                                          double frames) {
+double AttentionFilter::MassNear(const Eigen::Vector2d& centre, double radius_px) const {
+  double weight = 0;
+  for (const auto& p : particles_)
+    if ((p.position_px - centre).squaredNorm() <= radius_px * radius_px) weight += p.weight;
+  return weight;
+}
+
+AttentionEstimate AttentionFilter::Update(const FlowField& motion, const FlowField& flow,
+                                          const cv::Mat& skin_grid, double frames) {
   THROW_CHECK_MSG(flow.cols > 0 && skin_grid.type() == CV_32F && skin_grid.cols == flow.cols &&
-                      skin_grid.rows == flow.rows,
+                      skin_grid.rows == flow.rows && motion.cols > 0,
                   "the skin grid must match the flow grid");
   THROW_CHECK_MSG(std::isfinite(frames) && frames > 0, "frames must be positive");
   Select();
@@ -100,7 +112,7 @@ AttentionEstimate AttentionFilter::Update(const FlowField& flow, const cv::Mat& 
   double sum = 0, sx = 0, sy = 0;
   for (auto& p : particles_) {
     // Eq 9: constant velocity from the flow where the particle is, plus uniform noise.
-    const FlowPatch& at = flow.Nearest(p.position_px.x(), p.position_px.y());
+    const FlowPatch& at = motion.Nearest(p.position_px.x(), p.position_px.y());
     p.position_px += at.flow_px * frames + Eigen::Vector2d(noise(rng_), noise(rng_));
     // A particle that leaves the image is re-seeded uniformly (clamping would pile particles up on
     // the border and make a mode there).
@@ -111,10 +123,10 @@ AttentionEstimate AttentionFilter::Update(const FlowField& flow, const cv::Mat& 
     }
     // Eq 10 at the particle's new position.
     const FlowPatch& here = flow.Nearest(p.position_px.x(), p.position_px.y());
-    const int c = std::clamp(static_cast<int>(p.position_px.x() / flow.spacing_px), 0,
-                             flow.cols - 1);
-    const int r = std::clamp(static_cast<int>(p.position_px.y() / flow.spacing_px), 0,
-                             flow.rows - 1);
+    const int c =
+        std::clamp(static_cast<int>(p.position_px.x() / flow.spacing_px), 0, flow.cols - 1);
+    const int r =
+        std::clamp(static_cast<int>(p.position_px.y() / flow.spacing_px), 0, flow.rows - 1);
     double ps = skin_grid.at<float>(r, c);
     double pm = here.p_m;
     if (!std::isfinite(ps)) ps = 0;  // a NaN measurement counts as no evidence
@@ -129,7 +141,15 @@ AttentionEstimate AttentionFilter::Update(const FlowField& flow, const cv::Mat& 
   }
   estimate_.p_o = sum / particles_.size();
   estimate_.mean_px = Eigen::Vector2d(sx / sum, sy / sum);  // eq 11, weights normalised
-  estimate_.centroid_px = Mode(std::max(4.0, w));
+  const double radius = std::max(4.0, w);
+  estimate_.centroid_px = Mode(radius);
+  // A focus with at least a quarter of the heavier mode's weight around it wins.
+  if (focus_ && focus_->allFinite() &&
+      MassNear(*focus_, 2 * radius) >= 0.25 * MassNear(estimate_.centroid_px, radius)) {
+    estimate_.centroid_px = MeanShift(*focus_, 2 * radius);
+    estimate_.centroid_px = MeanShift(estimate_.centroid_px, radius);
+  }
+  focus_.reset();
   estimate_.present = estimate_.p_o > options_.presence_threshold;
   return estimate_;
 }

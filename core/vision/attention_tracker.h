@@ -19,9 +19,14 @@ namespace ag {
 struct AttentionOptions {
   FlowOptions flow;
   AttentionFilterOptions filter;
-  double k_v = 1.0;        // ego-motion gain (section 3.1.1; 1 = no delay to make up for)
-  double v_min_px = 0.5;   // object flow below this (px/frame at 320 px; scaled) is background
+  double k_v = 1.0;       // ego-motion gain (section 3.1.1; 1 = no delay to make up for)
+  double v_min_px = 0.5;  // object flow below this (px/frame at 320 px; scaled) is background
   bool compensate_ego_motion = true;
+  // Forward-backward check: the flow back from the new frame, read where a patch's flow lands,
+  // must return it within this many px (at 320 px; scaled); 0 turns it off. At an occluding edge
+  // (the background a moving object uncovers or covers) the two disagree: without the check that
+  // background borrows the object's motion and, if skin-coloured, looks like a person.
+  double forward_backward_px = 1.0;
   bool Check() const;
 };
 
@@ -37,9 +42,12 @@ class AttentionTracker {
   AttentionTracker(int width, int height, SkinChart chart, const AttentionOptions& options = {});
 
   // One frame (BGR 8-bit, the size given at construction). Throws CheckError on a wrong size.
+  // `focus_px`: where a tracker expects the target (AttentionFilter::SetFocus).
   AttentionEstimate Process(const cv::Mat& frame_bgr,
-                            const std::optional<CameraMotion>& motion = std::nullopt);
+                            const std::optional<CameraMotion>& motion = std::nullopt,
+                            const std::optional<Eigen::Vector2d>& focus_px = std::nullopt);
 
+  // The object flow on the new frame's grid (ego-motion removed; p_m is the motion evidence).
   const FlowField& Flow() const { return flow_; }
   const cv::Mat& SkinGrid() const { return skin_grid_; }
   const AttentionFilter& Filter() const { return filter_; }
@@ -52,7 +60,7 @@ class AttentionTracker {
   AttentionOptions options_;
   AttentionFilter filter_;
   cv::Mat previous_;
-  FlowField flow_;
+  FlowField flow_, motion_;
   cv::Mat skin_grid_;
 };
 

@@ -96,6 +96,7 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
   cv::Mat u, v;  // flow at the current level, px of that level
   Sums last;
   double last_prior = 0.0;
+  cv::Mat change_unexplained_zero, change_unexplained_flow;
   for (int l = static_cast<int>(p0.size()) - 1; l >= 0; --l) {
     const cv::Mat& a = p0[l];
     if (u.empty()) {
@@ -131,8 +132,15 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
         }
       }
       if (l == 0 && it == iterations - 1) {
-        last = WindowedSums(a, Warp(p1[l], u, v), sigma_w);
+        const cv::Mat warped = Warp(p1[l], u, v);
+        last = WindowedSums(a, warped, sigma_w);
         last_prior = inv_prior2;
+        // How much of the frame-to-frame change the flow explains: windowed mean squared
+        // differences without and with the warp. A static patch next to a moving one inherits
+        // the motion from the coarse levels, but its image did not change: no motion evidence.
+        const cv::Mat d0 = p1[l] - a, d1 = warped - a;
+        cv::GaussianBlur(d0.mul(d0), change_unexplained_zero, cv::Size(0, 0), sigma_w);
+        cv::GaussianBlur(d1.mul(d1), change_unexplained_flow, cv::Size(0, 0), sigma_w);
       }
     }
   }
@@ -160,6 +168,12 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
           Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(posterior_info).eigenvalues()(0) -
           last_prior;
       p.p_m = std::clamp(lambda_min / full, 0.0, 1.0);
+      if (options.require_explained_change) {
+        // Evidence from 1 to 2 sigma_n^2 of explained squared change (mean over the window).
+        const double explained =
+            change_unexplained_zero.at<float>(y, x) - change_unexplained_flow.at<float>(y, x);
+        p.p_m *= std::clamp(explained * inv_noise2 - 1.0, 0.0, 1.0);
+      }
       // Near the border the window reaches past the image (replicated pixels): no evidence there.
       const double margin = 2.0 * options.window_sigma_px * scale;
       if (p.centre_px.x() < margin || p.centre_px.y() < margin ||

@@ -5,9 +5,10 @@
 //   mu_v     = -Lambda_v sum_w grad I_t / sigma_n^2,
 // solved coarse to fine on an image pyramid (people move several pixels per frame). The confidence
 // p_m comes from the smallest eigenvalue of Lambda_v^-1 (the information), less the prior's share,
-// mapped to [0, 1] by a constant factor. The grid is 80x60 patches at 320x240, scaled with the
-// image size. Ego-motion compensation (section 3.1.1) subtracts the rotational flow the head's own
-// motion induces. Pure functions; thread-safe.
+// mapped to [0, 1] by a constant factor, and only where the flow explains the image change. The
+// grid is 80x60 patches at 320x240, scaled with the image size. Ego-motion compensation
+// (section 3.1.1) subtracts the rotational flow the head's own motion induces. Pure functions;
+// thread-safe.
 #pragma once
 
 #include <vector>
@@ -28,14 +29,19 @@ struct FlowOptions {
   // lambda_min (1/px^2) of the likelihood that maps to p_m = 1: the flow known to 1 px (std dev)
   // in its worst direction; p_m falls with the square of that uncertainty.
   double full_information = 1.0;
+  // p_m only where the flow explains the change between the frames (the windowed squared
+  // difference falls by more than sigma_n^2 when warped): coarse-to-fine spreads a moving
+  // object's flow onto static neighbours, which then look like motion (e.g. a wooden table
+  // beside a swinging ball would give motion and skin together).
+  bool require_explained_change = true;
   bool Check() const;
 };
 
 struct FlowPatch {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
-  Eigen::Vector2d flow_px = Eigen::Vector2d::Zero();  // mean, px per frame
+  Eigen::Vector2d flow_px = Eigen::Vector2d::Zero();         // mean, px per frame
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // px^2
-  double p_m = 0.0;  // confidence in [0, 1]
+  double p_m = 0.0;                                          // confidence in [0, 1]
 };
 
 // The flow on the patch grid, row-major.

@@ -10,7 +10,8 @@
 namespace ag {
 
 SkinChart::SkinChart()
-    : skin_(cv::Mat::zeros(kBins, kBins, CV_64F)), non_skin_(cv::Mat::zeros(kBins, kBins, CV_64F)),
+    : skin_(cv::Mat::zeros(kBins, kBins, CV_64F)),
+      non_skin_(cv::Mat::zeros(kBins, kBins, CV_64F)),
       chart_(cv::Mat::zeros(kBins, kBins, CV_32F)) {}
 
 void SkinChart::Accumulate(const cv::Mat& bgr, cv::Mat* histogram) {
@@ -106,17 +107,21 @@ cv::Mat SkinChart::ProbabilityGrid(const cv::Mat& image_bgr, double spacing_px, 
                                    int rows) const {
   THROW_CHECK_MSG(image_bgr.type() == CV_8UC3 && spacing_px > 0 && cols > 0 && rows > 0,
                   "invalid skin grid");
-  // The mean colour of each cell, then the chart (the paper reads the patch centre pixel; the
-  // cell mean is the same measurement with less noise).
+  // The mean p_s over each cell (the paper reads the patch centre pixel; the mean is the same
+  // measurement with less noise). Averaging probabilities, not colours: a hand that covers part
+  // of a cell gives that fraction of evidence, where its colour mixed with the background's
+  // would read as a colour that is neither. (The price: a cell on the outline of a moving object
+  // in front of a skin-coloured surface gets the object's motion and the surface's skin.)
   cv::Mat cells;
-  cv::resize(image_bgr, cells, cv::Size(cols, rows), 0, 0, cv::INTER_AREA);
-  return ProbabilityMap(cells);
+  cv::resize(ProbabilityMap(image_bgr), cells, cv::Size(cols, rows), 0, 0, cv::INTER_AREA);
+  return cells;
 }
 
 void SkinChart::Save(const std::string& path) const {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   THROW_CHECK_MSG(fs.isOpened(), path << ": cannot write");
-  fs << "bins" << kBins << "colour_space" << "CIE Lab (a, b), 8-bit OpenCV scaling";
+  fs << "bins" << kBins << "colour_space"
+     << "CIE Lab (a, b), 8-bit OpenCV scaling";
   fs << "skin_counts" << skin_ << "non_skin_counts" << non_skin_ << "chart" << chart_;
 }
 

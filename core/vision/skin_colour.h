@@ -33,7 +33,7 @@ class SkinChart {
   double Probability(const cv::Vec3b& bgr) const;
   // p_s per pixel (CV_32F, same size), from a lightly smoothed image.
   cv::Mat ProbabilityMap(const cv::Mat& image_bgr) const;
-  // p_s at the centres of a grid of cells `spacing_px` apart (rows x cols, CV_32F).
+  // The mean p_s over each cell of a grid of cells `spacing_px` apart (rows x cols, CV_32F).
   cv::Mat ProbabilityGrid(const cv::Mat& image_bgr, double spacing_px, int cols, int rows) const;
 
   void Save(const std::string& path) const;  // OpenCV YAML

@@ -2,8 +2,8 @@
 // out with full matrices, smooths a noisy straight walk, and follows the paper's Fig. 8 sigmas.
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "core/estimation/kalman.h"
 #include "core/util/check.h"
@@ -32,8 +32,8 @@ TEST(KalmanTest, MatchesAFullMatrixReferenceFilter) {
     q.setZero();
     for (int i = 0; i < 3; ++i) {
       f(2 * i, 2 * i + 1) = dt;
-      q.block<2, 2>(2 * i, 2 * i) << std::pow(dt, 4) / 4, std::pow(dt, 3) / 2,
-          std::pow(dt, 3) / 2, dt * dt;
+      q.block<2, 2>(2 * i, 2 * i) << std::pow(dt, 4) / 4, std::pow(dt, 3) / 2, std::pow(dt, 3) / 2,
+          dt * dt;
     }
     q *= sigma_v;
     x = f * x;
@@ -89,6 +89,24 @@ TEST(KalmanTest, IgnoresNonFiniteMeasurements) {
   EXPECT_FALSE(kf.Update(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0.1, 0, 0.1)));
   EXPECT_TRUE(kf.Position().allFinite());
   EXPECT_THROW(kf.Predict(-1.0), CheckError);
+}
+
+// A walker who stops: after StopMotion the filter holds the position instead of coasting on.
+TEST(KalmanTest, StopMotionHoldsThePosition) {
+  ConstantVelocityKalman3 kf;
+  kf.Reset(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d::Constant(0.05));
+  for (int i = 1; i <= 30; ++i) {  // 1 s at 0.8 m/s along x
+    kf.Predict(1.0 / 30);
+    kf.Update(Eigen::Vector3d(0.8 * i / 30, 0, 2), Eigen::Vector3d::Constant(0.05));
+  }
+  EXPECT_GT(kf.Velocity().x(), 0.5);
+  const Eigen::Vector3d at = kf.Position();
+  kf.StopMotion();
+  EXPECT_EQ(kf.Velocity(), Eigen::Vector3d::Zero());
+  EXPECT_EQ(kf.Position(), at);
+  kf.Predict(1.0);
+  EXPECT_LT((kf.Position() - at).norm(), 1e-12);
+  EXPECT_THROW(kf.StopMotion(0.0), CheckError);
 }
 
 TEST(KalmanTest, FieldOfViewSigmasFollowFig8) {

@@ -1,5 +1,6 @@
 #include "core/sensors/recording.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -56,6 +57,40 @@ TEST(RecordingTest, FramesJointsAndGazeRoundTripExactly) {
   ASSERT_EQ(gaze.size(), 3u);
   EXPECT_DOUBLE_EQ(gaze[2].confidence, 0.9);
   EXPECT_DOUBLE_EQ(gaze[1].direction.y(), -0.6);
+}
+
+// `run --telemetry`: one CSV, attention columns filled when the engine has them, no images.
+TEST(RecordingTest, TelemetryOnlyWritesTheCsvWithAttentionColumns) {
+  const std::string dir = FreshDir("telemetry");
+  std::filesystem::create_directories(dir);
+  const std::string csv = dir + "/t.csv";
+  {
+    auto w = RecordingWriter::TelemetryOnly(csv);
+    TelemetryExtras x{"TrackPerson", 0, 0, false, std::nullopt, std::nullopt};
+    TelemetryExtras::Attention a;
+    a.p_o_left = 0.25;
+    a.p_o_right = 0.5;
+    a.left_x_px = 160;
+    a.person_m = {{0.5, 1.5, 2.0}};
+    x.attention = a;
+    w->WriteFrame(Frame(0), x);
+    w->WriteFrame(Frame(1), {"Idle", 0, 0, false, std::nullopt, std::nullopt});
+    w->WriteGaze({{0.1, {0.1, 1.2, 1.1}, {0.0, -0.6, -0.8}, 0.9}});  // no gaze file: ignored
+  }
+  std::ifstream in(csv);
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_NE(header.find(",zdf,p_o_left,p_o_right,left_x_px,left_y_px,right_x_px,right_y_px,"
+                        "person_x_m,person_y_m,person_z_m"),
+            std::string::npos);
+  EXPECT_NE(row0.find(",TrackPerson,"), std::string::npos);
+  EXPECT_NE(row0.find(",0.25,0.5,160,0,0,0,0.5,1.5,2"), std::string::npos) << row0;
+  EXPECT_EQ(std::count(row1.begin(), row1.end(), ','),
+            std::count(header.begin(), header.end(), ','));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/left_00000.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/gaze.csv"));
 }
 
 TEST(RecordingTest, BadRecordingsAreClearErrors) {

@@ -72,6 +72,29 @@ TEST(AttentionFilterTest, TwoPeopleTheCentroidIsOnOneNotBetween) {
   EXPECT_GT(mean_to_nearest, 24.0);
 }
 
+// A tracker's focus keeps the centroid on the person it follows when a second, equally strong
+// one is in view; without the focus the heavier mode wins, whichever it is.
+TEST(AttentionFilterTest, TheFocusPicksTheTrackedPersonOfTwo) {
+  FlowField flow, other;
+  cv::Mat skin, skin2;
+  Blob(Eigen::Vector2d(80, 120), Eigen::Vector2d::Zero(), 1.0, 1.0, &flow, &skin);
+  Blob(Eigen::Vector2d(240, 120), Eigen::Vector2d::Zero(), 1.0, 1.0, &other, &skin2);
+  for (std::size_t i = 0; i < flow.patches.size(); ++i)
+    if (other.patches[i].p_m > 0) {
+      flow.patches[i] = other.patches[i];
+      skin.at<float>(static_cast<int>(i) / 80, static_cast<int>(i) % 80) = 1.0f;
+    }
+  for (const Eigen::Vector2d& tracked : {Eigen::Vector2d(80, 120), Eigen::Vector2d(240, 120)}) {
+    AttentionFilter filter(320, 240);
+    AttentionEstimate e;
+    for (int frame = 0; frame < 10; ++frame) {
+      filter.SetFocus(tracked + Eigen::Vector2d(10, -6));  // a prediction 12 px off
+      e = filter.Update(flow, skin);
+    }
+    EXPECT_LT((e.centroid_px - tracked).norm(), 8.0) << tracked.transpose();
+  }
+}
+
 TEST(AttentionFilterTest, NothingThereMeansNoPerson) {
   AttentionFilter filter(320, 240);
   FlowField flow;

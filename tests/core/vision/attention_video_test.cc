@@ -50,9 +50,12 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   RecordProperty("presence", std::to_string(presence));
   RecordProperty("on_person", std::to_string(on));
   EXPECT_EQ(frames, 795);
-  // Measured 90.3% and 97.9% (the centre point: 14.5%). The bounds leave a few points for
-  // other builds' video decoding; the control shows the criterion is not met by chance.
-  EXPECT_GT(presence, 0.85);  // people walk through the whole clip
+  // Measured 81.5% and 99.5% (the centre point: 14.9%); before the forward-backward check and
+  // the explained-change test, 90.3% and 97.9%: p_o now stays under 0.1 more often when the only
+  // movers are small and far, in exchange for fewer centroids off the people. The bounds leave a
+  // few points for other builds' video decoding; the control shows the criterion is not met by
+  // chance.
+  EXPECT_GT(presence, 0.77);  // people walk through the whole clip
   EXPECT_GT(on, 0.90);
   EXPECT_LT(control, 0.5);
 }

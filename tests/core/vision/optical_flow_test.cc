@@ -46,14 +46,25 @@ TEST_P(FlowTranslationTest, RecoversAKnownTranslation) {
   ASSERT_EQ(f.cols, 80);
   ASSERT_EQ(f.rows, 60);
   std::vector<double> errors;
+  int judged = 0, confident = 0;
   for (int r = 6; r < f.rows - 6; ++r)  // away from the border, where the shift reflects
     for (int c = 6; c < f.cols - 6; ++c) {
       const FlowPatch& p = f.At(c, r);
       errors.push_back((p.flow_px - Eigen::Vector2d(t.dx, t.dy)).norm());
       // Textured everywhere: the flow is known to within ~1.5-2 px in its worst direction even in
-      // the weakest patches (p_m = lambda_min / (1 / px^2) >= 0.25 with the 2 px window).
-      EXPECT_GT(p.p_m, 0.25);
+      // the weakest patches (p_m = lambda_min / (1 / px^2) >= 0.25 with the 2 px window). With no
+      // shift nothing changed between the frames, and there is no motion evidence at all
+      // (FlowOptions::require_explained_change).
+      // A patch whose explained change is under 2 sigma_n^2 (smooth texture, small shift) has
+      // its p_m reduced: at least 95% of the patches keep p_m > 0.25 (measured: all but a few).
+      if (t.dx == 0 && t.dy == 0) {
+        EXPECT_EQ(p.p_m, 0.0);
+      } else {
+        ++judged;
+        if (p.p_m > 0.25) ++confident;
+      }
     }
+  if (judged > 0) EXPECT_GE(confident, 0.95 * judged) << confident << " of " << judged;
   std::sort(errors.begin(), errors.end());
   std::printf("shift (%.1f, %.1f): median error %.3f px, 95th percentile %.3f px\n", t.dx, t.dy,
               errors[errors.size() / 2], errors[errors.size() * 95 / 100]);

@@ -33,10 +33,10 @@ struct PersonTrackerOptions {
   double keep_threshold = 0.05;
   double max_ray_gap_m = 0.15;  // left and right centroids must triangulate within this
   double min_depth_m = 0.3, max_depth_m = 8.0;  // plausible distances of a person
-  double gate_m = 0.6;     // a 3-D measurement this far from the Kalman prediction is rejected
-  int regate_frames = 15;  // ... unless this many in a row are: the filter restarts there
-  int confirm_updates = 5;  // until this many measurements agree, a disagreeing one restarts
-                            // the filter at once (a first fix on the wrong pair is common)
+  double gate_m = 0.6;          // a 3-D measurement this far from the Kalman prediction is rejected
+  int regate_frames = 15;       // ... unless this many in a row are: the filter restarts there
+  int confirm_updates = 5;      // until this many measurements agree, a disagreeing one restarts
+                                // the filter at once (a first fix on the wrong pair is common)
   double max_rate_rad_s = 1.0;  // pan/tilt rate commands are clamped to this: fast turns leave
                                 // ego-motion residue that looks like a person
   double assumed_depth_m = 2.0;  // one camera sees the person: aim along its ray at this depth

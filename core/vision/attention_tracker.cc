@@ -1,6 +1,9 @@
 #include "core/vision/attention_tracker.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <opencv2/imgproc.hpp>
 
 #include "core/util/check.h"
 
@@ -23,7 +26,33 @@ AttentionTracker::AttentionTracker(int width, int height, SkinChart chart,
 
 void AttentionTracker::Reset() {
   previous_.release();
+  previous_skin_.release();
   filter_.Reset();
+}
+
+// The skin evidence of each cell from the pixels that moved with the cell's flow: a pixel counts
+// as skin if it is skin now and was skin where the flow says it came from. On the outline of a
+// moving object in front of a skin-coloured surface the cell takes the object's flow, and the
+// surface pixels in it came from where the object was: no skin. A moving hand is skin in both.
+void AttentionTracker::MotionConsistentSkin(const cv::Mat& skin_map) {
+  skin_grid_.create(flow_.rows, flow_.cols, CV_32F);
+  const double s = flow_.spacing_px;
+  for (int r = 0; r < flow_.rows; ++r)
+    for (int c = 0; c < flow_.cols; ++c) {
+      const Eigen::Vector2d v = flow_.At(c, r).flow_px;  // the image flow, before compensation
+      const int x0 = static_cast<int>(c * s), x1 = std::min(width_, static_cast<int>((c + 1) * s));
+      const int y0 = static_cast<int>(r * s), y1 = std::min(height_, static_cast<int>((r + 1) * s));
+      double sum = 0;
+      int n = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const int px = std::clamp(static_cast<int>(std::lround(x - v.x())), 0, width_ - 1);
+          const int py = std::clamp(static_cast<int>(std::lround(y - v.y())), 0, height_ - 1);
+          sum += std::min(skin_map.at<float>(y, x), previous_skin_.at<float>(py, px));
+          ++n;
+        }
+      skin_grid_.at<float>(r, c) = n > 0 ? static_cast<float>(sum / n) : 0.0f;
+    }
 }
 
 AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
@@ -33,6 +62,7 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
                   "attention: expected a " << width_ << "x" << height_ << " BGR frame, got "
                                            << frame.cols << "x" << frame.rows);
   const double scale = width_ / 320.0;
+  const cv::Mat skin_map = chart_.ProbabilityMap(frame);
   if (previous_.empty()) {
     // No motion yet: a zero-confidence field on the grid.
     flow_ = ComputeBayesianFlow(frame, frame, options_.flow);
@@ -56,6 +86,7 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
     } else {
       flow_ = motion_;
     }
+    if (options_.motion_consistent_skin) MotionConsistentSkin(skin_map);
     if (motion && options_.compensate_ego_motion) {
       CompensateEgoMotion(motion->intrinsics, motion->omega_camera, motion->dt_s, options_.k_v,
                           options_.v_min_px * scale, &flow_);
@@ -64,8 +95,12 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
                           options_.v_min_px * scale, &flow_);  // only the v_min gate
     }
   }
-  skin_grid_ = chart_.ProbabilityGrid(frame, flow_.spacing_px, flow_.cols, flow_.rows);
+  if (!options_.motion_consistent_skin || previous_skin_.empty()) {
+    cv::resize(skin_map, skin_grid_, cv::Size(flow_.cols, flow_.rows), 0, 0, cv::INTER_AREA);
+  }
   previous_ = frame.clone();
+  // Where the pixels came from, with 2 px of slack for the flow's error (a max filter).
+  cv::dilate(skin_map, previous_skin_, cv::Mat::ones(5, 5, CV_8U));
   filter_.SetFocus(focus_px);
   return filter_.Update(motion_, flow_, skin_grid_);
 }

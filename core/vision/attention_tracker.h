@@ -27,6 +27,9 @@ struct AttentionOptions {
   // (the background a moving object uncovers or covers) the two disagree: without the check that
   // background borrows the object's motion and, if skin-coloured, looks like a person.
   double forward_backward_px = 1.0;
+  // Skin evidence from the pixels that moved with each cell's flow (skin now and where they came
+  // from), not from whatever lies in the cell: see AttentionTracker::MotionConsistentSkin.
+  bool motion_consistent_skin = true;
   bool Check() const;
 };
 
@@ -59,7 +62,9 @@ class AttentionTracker {
   SkinChart chart_;
   AttentionOptions options_;
   AttentionFilter filter_;
-  cv::Mat previous_;
+  void MotionConsistentSkin(const cv::Mat& skin_map);
+
+  cv::Mat previous_, previous_skin_;
   FlowField flow_, motion_;
   cv::Mat skin_grid_;
 };

@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
@@ -110,6 +110,37 @@
     <message>
         <source>Kalman process noise</source>
         <translation>Kalman-Prozessrauschen</translation>
+    </message>
+</context>
+<context>
+    <name>ag::AttentionPlot</name>
+    <message>
+        <source>Attention: p_o of the particle filters</source>
+        <translation>Aufmerksamkeit: p_o der Partikelfilter</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>p_o</source>
+        <translation>p_o</translation>
+    </message>
+    <message>
+        <source>left camera</source>
+        <translation>linke Kamera</translation>
+    </message>
+    <message>
+        <source>right camera</source>
+        <translation>rechte Kamera</translation>
+    </message>
+    <message>
+        <source>presence threshold</source>
+        <translation>Anwesenheitsschwelle</translation>
+    </message>
+    <message>
+        <source>tracking a person</source>
+        <translation>Person wird verfolgt</translation>
     </message>
 </context>
 <context>
@@ -441,6 +472,14 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>%1 of %2 s</source>
         <translation>%1 von %2 s</translation>
     </message>
+    <message>
+        <source>Steady gaze</source>
+        <translation>Ruhiger Blick</translation>
+    </message>
+    <message>
+        <source>Attention</source>
+        <translation>Aufmerksamkeit</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -523,7 +562,7 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <translation>schnell (Bewertung aus einem Stereopaar)</translation>
     </message>
     <message>
-        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <source>stepping (the paper&apos;s, 7.5 mm steps)</source>
         <translation>schrittweise (wie im Artikel, 7,5-mm-Schritte)</translation>
     </message>
     <message>
@@ -614,6 +653,22 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
         <translation>t %1 s  Bild %2  Schwenk %3°  Neigung %4°  Vergenz %5° / %6°  Zoom %7x  Erfassung %8 ms  Verhalten %9 ms</translation>
     </message>
+    <message>
+        <source>Camera images</source>
+        <translation>Kamerabilder</translation>
+    </message>
+    <message>
+        <source>Skin probability p_s</source>
+        <translation>Hautwahrscheinlichkeit p_s</translation>
+    </message>
+    <message>
+        <source>Motion evidence p_m</source>
+        <translation>Bewegungsevidenz p_m</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
+        <translation>Was die Stereoansicht zeigt: die Kamerabilder oder die Aufmerksamkeitsevidenz jeder Kamera</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -658,8 +713,8 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <translation>Szenariodatei nicht gefunden: %1</translation>
     </message>
     <message>
-        <source>unknown language '%1' (en, de, ja, sv)</source>
-        <translation>unbekannte Sprache '%1' (en, de, ja, sv)</translation>
+        <source>unknown language &apos;%1&apos; (en, de, ja, sv)</source>
+        <translation>unbekannte Sprache &apos;%1&apos; (en, de, ja, sv)</translation>
     </message>
     <message>
         <source>--screenshot needs --quit-after</source>

@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="ja_JP">
 <context>
@@ -110,6 +110,37 @@
     <message>
         <source>Kalman process noise</source>
         <translation>カルマン過程ノイズ</translation>
+    </message>
+</context>
+<context>
+    <name>ag::AttentionPlot</name>
+    <message>
+        <source>Attention: p_o of the particle filters</source>
+        <translation>注意獲得: パーティクルフィルタの p_o</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>時間 (秒)</translation>
+    </message>
+    <message>
+        <source>p_o</source>
+        <translation>p_o</translation>
+    </message>
+    <message>
+        <source>left camera</source>
+        <translation>左カメラ</translation>
+    </message>
+    <message>
+        <source>right camera</source>
+        <translation>右カメラ</translation>
+    </message>
+    <message>
+        <source>presence threshold</source>
+        <translation>存在しきい値</translation>
+    </message>
+    <message>
+        <source>tracking a person</source>
+        <translation>人物追跡中</translation>
     </message>
 </context>
 <context>
@@ -441,6 +472,14 @@ or one side-by-side stream (a file or a device number):</source>
         <source>%1 of %2 s</source>
         <translation>%1 / %2 秒</translation>
     </message>
+    <message>
+        <source>Steady gaze</source>
+        <translation>視線の安定</translation>
+    </message>
+    <message>
+        <source>Attention</source>
+        <translation>注意獲得</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -523,7 +562,7 @@ or one side-by-side stream (a file or a device number):</source>
         <translation>高速 (1 組のステレオ画像から評価)</translation>
     </message>
     <message>
-        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <source>stepping (the paper&apos;s, 7.5 mm steps)</source>
         <translation>ステップ (論文の方法、7.5 mm 刻み)</translation>
     </message>
     <message>
@@ -614,6 +653,22 @@ or one side-by-side stream (a file or a device number):</source>
         <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
         <translation>t %1 秒  フレーム %2  パン %3°  チルト %4°  輻輳 %5° / %6°  ズーム %7x  取得 %8 ms  行動 %9 ms</translation>
     </message>
+    <message>
+        <source>Camera images</source>
+        <translation>カメラ画像</translation>
+    </message>
+    <message>
+        <source>Skin probability p_s</source>
+        <translation>肌色確率 p_s</translation>
+    </message>
+    <message>
+        <source>Motion evidence p_m</source>
+        <translation>動き証拠 p_m</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
+        <translation>ステレオビューの表示内容: カメラ画像、または各カメラの注意獲得の証拠</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -658,8 +713,8 @@ or one side-by-side stream (a file or a device number):</source>
         <translation>シナリオファイルがありません: %1</translation>
     </message>
     <message>
-        <source>unknown language '%1' (en, de, ja, sv)</source>
-        <translation>不明な言語 '%1' (en, de, ja, sv)</translation>
+        <source>unknown language &apos;%1&apos; (en, de, ja, sv)</source>
+        <translation>不明な言語 &apos;%1&apos; (en, de, ja, sv)</translation>
     </message>
     <message>
         <source>--screenshot needs --quit-after</source>

@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="sv_SE">
 <context>
@@ -110,6 +110,37 @@
     <message>
         <source>Kalman process noise</source>
         <translation>Kalman-processbrus</translation>
+    </message>
+</context>
+<context>
+    <name>ag::AttentionPlot</name>
+    <message>
+        <source>Attention: p_o of the particle filters</source>
+        <translation>Uppmärksamhet: partikelfiltrens p_o</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tid (s)</translation>
+    </message>
+    <message>
+        <source>p_o</source>
+        <translation>p_o</translation>
+    </message>
+    <message>
+        <source>left camera</source>
+        <translation>vänster kamera</translation>
+    </message>
+    <message>
+        <source>right camera</source>
+        <translation>höger kamera</translation>
+    </message>
+    <message>
+        <source>presence threshold</source>
+        <translation>närvarotröskel</translation>
+    </message>
+    <message>
+        <source>tracking a person</source>
+        <translation>följer en person</translation>
     </message>
 </context>
 <context>
@@ -441,6 +472,14 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>%1 of %2 s</source>
         <translation>%1 av %2 s</translation>
     </message>
+    <message>
+        <source>Steady gaze</source>
+        <translation>Stadig blick</translation>
+    </message>
+    <message>
+        <source>Attention</source>
+        <translation>Uppmärksamhet</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -523,7 +562,7 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <translation>snabb (poäng från ett stereopar)</translation>
     </message>
     <message>
-        <source>stepping (the paper's, 7.5 mm steps)</source>
+        <source>stepping (the paper&apos;s, 7.5 mm steps)</source>
         <translation>stegvis (artikelns, steg om 7,5 mm)</translation>
     </message>
     <message>
@@ -614,6 +653,22 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>t %1 s  frame %2  pan %3°  tilt %4°  vergence %5° / %6°  zoom %7x  grab %8 ms  behaviour %9 ms</source>
         <translation>t %1 s  bild %2  panorering %3°  lutning %4°  vergens %5° / %6°  zoom %7x  inhämtning %8 ms  beteende %9 ms</translation>
     </message>
+    <message>
+        <source>Camera images</source>
+        <translation>Kamerabilder</translation>
+    </message>
+    <message>
+        <source>Skin probability p_s</source>
+        <translation>Hudsannolikhet p_s</translation>
+    </message>
+    <message>
+        <source>Motion evidence p_m</source>
+        <translation>Rörelsebelägg p_m</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
+        <translation>Vad stereovyn visar: kamerabilderna eller varje kameras uppmärksamhetsbelägg</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -658,8 +713,8 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <translation>scenariofilen finns inte: %1</translation>
     </message>
     <message>
-        <source>unknown language '%1' (en, de, ja, sv)</source>
-        <translation>okänt språk '%1' (en, de, ja, sv)</translation>
+        <source>unknown language &apos;%1&apos; (en, de, ja, sv)</source>
+        <translation>okänt språk &apos;%1&apos; (en, de, ja, sv)</translation>
     </message>
     <message>
         <source>--screenshot needs --quit-after</source>

@@ -1,6 +1,7 @@
 # Qt widgets: the views, panels and the CoreBridge. Only this layer (and app/) links Qt.
 set(CMAKE_AUTOMOC ON)
 add_library(ag_widgets STATIC
+  attention_plot.cc
   behaviour_panel.cc
   core_bridge.cc
   image_view.cc

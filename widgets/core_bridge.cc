@@ -99,8 +99,13 @@ void CoreBridge::PollCharts() {
     if (have_chart_frame_ && s->frame <= last_chart_frame_) continue;
     have_chart_frame_ = true;
     last_chart_frame_ = s->frame;
-    chart_.push_back({s->t_s, s->zdf, s->sigma.sigma_yaw_deg, s->sigma.sigma_pitch_deg,
-                      s->sigma.steady, s->state});
+    ChartSample c{s->t_s,          s->zdf,   s->sigma.sigma_yaw_deg, s->sigma.sigma_pitch_deg,
+                  s->sigma.steady, s->state, std::nullopt,           std::nullopt};
+    if (s->person) {
+      c.p_o_left = s->person->left.p_o;
+      c.p_o_right = s->person->right.p_o;
+    }
+    chart_.push_back(c);
   }
   while (!chart_.empty() && chart_.back().t_s - chart_.front().t_s > chart_span_s_)
     chart_.pop_front();

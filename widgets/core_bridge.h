@@ -9,8 +9,8 @@
 
 #include <deque>
 #include <functional>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/pipeline/engine.h"
@@ -40,6 +40,7 @@ struct ChartSample {
   double sigma_yaw_deg = 0.0, sigma_pitch_deg = 0.0;
   bool steady = false;
   BehaviourState state = BehaviourState::kIdle;
+  std::optional<double> p_o_left, p_o_right;  // attention (with a skin chart)
 };
 
 class CoreBridge : public QObject {
@@ -67,8 +68,8 @@ class CoreBridge : public QObject {
  signals:
   void reset();
   void snapshotChanged(std::shared_ptr<const ag::Snapshot> snapshot);  // a new frame (~30 Hz)
-  void historyChanged();  // History() and Chart() (~10 Hz)
-  void eventLogged(const ag::EngineEvent& event);                      // every new event
+  void historyChanged();                           // History() and Chart() (~10 Hz)
+  void eventLogged(const ag::EngineEvent& event);  // every new event
   void stateChanged(ag::BehaviourState state);
   void logMessage(int level, const QString& text);  // the core log (any thread, queued)
 

@@ -6,11 +6,17 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace ag {
 
 StereoView::StereoView(QWidget* parent)
-    : QWidget(parent), left_(new ImageView(this)), right_(new ImageView(this)),
-      caption_(new QLabel(this)) {
+    : QWidget(parent),
+      left_(new ImageView(this)),
+      right_(new ImageView(this)),
+      caption_(new QLabel(this)),
+      layer_(new QComboBox(this)) {
+  layer_->addItems({QString(), QString(), QString()});
   auto* images = new QHBoxLayout;
   images->setContentsMargins(0, 0, 0, 0);
   images->addWidget(left_);
@@ -18,7 +24,13 @@ StereoView::StereoView(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(images, 1);
-  layout->addWidget(caption_);
+  auto* bottom = new QHBoxLayout;
+  bottom->setContentsMargins(0, 0, 0, 0);
+  bottom->addWidget(caption_, 1);
+  bottom->addWidget(layer_);
+  layout->addLayout(bottom);
+  connect(layer_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this](int) { ShowSnapshot(shown_); });
   caption_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   Retranslate();
 }
@@ -36,8 +48,10 @@ void StereoView::ShowSnapshot(const std::shared_ptr<const Snapshot>& snapshot) {
     Clear();
     return;
   }
-  left_->SetImage(snapshot->left);
-  right_->SetImage(snapshot->right);
+  const cv::Mat left_map = LayerImage(*snapshot, CurrentLayer(), true);
+  const cv::Mat right_map = LayerImage(*snapshot, CurrentLayer(), false);
+  left_->SetImage(left_map.empty() ? snapshot->left : left_map);
+  right_->SetImage(right_map.empty() ? snapshot->right : right_map);
   const StereoOverlay o = ComputeOverlay(*snapshot, kinematics_, camera_, zdf_, 0.0, 1.2);
   left_->SetOverlay(o.left, o.score_min, o.score_max);
   right_->SetOverlay(o.right, o.score_min, o.score_max);
@@ -55,6 +69,23 @@ void StereoView::Clear() {
 
 QString StereoView::Caption() const { return caption_->text(); }
 
+void StereoView::SetLayer(Layer layer) { layer_->setCurrentIndex(static_cast<int>(layer)); }
+
+cv::Mat StereoView::LayerImage(const Snapshot& s, Layer layer, bool left) {
+  if (layer == Layer::kImages || !s.person) return cv::Mat();
+  const cv::Mat& grid = layer == Layer::kSkin
+                            ? (left ? s.person->left_skin : s.person->right_skin)
+                            : (left ? s.person->left_motion : s.person->right_motion);
+  const cv::Mat& image = left ? s.left : s.right;
+  if (grid.empty() || grid.type() != CV_32F || image.empty()) return cv::Mat();
+  cv::Mat bytes, big, out;
+  cv::Mat clipped = cv::min(cv::max(grid, 0.0), 1.0);
+  clipped.convertTo(bytes, CV_8U, 255.0);
+  cv::resize(bytes, big, image.size(), 0, 0, cv::INTER_NEAREST);
+  cv::applyColorMap(big, out, cv::COLORMAP_INFERNO);
+  return out;
+}
+
 void StereoView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) Retranslate();
   QWidget::changeEvent(event);
@@ -63,6 +94,12 @@ void StereoView::changeEvent(QEvent* event) {
 void StereoView::Retranslate() {
   left_->SetTitle(tr("Left camera"));
   right_->SetTitle(tr("Right camera"));
+  layer_->setItemText(0, tr("Camera images"));
+  layer_->setItemText(1, tr("Skin probability p_s"));
+  layer_->setItemText(2, tr("Motion evidence p_m"));
+  layer_->setToolTip(
+      tr("What the stereo view shows: the camera images or the attention "
+         "evidence of each camera"));
   if (!shown_) {
     caption_->setText(tr("No frame yet"));
     return;

@@ -1,7 +1,10 @@
 // The live stereo pair: left and right ImageViews with the overlay of each frame, and a caption
-// with the frame's time, joints and per-stage timings. GUI thread only.
+// with the frame's time, joints and per-stage timings. A selector shows, instead of the camera
+// images, the attention evidence of each camera: skin probability p_s or motion evidence p_m (the
+// flow grid, colour-mapped, 0 black to 1 yellow), with the same overlay. GUI thread only.
 #pragma once
 
+#include <QComboBox>
 #include <QLabel>
 #include <QWidget>
 
@@ -18,6 +21,8 @@ class StereoView : public QWidget {
   Q_OBJECT
 
  public:
+  enum class Layer { kImages = 0, kSkin = 1, kMotion = 2 };
+
   explicit StereoView(QWidget* parent = nullptr);
 
   void SetGeometry(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -28,6 +33,10 @@ class StereoView : public QWidget {
   ImageView* Left() { return left_; }
   ImageView* Right() { return right_; }
   QString Caption() const;
+  void SetLayer(Layer layer);
+  Layer CurrentLayer() const { return static_cast<Layer>(layer_->currentIndex()); }
+  // The map shown for a layer (BGR, the image size); empty for kImages or without attention data.
+  static cv::Mat LayerImage(const Snapshot& snapshot, Layer layer, bool left);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -38,6 +47,7 @@ class StereoView : public QWidget {
   ImageView* left_;
   ImageView* right_;
   QLabel* caption_;
+  QComboBox* layer_;
   HeadKinematics kinematics_;
   ZoomCameraModel camera_ = DefaultZoomCamera();
   ZdfOptions zdf_;

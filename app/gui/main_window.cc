@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 
 #include <cmath>
@@ -24,15 +25,21 @@ const char kPickCameras[] = "ag:cameras";
 
 }  // namespace
 
-MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages,
-                       QSettings* settings)
-    : resource_dir_(resource_dir), languages_(languages), settings_(settings), bridge_(this),
+MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages, QSettings* settings)
+    : resource_dir_(resource_dir),
+      languages_(languages),
+      settings_(settings),
+      bridge_(this),
       controller_(&bridge_, this) {
   controller_.SetFacePhotoPath((resource_dir + "/faces/astronaut.png").toStdString());
   stereo_ = new StereoView;
   scene_ = new SceneView;
   ncc_ = new NccPlot;
   sigma_ = new SigmaPlot;
+  attention_ = new AttentionPlot;
+  plots_ = new QTabWidget;
+  plots_->addTab(sigma_, QString());
+  plots_->addTab(attention_, QString());
   auto* top = new QSplitter(Qt::Horizontal);
   top->addWidget(stereo_);
   top->addWidget(scene_);
@@ -40,7 +47,7 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages,
   top->setStretchFactor(1, 2);
   auto* bottom = new QSplitter(Qt::Horizontal);
   bottom->addWidget(ncc_);
-  bottom->addWidget(sigma_);
+  bottom->addWidget(plots_);
   bottom->setStretchFactor(0, 3);
   bottom->setStretchFactor(1, 2);
   auto* central = new QSplitter(Qt::Vertical);
@@ -62,6 +69,8 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages,
   Wire();
   controller_.SetOptions(parameters_->Options());
   sigma_->SetThresholds(parameters_->Options().behaviour.steady);
+  attention_->SetThreshold(
+      parameters_->Options().behaviour.person.attention.filter.presence_threshold);
   Retranslate();
   UpdateRunActions();
   resize(1500, 950);
@@ -93,9 +102,8 @@ void MainWindow::BuildActions() {
   connect(step_, &QAction::triggered, this, [this] { controller_.Step(); });
   connect(stop_, &QAction::triggered, this, [this] { controller_.Stop(); });
   connect(open_scenario_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a scenario"),
-                                                      resource_dir_ + "/scenarios",
-                                                      tr("Scenarios (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open a scenario"), resource_dir_ + "/scenarios", tr("Scenarios (*.json)"));
     if (!path.isEmpty()) OpenScenario(path, false);
   });
   connect(open_recording_, &QAction::triggered, this, [this] {
@@ -201,23 +209,25 @@ void MainWindow::BuildMenus() {
 }
 
 void MainWindow::Wire() {
-  connect(&bridge_, &CoreBridge::snapshotChanged, this,
-          [this](const std::shared_ptr<const Snapshot>& s) {
-            stereo_->ShowSnapshot(s);
-            scene_->ShowSnapshot(s);
-            motors_->ShowJoints(s->joints, s->zoom);
-            const Session* session = controller_.CurrentSession();
-            if (session && session->Stepped() && std::isfinite(session->DurationSeconds())) {
-              run_progress_->setVisible(true);
-              run_progress_->setRange(0, static_cast<int>(session->DurationSeconds() * 10));
-              run_progress_->setValue(static_cast<int>(s->t_s * 10));
-              run_progress_->setFormat(tr("%1 of %2 s").arg(s->t_s, 0, 'f', 1)
-                                           .arg(session->DurationSeconds(), 0, 'f', 1));
-            }
-          });
+  connect(
+      &bridge_, &CoreBridge::snapshotChanged, this,
+      [this](const std::shared_ptr<const Snapshot>& s) {
+        stereo_->ShowSnapshot(s);
+        scene_->ShowSnapshot(s);
+        motors_->ShowJoints(s->joints, s->zoom);
+        const Session* session = controller_.CurrentSession();
+        if (session && session->Stepped() && std::isfinite(session->DurationSeconds())) {
+          run_progress_->setVisible(true);
+          run_progress_->setRange(0, static_cast<int>(session->DurationSeconds() * 10));
+          run_progress_->setValue(static_cast<int>(s->t_s * 10));
+          run_progress_->setFormat(
+              tr("%1 of %2 s").arg(s->t_s, 0, 'f', 1).arg(session->DurationSeconds(), 0, 'f', 1));
+        }
+      });
   connect(&bridge_, &CoreBridge::historyChanged, this, [this] {
     ncc_->ShowChart(bridge_.Chart(), bridge_.Latest());
     sigma_->ShowChart(bridge_.Chart());
+    attention_->ShowChart(bridge_.Chart());
   });
   connect(&bridge_, &CoreBridge::eventLogged, behaviour_, &BehaviourPanel::AddEvent);
   connect(&bridge_, &CoreBridge::stateChanged, this, [this](BehaviourState state) {
@@ -229,6 +239,7 @@ void MainWindow::Wire() {
     behaviour_->Clear();
     ncc_->Clear();
     sigma_->Clear();
+    attention_->Clear();
     stereo_->Clear();
   });
   connect(&controller_, &SessionController::loadingStarted, this, [this](const QString& what) {
@@ -258,8 +269,8 @@ void MainWindow::Wire() {
   connect(&controller_, &SessionController::openFailed, this, [this](const QString& message) {
     if (progress_) progress_->hide();
     UpdateRunActions();
-    QMessageBox::warning(this, tr("Cannot open"), tr("%1 could not be opened:\n%2")
-                                                      .arg(loading_what_, message));
+    QMessageBox::warning(this, tr("Cannot open"),
+                         tr("%1 could not be opened:\n%2").arg(loading_what_, message));
   });
   connect(&controller_, &SessionController::sessionClosing, this, [this] {
     run_progress_->setVisible(false);
@@ -268,9 +279,9 @@ void MainWindow::Wire() {
   });
   connect(&controller_, &SessionController::modeChanged, this, [this] { UpdateRunActions(); });
   connect(&controller_, &SessionController::runFailed, this, [this](const QString& message) {
-    QMessageBox::critical(this, tr("Run stopped"),
-                          tr("The run stopped with an error; the motors were stopped.\n%1")
-                              .arg(message));
+    QMessageBox::critical(
+        this, tr("Run stopped"),
+        tr("The run stopped with an error; the motors were stopped.\n%1").arg(message));
   });
   connect(&controller_, &SessionController::manualChanged, motors_, &MotorPanel::SetManual);
   connect(motors_, &MotorPanel::manualRequested, &controller_, &SessionController::SetManual);
@@ -280,6 +291,7 @@ void MainWindow::Wire() {
   connect(parameters_, &ParameterPanel::optionsApplied, this, [this](const EngineOptions& o) {
     controller_.SetOptions(o);
     sigma_->SetThresholds(o.behaviour.steady);
+    attention_->SetThreshold(o.behaviour.person.attention.filter.presence_threshold);
   });
 }
 
@@ -310,11 +322,11 @@ void MainWindow::SourceChosen(int index) {
 
 void MainWindow::ChooseCameras() {
   bool ok = false;
-  const QString text = QInputDialog::getText(
-      this, tr("Cameras"),
-      tr("Two device numbers (0,1), two video files (left.avi,right.avi),\n"
-         "or one side-by-side stream (a file or a device number):"),
-      QLineEdit::Normal, "0,1", &ok);
+  const QString text =
+      QInputDialog::getText(this, tr("Cameras"),
+                            tr("Two device numbers (0,1), two video files (left.avi,right.avi),\n"
+                               "or one side-by-side stream (a file or a device number):"),
+                            QLineEdit::Normal, "0,1", &ok);
   if (!ok || text.trimmed().isEmpty()) return;
   const QStringList parts = text.split(',', Qt::SkipEmptyParts);
   OpenCvStereoSpec spec;
@@ -345,6 +357,7 @@ void MainWindow::RefreshAll() {
   }
   ncc_->ShowChart(bridge_.Chart(), bridge_.Latest());
   sigma_->ShowChart(bridge_.Chart());
+  attention_->ShowChart(bridge_.Chart());
   scene_->Render();
 }
 
@@ -362,15 +375,23 @@ void MainWindow::UpdateRunActions() {
     text = controller_.Loading() ? tr("loading") : tr("no run");
   } else {
     switch (*mode) {
-      case SessionRunner::Mode::kPaused: text = tr("paused"); break;
-      case SessionRunner::Mode::kPlaying: text = tr("running"); break;
-      case SessionRunner::Mode::kEnded: text = tr("ended"); break;
-      case SessionRunner::Mode::kFailed: text = tr("failed"); break;
+      case SessionRunner::Mode::kPaused:
+        text = tr("paused");
+        break;
+      case SessionRunner::Mode::kPlaying:
+        text = tr("running");
+        break;
+      case SessionRunner::Mode::kEnded:
+        text = tr("ended");
+        break;
+      case SessionRunner::Mode::kFailed:
+        text = tr("failed");
+        break;
     }
   }
   const Session* session = controller_.CurrentSession();
-  status_label_->setText(session ? QString("%1 — %2").arg(QString::fromStdString(session->Describe()), text)
-                                 : text);
+  status_label_->setText(
+      session ? QString("%1 — %2").arg(QString::fromStdString(session->Describe()), text) : text);
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -385,6 +406,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::Retranslate() {
   setWindowTitle(tr("ActiveGaze"));
+  plots_->setTabText(0, tr("Steady gaze"));
+  plots_->setTabText(1, tr("Attention"));
   start_->setText(tr("Start"));
   pause_->setText(tr("Pause"));
   step_->setText(tr("Step"));

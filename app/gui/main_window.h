@@ -11,9 +11,11 @@
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QSettings>
+#include <QTabWidget>
 
 #include <memory>
 
+#include "widgets/attention_plot.h"
 #include "widgets/behaviour_panel.h"
 #include "widgets/core_bridge.h"
 #include "widgets/language.h"
@@ -47,6 +49,8 @@ class MainWindow : public QMainWindow {
   SceneView* Scene() { return scene_; }
   NccPlot* Ncc() { return ncc_; }
   SigmaPlot* Sigma() { return sigma_; }
+  AttentionPlot* Attention() { return attention_; }
+  QTabWidget* Plots() { return plots_; }
   BehaviourPanel* Behaviour() { return behaviour_; }
   MotorPanel* Motors() { return motors_; }
   QString StateText() const { return state_label_->text(); }
@@ -77,6 +81,8 @@ class MainWindow : public QMainWindow {
   SceneView* scene_;
   NccPlot* ncc_;
   SigmaPlot* sigma_;
+  AttentionPlot* attention_;
+  QTabWidget* plots_;
   BehaviourPanel* behaviour_;
   MotorPanel* motors_;
   ParameterPanel* parameters_;

@@ -82,6 +82,16 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   for (const auto& p : left_->Filter().Particles()) track_.left_particles.push_back(p.position_px);
   for (const auto& p : right_->Filter().Particles())
     track_.right_particles.push_back(p.position_px);
+  auto motion_grid = [](const FlowField& f) {
+    cv::Mat m(f.rows, f.cols, CV_32F);
+    for (int r = 0; r < f.rows; ++r)
+      for (int c = 0; c < f.cols; ++c) m.at<float>(r, c) = static_cast<float>(f.At(c, r).p_m);
+    return m;
+  };
+  track_.left_skin = left_->SkinGrid().clone();
+  track_.right_skin = right_->SkinGrid().clone();
+  track_.left_motion = motion_grid(left_->Flow());
+  track_.right_motion = motion_grid(right_->Flow());
   StereoFrame header;
   header.t_s = frame.t_s;
   header.joints = frame.joints;

@@ -52,6 +52,8 @@ struct PersonTrack {
   std::optional<Eigen::Vector3d> filtered_m;  // Kalman
   std::optional<Eigen::Vector3d> bearing_m;   // before a 3-D fix: one camera's ray, assumed depth
   std::vector<Eigen::Vector2d> left_particles, right_particles;
+  // The evidence grids of the last frame (CV_32F, the flow grid: 80x60 at 320x240): p_s and p_m.
+  cv::Mat left_skin, right_skin, left_motion, right_motion;
 };
 
 class PersonTracker {

@@ -8,6 +8,7 @@
 
 #include "core/geometry/head_ik.h"
 #include "tests/widgets/qtest_support.h"
+#include "widgets/attention_plot.h"
 #include "widgets/behaviour_panel.h"
 #include "widgets/motor_panel.h"
 #include "widgets/ncc_plot.h"
@@ -113,11 +114,68 @@ class ViewsTest : public QObject {
     SigmaPlot plot;
     std::deque<ChartSample> chart;
     for (int i = 0; i < 90; ++i)
-      chart.push_back({i / 30.0, 0.3, i < 60 ? 8.0 : 2.0, 1.0, i >= 60,
-                       BehaviourState::kWaitSteadyGaze});
+      chart.push_back(
+          {i / 30.0, 0.3, i < 60 ? 8.0 : 2.0, 1.0, i >= 60, BehaviourState::kWaitSteadyGaze});
     plot.ShowChart(chart);
     QCOMPARE(plot.Points(), 90);
     QCOMPARE(plot.SteadyPoints(), 30);
+  }
+
+  void AttentionPlotShowsPoAndTheTrackingPeriods() {
+    AttentionPlot plot;
+    std::deque<ChartSample> chart;
+    for (int i = 0; i < 90; ++i) {
+      ChartSample c{i / 30.0,
+                    std::nullopt,
+                    0,
+                    0,
+                    false,
+                    i < 30 ? BehaviourState::kIdle : BehaviourState::kTrackPerson,
+                    std::nullopt,
+                    std::nullopt};
+      if (i >= 10) {  // no attention pipeline for the first 10 frames: no points
+        c.p_o_left = 0.05 + 0.005 * i;
+        c.p_o_right = 0.4;
+      }
+      chart.push_back(c);
+    }
+    plot.ShowChart(chart);
+    QCOMPARE(plot.Points(), 80);
+    QCOMPARE(plot.TrackingPoints(), 60);
+    plot.Clear();
+    QCOMPARE(plot.Points(), 0);
+  }
+
+  // The evidence layers replace the camera images with the p_s or p_m grid, colour-mapped at the
+  // image size: a cell of 1 is bright, a cell of 0 is dark; without attention data the camera
+  // images stay.
+  void StereoViewShowsTheSkinAndMotionLayers() {
+    const HeadKinematics kin(HeadGeometry::Default());
+    StereoView view;
+    view.SetGeometry(kin, DefaultZoomCamera(), ZdfOptions());
+    Eigen::Vector3d p;
+    auto s = SearchSnapshot(kin, &p);
+    QVERIFY(StereoView::LayerImage(*s, StereoView::Layer::kSkin, true).empty());
+    PersonTrack track;
+    track.left_skin = cv::Mat::zeros(60, 80, CV_32F);
+    track.left_skin(cv::Rect(10, 10, 5, 5)).setTo(1.0f);  // px 40-59 of the 320x240 image
+    track.right_skin = cv::Mat::zeros(60, 80, CV_32F);
+    track.left_motion = cv::Mat::ones(60, 80, CV_32F);
+    track.right_motion = cv::Mat::zeros(60, 80, CV_32F);
+    s->person = track;
+    view.ShowSnapshot(s);
+    QCOMPARE(view.Left()->Image().pixelColor(110, 110), QColor(255, 255, 255));  // the image
+    view.SetLayer(StereoView::Layer::kSkin);
+    QCOMPARE(view.CurrentLayer(), StereoView::Layer::kSkin);
+    const QImage skin = view.Left()->Image();
+    QCOMPARE(skin.width(), 320);
+    QVERIFY(qGray(skin.pixel(50, 50)) > 200);   // p_s = 1
+    QVERIFY(qGray(skin.pixel(110, 110)) < 30);  // p_s = 0
+    view.SetLayer(StereoView::Layer::kMotion);
+    QVERIFY(qGray(view.Left()->Image().pixel(110, 110)) > 200);
+    QVERIFY(qGray(view.Right()->Image().pixel(110, 110)) < 30);
+    view.SetLayer(StereoView::Layer::kImages);
+    QCOMPARE(view.Left()->Image().pixelColor(110, 110), QColor(255, 255, 255));
   }
 
   void SceneViewShowsTheSearch() {
@@ -196,7 +254,8 @@ class ViewsTest : public QObject {
     settings.setValue("parameters/behaviour.steady.window_s", "garbage");
     settings.setValue("parameters/control.watchdog_s", 1e9);
     ParameterPanel corrupt(&settings);  // corrupt or out-of-range values fall back to defaults
-    QCOMPARE(corrupt.Options().behaviour.steady.window_s, EngineOptions().behaviour.steady.window_s);
+    QCOMPARE(corrupt.Options().behaviour.steady.window_s,
+             EngineOptions().behaviour.steady.window_s);
     QCOMPARE(corrupt.Options().control.watchdog_s, EngineOptions().control.watchdog_s);
   }
 };

@@ -10,3 +10,6 @@ target_compile_definitions(zdf_line_probe PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE
 add_executable(search_sweep search_sweep.cc)
 target_link_libraries(search_sweep PRIVATE ag_core_pipeline)
 target_compile_definitions(search_sweep PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(attention_ablation attention_ablation.cc)
+target_link_libraries(attention_ablation PRIVATE ag_core_pipeline)
+target_compile_definitions(attention_ablation PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

@@ -266,6 +266,9 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
       s.table.position_m = t.Vec3("position_m", s.table.position_m, -kRoom, kRoom);
       s.table.size_m = t.Vec3("size_m", s.table.size_m, 0.05, 5.0);
     });
+    r.Object("wall", [&](Reader& w) {
+      s.wall.brick_bgr = w.Vec3("brick_bgr", s.wall.brick_bgr, 0.0, 255.0);
+    });
     r.Object("noise", [&](Reader& n) {
       s.noise.image_sigma = n.Number("image_sigma", 2.0, 0.0, 50.0);
       s.noise.motion_blur = n.Bool("motion_blur", false);

@@ -68,6 +68,12 @@ struct TableSpec {
   Eigen::Vector3d size_m = Eigen::Vector3d(1.2, 0.72, 0.6);  // width, height, depth
 };
 
+// The back wall 3.5 m ahead: bricks of this colour (BGR) with grey mortar. The default is a
+// grey-blue stone; {70, 90, 150} is red brick, whose chroma lies inside the skin chart.
+struct WallSpec {
+  Eigen::Vector3d brick_bgr = Eigen::Vector3d(125, 108, 92);
+};
+
 struct HeadSpec {
   Eigen::Vector3d position_m = Eigen::Vector3d(0, 1.2, 0);  // head base origin in the world
   std::string initial_fixate;  // "face", an object id, or empty for joints_deg
@@ -98,6 +104,7 @@ struct Scenario {
   PersonSpec person;
   std::vector<ObjectSpec> objects;
   TableSpec table;
+  WallSpec wall;
   NoiseSpec noise;
 
   const ObjectSpec* FindObject(const std::string& id) const;

@@ -167,7 +167,10 @@ World::World(Scenario scenario, const std::string& face_photo_path)
   }
   wall_ = MakeQuad(10.0f, 4.0f, 10.0f * 256.0f, 4.0f * 256.0f);  // 256 texels per m
   wall_texture_ =
-      BrickTexture(256, cv::Scalar(125, 108, 92), cv::Scalar(190, 195, 200), scenario_.seed);
+      BrickTexture(256,
+                   cv::Scalar(scenario_.wall.brick_bgr.x(), scenario_.wall.brick_bgr.y(),
+                              scenario_.wall.brick_bgr.z()),
+                   cv::Scalar(190, 195, 200), scenario_.seed);
   floor_ = MakeQuad(10.0f, 10.0f, 10.0f * 128.0f, 10.0f * 128.0f);
   floor_texture_ = NoiseTexture(256, cv::Scalar(90, 110, 120), 0.45, 20.0, scenario_.seed + 7);
   table_ = MakeBox(scenario_.table.size_m.cast<float>(), 400.0f);

@@ -23,8 +23,8 @@ void ExpectRejected(const std::string& json, const std::string& needle) {
 }
 
 TEST(ScenarioTest, EveryShippedScenarioLoads) {
-  const char* names[] = {"look_at_cup",   "three_objects", "cluttered_table",
-                         "wave_and_walk", "walk_3kmh",     "distractors_only"};
+  const char* names[] = {"look_at_cup", "three_objects",    "cluttered_table", "wave_and_walk",
+                         "walk_3kmh",   "distractors_only", "walk_brick_wall"};
   for (const char* name : names) {
     const std::string path = kScenarioDir + "/" + name + ".json";
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
@@ -45,6 +45,14 @@ TEST(ScenarioTest, LookAtCupHasTheCupAndTheGaze) {
   EXPECT_NEAR((s.person.path[0].position_m - Eigen::Vector3d(0, 0, 0)).z(), 1.1, 0.2);
 }
 
+// The wall's colour is a scenario field: grey-blue stone by default, red brick on request.
+TEST(ScenarioTest, TheWallColourIsAField) {
+  EXPECT_EQ(LoadScenario(kScenarioDir + "/walk_3kmh.json").wall.brick_bgr,
+            Eigen::Vector3d(125, 108, 92));
+  EXPECT_EQ(LoadScenario(kScenarioDir + "/walk_brick_wall.json").wall.brick_bgr,
+            Eigen::Vector3d(70, 90, 150));
+}
+
 TEST(ScenarioTest, MalformedFilesAreRejectedNamingTheField) {
   ExpectRejected("{\"name\": \"x\", ", "not valid JSON");
   ExpectRejected("[1, 2]", "must be an object");
@@ -53,6 +61,8 @@ TEST(ScenarioTest, MalformedFilesAreRejectedNamingTheField) {
   ExpectRejected("{\"name\": \"x\", \"duration_s\": -3}", "duration_s: must be in");
   ExpectRejected("{\"name\": \"x\", \"duration_s\": \"long\"}", "duration_s: must be a number");
   ExpectRejected("{\"name\": \"x\", \"resolution\": \"1920x1080\"}", "resolution: must be one of");
+  ExpectRejected("{\"name\": \"x\", \"wall\": {\"brick_bgr\": [0, 0, 300]}}",
+                 "brick_bgr: must be in");
   ExpectRejected(
       "{\"name\": \"x\", \"objects\": [{\"id\": \"a\", \"type\": \"cup\", \"position_m\": [0, 0, "
       "1]}]}",

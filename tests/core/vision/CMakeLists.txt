@@ -2,5 +2,6 @@ ag_add_gtest(core/vision/zdf_test SOURCES zdf_test.cc DEPS ag_core_vision ag_cor
 foreach(name optical_flow attention_filter skin_colour)
   ag_add_gtest(core/vision/${name}_test SOURCES ${name}_test.cc DEPS ag_core_vision opencv_imgcodecs)
 endforeach()
+ag_add_gtest(core/vision/attention_tracker_test SOURCES attention_tracker_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/attention_video_test SOURCES attention_video_test.cc
              DEPS ag_core_vision opencv_video opencv_videoio)

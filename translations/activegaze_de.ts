@@ -127,20 +127,20 @@
         <translation>p_o</translation>
     </message>
     <message>
-        <source>left camera</source>
-        <translation>linke Kamera</translation>
+        <source>left</source>
+        <translation>links</translation>
     </message>
     <message>
-        <source>right camera</source>
-        <translation>rechte Kamera</translation>
+        <source>right</source>
+        <translation>rechts</translation>
     </message>
     <message>
-        <source>presence threshold</source>
-        <translation>Anwesenheitsschwelle</translation>
+        <source>threshold</source>
+        <translation>Schwelle</translation>
     </message>
     <message>
-        <source>tracking a person</source>
-        <translation>Person wird verfolgt</translation>
+        <source>tracking</source>
+        <translation>Verfolgung</translation>
     </message>
 </context>
 <context>
@@ -719,6 +719,22 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>--screenshot needs --quit-after</source>
         <translation>--screenshot braucht --quit-after</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: images, skin or motion.</source>
+        <translation>Was die Stereoansicht zeigt: images (Bilder), skin (Haut) oder motion (Bewegung).</translation>
+    </message>
+    <message>
+        <source>The plot tab shown: steady or attention.</source>
+        <translation>Die angezeigte Diagrammseite: steady (ruhiger Blick) oder attention (Aufmerksamkeit).</translation>
+    </message>
+    <message>
+        <source>--layer must be images, skin or motion</source>
+        <translation>--layer muss images, skin oder motion sein</translation>
+    </message>
+    <message>
+        <source>--plot must be steady or attention</source>
+        <translation>--plot muss steady oder attention sein</translation>
     </message>
 </context>
 </TS>

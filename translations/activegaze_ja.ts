@@ -127,20 +127,20 @@
         <translation>p_o</translation>
     </message>
     <message>
-        <source>left camera</source>
-        <translation>左カメラ</translation>
+        <source>left</source>
+        <translation>左</translation>
     </message>
     <message>
-        <source>right camera</source>
-        <translation>右カメラ</translation>
+        <source>right</source>
+        <translation>右</translation>
     </message>
     <message>
-        <source>presence threshold</source>
-        <translation>存在しきい値</translation>
+        <source>threshold</source>
+        <translation>しきい値</translation>
     </message>
     <message>
-        <source>tracking a person</source>
-        <translation>人物追跡中</translation>
+        <source>tracking</source>
+        <translation>追跡中</translation>
     </message>
 </context>
 <context>
@@ -719,6 +719,22 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>--screenshot needs --quit-after</source>
         <translation>--screenshot には --quit-after が必要です</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: images, skin or motion.</source>
+        <translation>ステレオビューの表示: images(画像)、skin(肌色)、motion(動き)。</translation>
+    </message>
+    <message>
+        <source>The plot tab shown: steady or attention.</source>
+        <translation>表示するグラフのタブ: steady(注視)または attention(注意獲得)。</translation>
+    </message>
+    <message>
+        <source>--layer must be images, skin or motion</source>
+        <translation>--layer は images、skin、motion のいずれかです</translation>
+    </message>
+    <message>
+        <source>--plot must be steady or attention</source>
+        <translation>--plot は steady または attention です</translation>
     </message>
 </context>
 </TS>

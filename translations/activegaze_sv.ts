@@ -127,20 +127,20 @@
         <translation>p_o</translation>
     </message>
     <message>
-        <source>left camera</source>
-        <translation>vänster kamera</translation>
+        <source>left</source>
+        <translation>vänster</translation>
     </message>
     <message>
-        <source>right camera</source>
-        <translation>höger kamera</translation>
+        <source>right</source>
+        <translation>höger</translation>
     </message>
     <message>
-        <source>presence threshold</source>
-        <translation>närvarotröskel</translation>
+        <source>threshold</source>
+        <translation>tröskel</translation>
     </message>
     <message>
-        <source>tracking a person</source>
-        <translation>följer en person</translation>
+        <source>tracking</source>
+        <translation>följer</translation>
     </message>
 </context>
 <context>
@@ -719,6 +719,22 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>--screenshot needs --quit-after</source>
         <translation>--screenshot behöver --quit-after</translation>
+    </message>
+    <message>
+        <source>What the stereo view shows: images, skin or motion.</source>
+        <translation>Vad stereovyn visar: images (bilder), skin (hud) eller motion (rörelse).</translation>
+    </message>
+    <message>
+        <source>The plot tab shown: steady or attention.</source>
+        <translation>Diagramfliken som visas: steady (stadig blick) eller attention (uppmärksamhet).</translation>
+    </message>
+    <message>
+        <source>--layer must be images, skin or motion</source>
+        <translation>--layer måste vara images, skin eller motion</translation>
+    </message>
+    <message>
+        <source>--plot must be steady or attention</source>
+        <translation>--plot måste vara steady eller attention</translation>
     </message>
 </context>
 </TS>

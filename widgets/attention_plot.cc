@@ -90,10 +90,10 @@ void AttentionPlot::Retranslate() {
   view_->chart()->setTitle(tr("Attention: p_o of the particle filters"));
   x_->setTitleText(tr("time (s)"));
   y_->setTitleText(tr("p_o"));
-  left_->setName(tr("left camera"));
-  right_->setName(tr("right camera"));
-  threshold_->setName(tr("presence threshold"));
-  tracking_->setName(tr("tracking a person"));
+  left_->setName(tr("left"));
+  right_->setName(tr("right"));
+  threshold_->setName(tr("threshold"));
+  tracking_->setName(tr("tracking"));
 }
 
 }  // namespace ag

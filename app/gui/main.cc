@@ -1,16 +1,18 @@
 // `activegaze [--scenario FILE] [--recording DIR] [--screenshot OUT.png] [--quit-after SECONDS]
-//  [--language xx] [--speed X]`: the operator GUI. With --scenario (or --recording) the run
-// starts as soon as it is loaded; without, the first shipped scenario (look_at_cup) is loaded,
-// paused. --screenshot grabs the whole window, every view rendered, just before quitting.
+//  [--language xx] [--speed X] [--layer images|skin|motion] [--plot steady|attention]`: the
+// operator GUI. With --scenario (or --recording) the run starts as soon as it is loaded;
+// without, the first shipped scenario (look_at_cup) is loaded, paused. --screenshot grabs the
+// whole window, every view rendered, just before quitting.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
 #include <QScreen>
 #include <QSettings>
+#include <QStringList>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
 
@@ -34,20 +36,35 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(AG_VERSION);
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QCoreApplication::translate("main", "ActiveGaze: the operator GUI for an active stereo head"));
+  parser.setApplicationDescription(QCoreApplication::translate(
+      "main", "ActiveGaze: the operator GUI for an active stereo head"));
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption scenario("scenario", QCoreApplication::translate("main", "Run this scenario (JSON)."), "FILE");
-  const QCommandLineOption recording("recording", QCoreApplication::translate("main", "Replay this recording."), "DIR");
-  const QCommandLineOption screenshot("screenshot", QCoreApplication::translate("main", "Save the window here before quitting."),
-                                      "OUT.png");
-  const QCommandLineOption quit_after("quit-after", QCoreApplication::translate("main", "Quit after this many seconds."),
-                                      "SECONDS");
-  const QCommandLineOption language("language", QCoreApplication::translate("main", "User interface language: en, de, ja, sv."),
-                                    "xx");
-  const QCommandLineOption speed("speed", QCoreApplication::translate("main", "Simulation speed (1 = real time, 0 = fastest)."),
-                                 "X", "1");
-  parser.addOptions({scenario, recording, screenshot, quit_after, language, speed});
+  const QCommandLineOption scenario(
+      "scenario", QCoreApplication::translate("main", "Run this scenario (JSON)."), "FILE");
+  const QCommandLineOption recording(
+      "recording", QCoreApplication::translate("main", "Replay this recording."), "DIR");
+  const QCommandLineOption screenshot(
+      "screenshot", QCoreApplication::translate("main", "Save the window here before quitting."),
+      "OUT.png");
+  const QCommandLineOption quit_after(
+      "quit-after", QCoreApplication::translate("main", "Quit after this many seconds."),
+      "SECONDS");
+  const QCommandLineOption language(
+      "language", QCoreApplication::translate("main", "User interface language: en, de, ja, sv."),
+      "xx");
+  const QCommandLineOption speed(
+      "speed",
+      QCoreApplication::translate("main", "Simulation speed (1 = real time, 0 = fastest)."), "X",
+      "1");
+  const QCommandLineOption layer(
+      "layer",
+      QCoreApplication::translate("main", "What the stereo view shows: images, skin or motion."),
+      "LAYER", "images");
+  const QCommandLineOption plot(
+      "plot", QCoreApplication::translate("main", "The plot tab shown: steady or attention."),
+      "PLOT", "steady");
+  parser.addOptions({scenario, recording, screenshot, quit_after, language, speed, layer, plot});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -59,22 +76,34 @@ int main(int argc, char** argv) {
   if (!ok || (parser.isSet(quit_after) && quit_s < 0))
     return fail(QCoreApplication::translate("main", "--quit-after needs a number of seconds >= 0"));
   const double speed_x = parser.value(speed).toDouble(&ok);
-  if (!ok || speed_x < 0) return fail(QCoreApplication::translate("main", "--speed needs a number >= 0"));
+  if (!ok || speed_x < 0)
+    return fail(QCoreApplication::translate("main", "--speed needs a number >= 0"));
   if (parser.isSet(scenario) && !QFileInfo::exists(parser.value(scenario)))
-    return fail(QCoreApplication::translate("main", "no such scenario file: %1").arg(parser.value(scenario)));
+    return fail(QCoreApplication::translate("main", "no such scenario file: %1")
+                    .arg(parser.value(scenario)));
+
+  const QStringList layers{"images", "skin", "motion"}, plots{"steady", "attention"};
+  if (!layers.contains(parser.value(layer)))
+    return fail(QCoreApplication::translate("main", "--layer must be images, skin or motion"));
+  if (!plots.contains(parser.value(plot)))
+    return fail(QCoreApplication::translate("main", "--plot must be steady or attention"));
 
   QSettings settings;
   ag::LanguageManager languages;
-  const QString lang = parser.isSet(language) ? parser.value(language)
-                                              : settings.value("language", "en").toString();
+  const QString lang =
+      parser.isSet(language) ? parser.value(language) : settings.value("language", "en").toString();
   if (!languages.SetLanguage(lang)) {
     if (parser.isSet(language))
-      return fail(QCoreApplication::translate("main", "unknown language '%1' (en, de, ja, sv)").arg(lang));
+      return fail(
+          QCoreApplication::translate("main", "unknown language '%1' (en, de, ja, sv)").arg(lang));
     languages.SetLanguage("en");
   }
 
   ag::MainWindow window(ResourceDir(), &languages, &settings);
   window.Controller()->SetSpeed(speed_x);
+  window.Stereo()->SetLayer(
+      static_cast<ag::StereoView::Layer>(layers.indexOf(parser.value(layer))));
+  window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
   window.show();
   if (parser.isSet(recording)) {
     window.OpenRecording(parser.value(recording), true);

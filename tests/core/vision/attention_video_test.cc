@@ -50,7 +50,7 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   RecordProperty("presence", std::to_string(presence));
   RecordProperty("on_person", std::to_string(on));
   EXPECT_EQ(frames, 795);
-  // Measured 81.5% and 99.5% (the centre point: 14.9%); before the forward-backward check and
+  // Measured 82.9% and 99.7% (the centre point: 14.0%); before the forward-backward check and
   // the explained-change test, 90.3% and 97.9%: p_o now stays under 0.1 more often when the only
   // movers are small and far, in exchange for fewer centroids off the people. The bounds leave a
   // few points for other builds' video decoding; the control shows the criterion is not met by

@@ -13,3 +13,6 @@ target_compile_definitions(search_sweep PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_D
 add_executable(attention_ablation attention_ablation.cc)
 target_link_libraries(attention_ablation PRIVATE ag_core_pipeline)
 target_compile_definitions(attention_ablation PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(attention_bench attention_bench.cc)
+target_link_libraries(attention_bench PRIVATE ag_core_sim ag_core_vision benchmark::benchmark)
+target_compile_definitions(attention_bench PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/pipeline/sim_session.h"
+#include "core/util/allocator.h"
 #include "core/util/logging.h"
 
 using namespace ag;
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       {"no motion-consistent skin",
        [](PersonTrackerOptions* o) { o->attention.motion_consistent_skin = false; }},
   };
+  ConfigureAllocatorForImages();
   Logger::Instance().SetMinLevel(LogLevel::kError);
   std::printf("%-17s %-26s %6s %-28s %-28s %-13s %5s %5s\n", "scenario", "variant", "t_att",
               "centroid err L / R (px)", "truth err L / R (px)", "depth K / raw", "track", "false");

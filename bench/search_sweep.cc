@@ -14,6 +14,7 @@
 
 #include "core/pipeline/sim_session.h"
 #include "core/sim/scenario_variants.h"
+#include "core/util/allocator.h"
 #include "core/util/logging.h"
 
 using namespace ag;
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--search")) which = argv[i + 1];
     if (!std::strcmp(argv[i], "--first")) first = static_cast<unsigned>(std::atoi(argv[i + 1]));
   }
+  ConfigureAllocatorForImages();
   Logger::Instance().SetMinLevel(LogLevel::kError);
   if (base_only) {
     for (const char* name : {"look_at_cup", "three_objects", "cluttered_table"}) {

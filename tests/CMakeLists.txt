@@ -1,7 +1,8 @@
 # Test suite: tests/ mirrors core/ and widgets/; ctest names follow the path.
 add_library(ag_test_main STATIC support/test_main.cc)
 target_include_directories(ag_test_main PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ag_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen Threads::Threads)
+target_link_libraries(ag_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen Threads::Threads
+                      ag_core_util)
 target_compile_definitions(ag_test_main PUBLIC
   AG_RESOURCE_DIR="${AG_RESOURCE_DIR}" AG_SHARED_DATA_DIR="${AG_SHARED_DATA_DIR}")
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "core/util/allocator.h"
 
 namespace {
 
@@ -32,6 +33,7 @@ void PrintUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ag::ConfigureAllocatorForImages();
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string command = "kinematics";
   if (!args.empty() && args[0].rfind("--", 0) != 0) {

@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "core/util/allocator.h"
 #include "widgets/language.h"
 
 namespace {
@@ -29,6 +30,7 @@ QString ResourceDir() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ag::ConfigureAllocatorForImages();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("ActiveGaze");

@@ -17,6 +17,9 @@
 namespace ag {
 
 struct AttentionOptions {
+  // Full resolution by default. finest_level = 1 (half resolution) is about 6x faster (measured
+  // 51 -> 8 ms per camera frame at 320x240, two flows each) and loses small movers such as a
+  // waving hand (docs/attention.md).
   FlowOptions flow;
   AttentionFilterOptions filter;
   double k_v = 1.0;       // ego-motion gain (section 3.1.1; 1 = no delay to make up for)

@@ -13,6 +13,7 @@ namespace ag {
 
 bool FlowOptions::Check() const {
   return patch_px >= 1.0 && window_sigma_px > 0.3 && pyramid_levels >= 1 && pyramid_levels <= 6 &&
+         finest_level >= 0 && finest_level < pyramid_levels &&
          noise_sigma > 0 && prior_sigma_px > 0 && full_information > 0;
 }
 
@@ -97,7 +98,8 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
   Sums last;
   double last_prior = 0.0;
   cv::Mat change_unexplained_zero, change_unexplained_flow;
-  for (int l = static_cast<int>(p0.size()) - 1; l >= 0; --l) {
+  const int finest = std::min(options.finest_level, static_cast<int>(p0.size()) - 1);
+  for (int l = static_cast<int>(p0.size()) - 1; l >= finest; --l) {
     const cv::Mat& a = p0[l];
     if (u.empty()) {
       u = cv::Mat::zeros(a.size(), CV_32F);
@@ -131,7 +133,7 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
           pv[x] += static_cast<float>(-(a11 * b2 - a12 * b1) / det);
         }
       }
-      if (l == 0 && it == iterations - 1) {
+      if (l == finest && it == iterations - 1) {
         const cv::Mat warped = Warp(p1[l], u, v);
         last = WindowedSums(a, warped, sigma_w);
         last_prior = inv_prior2;
@@ -151,22 +153,27 @@ FlowField ComputeBayesianFlow(const cv::Mat& previous, const cv::Mat& next,
   field.rows = std::max(1, static_cast<int>(std::lround(previous.rows / field.spacing_px)));
   field.patches.resize(static_cast<std::size_t>(field.cols) * field.rows);
   const double full = options.full_information / (scale * scale);
+  // The finest level solved is 2^finest px per full-resolution px: flows scale up by that factor,
+  // information (1/px^2) down by its square.
+  const double level_px = std::ldexp(1.0, finest);
+  const double info_scale = 1.0 / (level_px * level_px);
   for (int r = 0; r < field.rows; ++r) {
     for (int c = 0; c < field.cols; ++c) {
       FlowPatch& p = field.At(c, r);
       p.centre_px = Eigen::Vector2d((c + 0.5) * field.spacing_px, (r + 0.5) * field.spacing_px);
-      const int x = std::clamp(static_cast<int>(p.centre_px.x()), 0, previous.cols - 1);
-      const int y = std::clamp(static_cast<int>(p.centre_px.y()), 0, previous.rows - 1);
-      p.flow_px = Eigen::Vector2d(u.at<float>(y, x), v.at<float>(y, x));
+      const int x = std::clamp(static_cast<int>(p.centre_px.x() / level_px), 0, u.cols - 1);
+      const int y = std::clamp(static_cast<int>(p.centre_px.y() / level_px), 0, u.rows - 1);
+      p.flow_px = level_px * Eigen::Vector2d(u.at<float>(y, x), v.at<float>(y, x));
       Eigen::Matrix2d info;
       info << last.xx.at<float>(y, x) * inv_noise2, last.xy.at<float>(y, x) * inv_noise2,
           last.xy.at<float>(y, x) * inv_noise2, last.yy.at<float>(y, x) * inv_noise2;
-      const Eigen::Matrix2d posterior_info = info + last_prior * Eigen::Matrix2d::Identity();
+      const Eigen::Matrix2d posterior_info =
+          info_scale * (info + last_prior * Eigen::Matrix2d::Identity());
       p.covariance = posterior_info.inverse();
       // lambda_min of Lambda_v^-1 less the prior's part: what the image itself says.
       const double lambda_min =
           Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(posterior_info).eigenvalues()(0) -
-          last_prior;
+          info_scale * last_prior;
       p.p_m = std::clamp(lambda_min / full, 0.0, 1.0);
       if (options.require_explained_change) {
         // Evidence from 1 to 2 sigma_n^2 of explained squared change (mean over the window).

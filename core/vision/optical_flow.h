@@ -24,6 +24,9 @@ struct FlowOptions {
   double patch_px = 4.0;         // grid spacing at 320 px width (80x60 for 320x240); scaled
   double window_sigma_px = 2.0;  // Gaussian LK window at 320 px width; scaled
   int pyramid_levels = 3;        // coarse-to-fine levels (3: flows up to ~10 px/frame)
+  // The finest level solved (0: full resolution). 1 stops at half resolution: about 4x faster,
+  // the flow to about half a pixel; flows and covariances are still in full-resolution px.
+  int finest_level = 0;
   double noise_sigma = 4.0;      // sigma_n: temporal-derivative noise, grey levels
   double prior_sigma_px = 8.0;   // sigma_p: prior velocity std dev, px/frame (at 320 px)
   // lambda_min (1/px^2) of the likelihood that maps to p_m = 1: the flow known to 1 px (std dev)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/util/allocator.h"
 #include "tests/support/test_util.h"
 
 namespace ag::testing {
@@ -18,6 +19,7 @@ unsigned Seed() {
 }  // namespace ag::testing
 
 int main(int argc, char** argv) {
+  ag::ConfigureAllocatorForImages();  // as the applications do
   ::testing::InitGoogleTest(&argc, argv);
   std::cout << "AG_TEST_SEED=" << ag::testing::Seed() << std::endl;
   std::srand(ag::testing::Seed());

@@ -79,6 +79,25 @@ INSTANTIATE_TEST_SUITE_P(Shifts, FlowTranslationTest,
                          ::testing::Values(Translation{0.0, 0.0}, Translation{1.5, -0.5},
                                            Translation{4.0, 2.0}, Translation{-7.0, 3.0}));
 
+// Solved down to half resolution only: the same translations, in full-resolution px, to within
+// half a pixel (the level's quarter pixel).
+TEST(FlowTest, HalfResolutionFinestLevelKeepsFullResolutionUnits) {
+  const cv::Mat a = Texture(320, 240, 100, 7);
+  FlowOptions options;
+  options.finest_level = 1;
+  const FlowField f = ComputeBayesianFlow(a, Shifted(a, 4.0, -2.0), options);
+  ASSERT_EQ(f.cols, 80);
+  std::vector<double> errors;
+  for (int r = 8; r < f.rows - 8; ++r)
+    for (int c = 8; c < f.cols - 8; ++c)
+      errors.push_back((f.At(c, r).flow_px - Eigen::Vector2d(4.0, -2.0)).norm());
+  std::sort(errors.begin(), errors.end());
+  std::printf("half resolution: median error %.3f px\n", errors[errors.size() / 2]);
+  EXPECT_LT(errors[errors.size() / 2], 0.5);
+  options.finest_level = 3;  // past the pyramid
+  EXPECT_THROW(ComputeBayesianFlow(a, a, options), CheckError);
+}
+
 TEST(FlowTest, CovarianceShrinksWithTexture) {
   const cv::Mat weak = Texture(320, 240, 10, 3), strong = Texture(320, 240, 100, 3);
   const FlowField fw = ComputeBayesianFlow(weak, Shifted(weak, 1.0, 0.0));

@@ -1,0 +1,21 @@
+#include "core/util/allocator.h"
+
+#include <cstddef>  // defines __GLIBC__ on glibc
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace ag {
+
+void ConfigureAllocatorForImages() {
+#if defined(__GLIBC__)
+  // Keep freed image buffers in the heap for reuse: no mmap below 256 MB, no trimming below
+  // 256 MB free, and grow the heap 64 MB at a time.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
+}
+
+}  // namespace ag

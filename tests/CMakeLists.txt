@@ -7,6 +7,7 @@ target_compile_definitions(ag_test_main PUBLIC
   AG_RESOURCE_DIR="${AG_RESOURCE_DIR}" AG_SHARED_DATA_DIR="${AG_SHARED_DATA_DIR}")
 
 add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(layout)
 if(AG_BUILD_GUI)
   add_subdirectory(widgets)

@@ -1,0 +1,4 @@
+# activegaze-cli as users call it.
+add_test(NAME cli/run_options_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_options_test.sh
+                 $<TARGET_FILE:activegaze-cli> ${AG_RESOURCE_DIR})

@@ -13,8 +13,8 @@ namespace ag {
 
 bool FlowOptions::Check() const {
   return patch_px >= 1.0 && window_sigma_px > 0.3 && pyramid_levels >= 1 && pyramid_levels <= 6 &&
-         finest_level >= 0 && finest_level < pyramid_levels &&
-         noise_sigma > 0 && prior_sigma_px > 0 && full_information > 0;
+         finest_level >= 0 && finest_level < pyramid_levels && noise_sigma > 0 &&
+         prior_sigma_px > 0 && full_information > 0;
 }
 
 const FlowPatch& FlowField::Nearest(double x, double y) const {

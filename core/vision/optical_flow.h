@@ -27,8 +27,8 @@ struct FlowOptions {
   // The finest level solved (0: full resolution). 1 stops at half resolution: about 4x faster,
   // the flow to about half a pixel; flows and covariances are still in full-resolution px.
   int finest_level = 0;
-  double noise_sigma = 4.0;      // sigma_n: temporal-derivative noise, grey levels
-  double prior_sigma_px = 8.0;   // sigma_p: prior velocity std dev, px/frame (at 320 px)
+  double noise_sigma = 4.0;     // sigma_n: temporal-derivative noise, grey levels
+  double prior_sigma_px = 8.0;  // sigma_p: prior velocity std dev, px/frame (at 320 px)
   // lambda_min (1/px^2) of the likelihood that maps to p_m = 1: the flow known to 1 px (std dev)
   // in its worst direction; p_m falls with the square of that uncertainty.
   double full_information = 1.0;

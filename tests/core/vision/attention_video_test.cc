@@ -44,9 +44,10 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   }
   const double presence = double(present) / judged, on = double(on_person) / present;
   const double control = double(centre_on) / present;
-  std::printf("vtest: %d frames, present in %.1f%% of %d judged, on a moving person in %.1f%% "
-              "(the image centre: %.1f%%)\n",
-              frames, 100 * presence, judged, 100 * on, 100 * control);
+  std::printf(
+      "vtest: %d frames, present in %.1f%% of %d judged, on a moving person in %.1f%% "
+      "(the image centre: %.1f%%)\n",
+      frames, 100 * presence, judged, 100 * on, 100 * control);
   RecordProperty("presence", std::to_string(presence));
   RecordProperty("on_person", std::to_string(on));
   EXPECT_EQ(frames, 795);

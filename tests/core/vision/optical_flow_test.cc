@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/util/check.h"
 #include <opencv2/imgproc.hpp>
+#include "core/util/check.h"
 
 #include "core/geometry/ego_motion.h"
 #include "core/vision/optical_flow.h"
@@ -125,8 +125,7 @@ TEST(FlowTest, AFlatImageHasNoConfidenceAndThePriorsCovariance) {
 }
 
 TEST(FlowTest, RejectsMismatchedImages) {
-  EXPECT_THROW(ComputeBayesianFlow(cv::Mat(240, 320, CV_8U), cv::Mat(120, 160, CV_8U)),
-               CheckError);
+  EXPECT_THROW(ComputeBayesianFlow(cv::Mat(240, 320, CV_8U), cv::Mat(120, 160, CV_8U)), CheckError);
   EXPECT_THROW(ComputeBayesianFlow(cv::Mat(), cv::Mat()), CheckError);
 }
 

@@ -12,6 +12,7 @@ add_library(ag_widgets STATIC
   scene_view.cc
   session_controller.cc
   sigma_plot.cc
+  time_chart.cc
   stereo_view.cc)
 target_include_directories(ag_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ag_widgets PUBLIC

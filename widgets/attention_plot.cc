@@ -1,10 +1,11 @@
 #include "widgets/attention_plot.h"
 
 #include <QEvent>
-#include <QVBoxLayout>
 #include <QtCharts/QLegendMarker>
 
 #include <algorithm>
+
+#include "widgets/time_chart.h"
 
 QT_CHARTS_USE_NAMESPACE
 
@@ -13,40 +14,19 @@ namespace ag {
 constexpr double kYMax = 1.0;
 
 AttentionPlot::AttentionPlot(QWidget* parent) : QWidget(parent) {
-  auto* chart = new QChart;
-  chart->setMargins(QMargins(2, 2, 2, 2));
-  chart->legend()->setAlignment(Qt::AlignBottom);
-  x_ = new QValueAxis;
-  y_ = new QValueAxis;
-  x_->setLabelFormat("%.1f");
-  y_->setLabelFormat("%.1f");
-  y_->setRange(0, kYMax);
-  x_->setRange(0, 10);
-  chart->addAxis(x_, Qt::AlignBottom);
-  chart->addAxis(y_, Qt::AlignLeft);
-  tracking_upper_ = new QLineSeries(this);
-  tracking_lower_ = new QLineSeries(this);
-  tracking_ = new QAreaSeries(tracking_upper_, tracking_lower_);
-  tracking_->setColor(QColor(60, 200, 60, 70));
-  tracking_->setBorderColor(QColor(60, 200, 60, 0));
   left_ = new QLineSeries;
   right_ = new QLineSeries;
   threshold_ = new QLineSeries;
   left_->setColor(QColor(30, 90, 220));
   right_->setColor(QColor(220, 40, 40));
   threshold_->setPen(QPen(QColor(90, 90, 90), 1.0, Qt::DashLine));
-  for (QAbstractSeries* s :
-       std::initializer_list<QAbstractSeries*>{tracking_, left_, right_, threshold_}) {
-    chart->addSeries(s);
-    s->attachAxis(x_);
-    s->attachAxis(y_);
-  }
-  view_ = new QChartView(chart, this);
-  view_->setRenderHint(QPainter::Antialiasing);
-  view_->setMinimumSize(260, 160);
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(view_);
+  const TimeChart c = BuildTimeChart(this, kYMax, "%.1f", {left_, right_, threshold_});
+  view_ = c.view;
+  x_ = c.x;
+  y_ = c.y;
+  tracking_upper_ = c.band_upper;
+  tracking_lower_ = c.band_lower;
+  tracking_ = c.band;
   SetThreshold(threshold_value_);
   Retranslate();
 }

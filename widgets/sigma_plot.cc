@@ -1,10 +1,11 @@
 #include "widgets/sigma_plot.h"
 
 #include <QEvent>
-#include <QVBoxLayout>
 #include <QtCharts/QLegendMarker>
 
 #include <algorithm>
+
+#include "widgets/time_chart.h"
 
 QT_CHARTS_USE_NAMESPACE
 
@@ -13,22 +14,6 @@ namespace ag {
 constexpr double kYMaxDeg = 20.0;
 
 SigmaPlot::SigmaPlot(QWidget* parent) : QWidget(parent) {
-  auto* chart = new QChart;
-  chart->setMargins(QMargins(2, 2, 2, 2));
-  chart->legend()->setAlignment(Qt::AlignBottom);
-  x_ = new QValueAxis;
-  y_ = new QValueAxis;
-  x_->setLabelFormat("%.1f");
-  y_->setLabelFormat("%.0f");
-  y_->setRange(0, kYMaxDeg);
-  x_->setRange(0, 10);
-  chart->addAxis(x_, Qt::AlignBottom);
-  chart->addAxis(y_, Qt::AlignLeft);
-  steady_upper_ = new QLineSeries(this);
-  steady_lower_ = new QLineSeries(this);
-  steady_ = new QAreaSeries(steady_upper_, steady_lower_);
-  steady_->setColor(QColor(60, 200, 60, 70));
-  steady_->setBorderColor(QColor(60, 200, 60, 0));
   yaw_ = new QLineSeries;
   pitch_ = new QLineSeries;
   yaw_limit_ = new QLineSeries;
@@ -37,18 +22,14 @@ SigmaPlot::SigmaPlot(QWidget* parent) : QWidget(parent) {
   pitch_->setColor(QColor(230, 120, 20));
   yaw_limit_->setPen(QPen(QColor(30, 90, 220), 1.0, Qt::DashLine));
   pitch_limit_->setPen(QPen(QColor(230, 120, 20), 1.0, Qt::DotLine));
-  for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{steady_, yaw_, pitch_,
-                                                                    yaw_limit_, pitch_limit_}) {
-    chart->addSeries(s);
-    s->attachAxis(x_);
-    s->attachAxis(y_);
-  }
-  view_ = new QChartView(chart, this);
-  view_->setRenderHint(QPainter::Antialiasing);
-  view_->setMinimumSize(260, 160);
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(view_);
+  const TimeChart c =
+      BuildTimeChart(this, kYMaxDeg, "%.0f", {yaw_, pitch_, yaw_limit_, pitch_limit_});
+  view_ = c.view;
+  x_ = c.x;
+  y_ = c.y;
+  steady_upper_ = c.band_upper;
+  steady_lower_ = c.band_lower;
+  steady_ = c.band;
   SetThresholds(options_);
   Retranslate();
 }
@@ -56,7 +37,8 @@ SigmaPlot::SigmaPlot(QWidget* parent) : QWidget(parent) {
 void SigmaPlot::SetThresholds(const SteadyGazeOptions& options) {
   options_ = options;
   const double t0 = x_->min(), t1 = x_->max();
-  yaw_limit_->replace(QVector<QPointF>{{t0, options.yaw_threshold_deg}, {t1, options.yaw_threshold_deg}});
+  yaw_limit_->replace(
+      QVector<QPointF>{{t0, options.yaw_threshold_deg}, {t1, options.yaw_threshold_deg}});
   pitch_limit_->replace(
       QVector<QPointF>{{t0, options.pitch_threshold_deg}, {t1, options.pitch_threshold_deg}});
 }

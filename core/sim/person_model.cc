@@ -87,20 +87,6 @@ cv::Scalar MeanColour(const cv::Mat& img, const cv::Rect& r) { return cv::mean(i
 
 }  // namespace
 
-const char* FaceFeatureName(int f) {
-  static const char* names[kNumFaceFeatures] = {"right_eye_outer", "right_eye_inner",
-                                                "left_eye_inner",  "left_eye_outer",
-                                                "mouth_right",     "mouth_left"};
-  CHECK(f >= 0 && f < kNumFaceFeatures);
-  return names[f];
-}
-
-int FaceFeatureIbugIndex(int f) {
-  static const int index[kNumFaceFeatures] = {36, 39, 42, 45, 48, 54};
-  CHECK(f >= 0 && f < kNumFaceFeatures);
-  return index[f];
-}
-
 std::shared_ptr<const PersonModel> PersonModel::Build(const std::string& path) {
   std::shared_ptr<PersonModel> m(new PersonModel());
   const Texture photo = LoadTexture(path);

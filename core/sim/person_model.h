@@ -16,22 +16,15 @@
 
 #include "core/sim/mesh.h"
 #include "core/sim/texture.h"
+#include "core/vision/face_features.h"
 
 namespace ag::sim {
 
-// Feature order (the person's right/left).
-enum FaceFeature {
-  kRightEyeOuter = 0,
-  kRightEyeInner = 1,
-  kLeftEyeInner = 2,
-  kLeftEyeOuter = 3,
-  kMouthRight = 4,
-  kMouthLeft = 5,
-  kNumFaceFeatures = 6
-};
-const char* FaceFeatureName(int feature);
-// The iBUG-68 landmark index of each feature (dlib's shape predictor numbering).
-int FaceFeatureIbugIndex(int feature);
+// The six features (core/vision/face_features.h), in the same order.
+using ag::FaceFeature;
+using ag::FaceFeatureIbugIndex;
+using ag::FaceFeatureName;
+using ag::kNumFaceFeatures;
 
 class PersonModel {
  public:

@@ -5,3 +5,4 @@ endforeach()
 ag_add_gtest(core/vision/attention_tracker_test SOURCES attention_tracker_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/attention_video_test SOURCES attention_video_test.cc
              DEPS ag_core_vision opencv_video opencv_videoio)
+ag_add_gtest(core/vision/face_model_test SOURCES face_model_test.cc DEPS ag_core_vision)

@@ -1,0 +1,250 @@
+#include "core/vision/face_model.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/util/check.h"
+
+namespace ag {
+
+namespace {
+
+constexpr const char* kModelName = "activegaze_face_model";
+constexpr int kVersion = 1;
+constexpr int kMaxPatchSide = 127;
+constexpr int kMaxFaceTemplateSide = 256;
+
+bool PatchOk(const cv::Mat& m, int max_side, bool square_odd) {
+  if (m.empty() || m.type() != CV_8UC1) return false;
+  if (m.cols > max_side || m.rows > max_side || m.cols < 3 || m.rows < 3) return false;
+  if (square_odd && (m.cols != m.rows || m.cols % 2 == 0)) return false;
+  return true;
+}
+
+std::string Dir(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+std::string Stem(const std::string& path) {
+  std::string name = path.substr(Dir(path).size());
+  const std::size_t dot = name.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
+  return name;
+}
+
+void WriteVec3(cv::FileStorage& fs, const char* key, const Eigen::Vector3d& v) {
+  fs << key << "[:" << v.x() << v.y() << v.z() << "]";
+}
+
+Eigen::Vector3d ReadVec3(const cv::FileNode& node, const std::string& where) {
+  THROW_CHECK_MSG(node.isSeq() && node.size() == 3, where << " must be a list of 3 numbers");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    THROW_CHECK_MSG(node[i].isReal() || node[i].isInt(), where << " must be a list of 3 numbers");
+    v(i) = static_cast<double>(node[i]);
+  }
+  THROW_CHECK_MSG(v.allFinite(), where << " must be finite");
+  return v;
+}
+
+std::string ReadString(const cv::FileNode& node, const std::string& where) {
+  THROW_CHECK_MSG(!node.empty() && node.isString(), where << " must be a string");
+  return static_cast<std::string>(node);
+}
+
+// A template file name from the YAML file: a plain .png name beside it, nothing that climbs out.
+std::string TemplatePath(const std::string& dir, const std::string& name,
+                         const std::string& where) {
+  THROW_CHECK_MSG(
+      !name.empty() && name.size() <= 200 && name.find('/') == std::string::npos &&
+          name.find('\\') == std::string::npos && name[0] != '.' && name.size() > 4 &&
+          name.compare(name.size() - 4, 4, ".png") == 0,
+      where << " must be a plain .png file name beside the model file, got '" << name << "'");
+  return dir + name;
+}
+
+cv::Mat ReadTemplate(const std::string& path, const std::string& where, int max_side,
+                     bool square_odd) {
+  std::ifstream probe(path, std::ios::binary);
+  THROW_CHECK_MSG(probe.good(), where << ": template file " << path << " not found");
+  probe.seekg(0, std::ios::end);
+  THROW_CHECK_MSG(probe.tellg() < (1 << 20), where << ": template file " << path << " is too big");
+  cv::Mat m;
+  try {
+    m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    THROW_CHECK_MSG(false, where << ": cannot decode " << path << ": " << e.err);
+  }
+  THROW_CHECK_MSG(!m.empty(), where << ": cannot decode " << path << " as an image");
+  THROW_CHECK_MSG(PatchOk(m, max_side, square_odd),
+                  where << ": " << path << " must be an 8-bit grey image, "
+                        << (square_odd ? "square with an odd side, " : "") << "3 to " << max_side
+                        << " px (got " << m.cols << "x" << m.rows << ", " << m.channels()
+                        << " channel(s))");
+  return m;
+}
+
+}  // namespace
+
+double FaceModel::OuterEyeDistanceM() const {
+  return (features[kLeftEyeOuter].position_m - features[kRightEyeOuter].position_m).norm();
+}
+
+std::string FaceModel::Problem() const {
+  if (acquisition != "automatic" && acquisition != "manual")
+    return "acquisition must be 'automatic' or 'manual'";
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const FaceFeatureModel& m = features[f];
+    const std::string name = FaceFeatureName(f);
+    if (!m.position_m.allFinite() || m.position_m.norm() > 0.3)
+      return name + ": position must be finite and within 0.3 m of the origin";
+    if (!PatchOk(m.patch, kMaxPatchSide, true))
+      return name + ": patch must be 8-bit grey, square, odd side 3.." +
+             std::to_string(kMaxPatchSide);
+    const double u = m.u_axis_m.norm(), v = m.v_axis_m.norm();
+    if (!m.u_axis_m.allFinite() || !m.v_axis_m.allFinite() || !(u > 1e-6 && u < 0.01) ||
+        !(v > 1e-6 && v < 0.01) ||
+        std::abs(m.u_axis_m.normalized().dot(m.v_axis_m.normalized())) > 0.5)
+      return name + ": pixel axes must be finite, 1 um..1 cm long and not parallel";
+    if (!face_template_features_px[f].allFinite()) return name + ": face-template point not finite";
+  }
+  if (!PatchOk(face_template, kMaxFaceTemplateSide, false))
+    return "face template must be 8-bit grey, 3.." + std::to_string(kMaxFaceTemplateSide) + " px";
+  const double eyes = OuterEyeDistanceM();
+  if (!(eyes >= 0.04 && eyes <= 0.16))
+    return "outer eye corners must be 4-16 cm apart (got " + std::to_string(eyes * 100) + " cm)";
+  const double mouth_y =
+      0.5 * (features[kMouthRight].position_m.y() + features[kMouthLeft].position_m.y());
+  if (!(mouth_y < -0.01)) return "the mouth must lie at least 1 cm below the eyes";
+  if (!right_eyeball_m.allFinite() || !left_eyeball_m.allFinite() || right_eyeball_m.norm() > 0.2 ||
+      left_eyeball_m.norm() > 0.2)
+    return "eyeball centres must be finite and within 0.2 m of the origin";
+  return {};
+}
+
+void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
+  const std::string problem = model.Problem();
+  THROW_CHECK_MSG(problem.empty(),
+                  yaml_path << ": refusing to save an invalid face model: " << problem);
+  const std::string dir = Dir(yaml_path), stem = Stem(yaml_path);
+  THROW_CHECK_MSG(!stem.empty(), yaml_path << ": no file name");
+  std::vector<std::pair<std::string, std::string>> renames;  // tmp -> final
+  auto write_png = [&](const cv::Mat& image, const std::string& name) {
+    const std::string final_path = dir + name, tmp = final_path + ".tmp.png";
+    bool ok = false;
+    try {
+      ok = cv::imwrite(tmp, image);
+    } catch (const cv::Exception& e) {
+      ok = false;
+    }
+    THROW_CHECK_MSG(ok, final_path << ": cannot write template");
+    renames.emplace_back(tmp, final_path);
+  };
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "model" << kModelName << "version" << kVersion;
+  fs << "acquisition" << model.acquisition;
+  WriteVec3(fs, "right_eyeball_m", model.right_eyeball_m);
+  WriteVec3(fs, "left_eyeball_m", model.left_eyeball_m);
+  const std::string face_name = stem + "_face.png";
+  write_png(model.face_template, face_name);
+  fs << "face_template" << face_name;
+  fs << "features"
+     << "[";
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const FaceFeatureModel& m = model.features[f];
+    const std::string png = stem + "_" + FaceFeatureName(f) + ".png";
+    write_png(m.patch, png);
+    fs << "{"
+       << "name" << FaceFeatureName(f);
+    WriteVec3(fs, "position_m", m.position_m);
+    WriteVec3(fs, "u_axis_m", m.u_axis_m);
+    WriteVec3(fs, "v_axis_m", m.v_axis_m);
+    fs << "face_template_px"
+       << "[:" << model.face_template_features_px[f].x() << model.face_template_features_px[f].y()
+       << "]";
+    fs << "patch" << png << "}";
+  }
+  fs << "]";
+  const std::string text = fs.releaseAndGetString();
+  const std::string tmp = yaml_path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    THROW_CHECK_MSG(out.good(), yaml_path << ": cannot write face model");
+    out << text;
+    out.flush();
+    THROW_CHECK_MSG(out.good(), yaml_path << ": write failed");
+  }
+  renames.emplace_back(tmp, yaml_path);
+  for (const auto& [from, to] : renames)
+    THROW_CHECK_MSG(std::rename(from.c_str(), to.c_str()) == 0, to << ": cannot replace file");
+}
+
+FaceModel LoadFaceModel(const std::string& yaml_path) {
+  {
+    std::ifstream probe(yaml_path, std::ios::binary);
+    THROW_CHECK_MSG(probe.good(), yaml_path << ": face model file not found or unreadable");
+    probe.seekg(0, std::ios::end);
+    THROW_CHECK_MSG(probe.tellg() < (1 << 20), yaml_path << ": too big for a face model file");
+  }
+  const std::string dir = Dir(yaml_path);
+  FaceModel model;
+  try {
+    cv::FileStorage fs(yaml_path, cv::FileStorage::READ);
+    THROW_CHECK_MSG(fs.isOpened(), yaml_path << ": cannot open face model file");
+    const cv::FileNode root = fs.root();
+    THROW_CHECK_MSG(!root["model"].empty() && root["model"].isString() &&
+                        static_cast<std::string>(root["model"]) == kModelName,
+                    yaml_path << ": field 'model' must be '" << kModelName << "'");
+    THROW_CHECK_MSG(root["version"].isInt() && static_cast<int>(root["version"]) == kVersion,
+                    yaml_path << ": field 'version' must be " << kVersion);
+    model.acquisition = ReadString(root["acquisition"], yaml_path + ": field 'acquisition'");
+    model.right_eyeball_m =
+        ReadVec3(root["right_eyeball_m"], yaml_path + ": field 'right_eyeball_m'");
+    model.left_eyeball_m = ReadVec3(root["left_eyeball_m"], yaml_path + ": field 'left_eyeball_m'");
+    const std::string face_where = yaml_path + ": field 'face_template'";
+    model.face_template =
+        ReadTemplate(TemplatePath(dir, ReadString(root["face_template"], face_where), face_where),
+                     face_where, kMaxFaceTemplateSide, false);
+    const cv::FileNode features = root["features"];
+    THROW_CHECK_MSG(
+        features.isSeq() && features.size() == kNumFaceFeatures,
+        yaml_path << ": field 'features' must list " << kNumFaceFeatures << " features");
+    std::array<bool, kNumFaceFeatures> seen{};
+    for (int i = 0; i < kNumFaceFeatures; ++i) {
+      const cv::FileNode node = features[i];
+      const std::string where = yaml_path + ": features[" + std::to_string(i) + "]";
+      THROW_CHECK_MSG(node.isMap(), where << " must be a map");
+      const std::string name = ReadString(node["name"], where + ".name");
+      const int f = FaceFeatureFromName(name.c_str());
+      THROW_CHECK_MSG(f >= 0, where << ".name: unknown feature '" << name << "'");
+      THROW_CHECK_MSG(!seen[f], where << ".name: feature '" << name << "' listed twice");
+      seen[f] = true;
+      FaceFeatureModel& m = model.features[f];
+      m.position_m = ReadVec3(node["position_m"], where + ".position_m");
+      m.u_axis_m = ReadVec3(node["u_axis_m"], where + ".u_axis_m");
+      m.v_axis_m = ReadVec3(node["v_axis_m"], where + ".v_axis_m");
+      const cv::FileNode px = node["face_template_px"];
+      THROW_CHECK_MSG(px.isSeq() && px.size() == 2 && (px[0].isReal() || px[0].isInt()) &&
+                          (px[1].isReal() || px[1].isInt()),
+                      where << ".face_template_px must be a list of 2 numbers");
+      model.face_template_features_px[f] =
+          Eigen::Vector2d(static_cast<double>(px[0]), static_cast<double>(px[1]));
+      const std::string patch_where = where + ".patch";
+      m.patch = ReadTemplate(TemplatePath(dir, ReadString(node["patch"], patch_where), patch_where),
+                             patch_where, kMaxPatchSide, true);
+    }
+  } catch (const cv::Exception& e) {
+    THROW_CHECK_MSG(false, yaml_path << ": cannot parse face model file: " << e.err);
+  }
+  const std::string problem = model.Problem();
+  THROW_CHECK_MSG(problem.empty(), yaml_path << ": " << problem);
+  return model;
+}
+
+}  // namespace ag

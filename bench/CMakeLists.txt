@@ -16,3 +16,6 @@ target_compile_definitions(attention_ablation PRIVATE AG_RESOURCE_DIR="${AG_RESO
 add_executable(attention_bench attention_bench.cc)
 target_link_libraries(attention_bench PRIVATE ag_core_sim ag_core_vision benchmark::benchmark)
 target_compile_definitions(attention_bench PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(face_track_bench face_track_bench.cc)
+target_link_libraries(face_track_bench PRIVATE ag_core_sim ag_core_vision benchmark::benchmark)
+target_compile_definitions(face_track_bench PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/util/check.h"
@@ -108,10 +109,19 @@ std::string FaceModel::Problem() const {
       return name + ": patch must be 8-bit grey, square, odd side 3.." +
              std::to_string(kMaxPatchSide);
     const double u = m.u_axis_m.norm(), v = m.v_axis_m.norm();
-    if (!m.u_axis_m.allFinite() || !m.v_axis_m.allFinite() || !(u > 1e-6 && u < 0.01) ||
-        !(v > 1e-6 && v < 0.01) ||
+    if (!m.u_axis_m.allFinite() || !m.v_axis_m.allFinite() || !(u > 1e-6 && u < 0.05) ||
+        !(v > 1e-6 && v < 0.05) ||
         std::abs(m.u_axis_m.normalized().dot(m.v_axis_m.normalized())) > 0.5)
-      return name + ": pixel axes must be finite, 1 um..1 cm long and not parallel";
+      return name + ": pixel axes must be finite, 1 um..5 cm long and not parallel";
+    if (!m.view_m.allFinite() || std::abs(m.view_m.norm() - 1.0) > 1e-3 ||
+        std::abs(m.view_m.dot(m.u_axis_m.cross(m.v_axis_m).normalized())) < 0.2)
+      return name + ": view must be a unit vector not parallel to the patch";
+    if (!m.mask.empty()) {
+      if (m.mask.type() != CV_8UC1 || m.mask.size() != m.patch.size())
+        return name + ": mask must be 8-bit grey and the patch's size";
+      if (cv::countNonZero(m.mask) < m.mask.total() / 4)
+        return name + ": mask must leave at least a quarter of the patch";
+    }
     if (!face_template_features_px[f].allFinite()) return name + ": face-template point not finite";
   }
   if (!PatchOk(face_template, kMaxFaceTemplateSide, false))
@@ -165,10 +175,17 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
     WriteVec3(fs, "position_m", m.position_m);
     WriteVec3(fs, "u_axis_m", m.u_axis_m);
     WriteVec3(fs, "v_axis_m", m.v_axis_m);
+    WriteVec3(fs, "view_m", m.view_m);
     fs << "face_template_px"
        << "[:" << model.face_template_features_px[f].x() << model.face_template_features_px[f].y()
        << "]";
-    fs << "patch" << png << "}";
+    fs << "patch" << png;
+    if (!m.mask.empty()) {
+      const std::string mask_png = stem + "_" + FaceFeatureName(f) + "_mask.png";
+      write_png(m.mask, mask_png);
+      fs << "mask" << mask_png;
+    }
+    fs << "}";
   }
   fs << "]";
   const std::string text = fs.releaseAndGetString();
@@ -229,6 +246,7 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
       m.position_m = ReadVec3(node["position_m"], where + ".position_m");
       m.u_axis_m = ReadVec3(node["u_axis_m"], where + ".u_axis_m");
       m.v_axis_m = ReadVec3(node["v_axis_m"], where + ".v_axis_m");
+      m.view_m = ReadVec3(node["view_m"], where + ".view_m");
       const cv::FileNode px = node["face_template_px"];
       THROW_CHECK_MSG(px.isSeq() && px.size() == 2 && (px[0].isReal() || px[0].isInt()) &&
                           (px[1].isReal() || px[1].isInt()),
@@ -238,6 +256,11 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
       const std::string patch_where = where + ".patch";
       m.patch = ReadTemplate(TemplatePath(dir, ReadString(node["patch"], patch_where), patch_where),
                              patch_where, kMaxPatchSide, true);
+      if (!node["mask"].empty()) {
+        const std::string mask_where = where + ".mask";
+        m.mask = ReadTemplate(TemplatePath(dir, ReadString(node["mask"], mask_where), mask_where),
+                              mask_where, kMaxPatchSide, true);
+      }
     }
   } catch (const cv::Exception& e) {
     THROW_CHECK_MSG(false, yaml_path << ": cannot parse face model file: " << e.err);

@@ -26,10 +26,16 @@ namespace ag {
 struct FaceFeatureModel {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // in the model frame
   cv::Mat patch;  // CV_8UC1, square, odd side; the feature's centre at its centre pixel
+  // CV_8UC1 like `patch`, 255 = correlate, 0 = leave out (the eyeball behind an eye corner: it
+  // moves with the gaze and lies deeper than the corner); empty = the whole patch.
+  cv::Mat mask;
   // The model-frame displacement of one patch pixel along the patch's columns (u) and rows (v):
   // the patch's footprint on the face, so the tracker can warp it into any view.
   Eigen::Vector3d u_axis_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_axis_m = Eigen::Vector3d::Zero();
+  // Unit direction from the feature toward the camera the patch was cut from (model frame): the
+  // patch's pixel rays, along which the tracker re-projects the footprint onto a re-tilted plane.
+  Eigen::Vector3d view_m = Eigen::Vector3d::UnitZ();
 };
 
 struct FaceModel {
@@ -50,8 +56,8 @@ struct FaceModel {
 };
 
 // `yaml_path` names the YAML file (e.g. models/alice.yml); templates are written beside it as
-// <stem>_<feature>.png and <stem>_face.png. Throws CheckError if the model is invalid or a file
-// cannot be written.
+// <stem>_<feature>.png, <stem>_<feature>_mask.png (when there is a mask) and <stem>_face.png.
+// Throws CheckError if the model is invalid or a file cannot be written.
 void SaveFaceModel(const FaceModel& model, const std::string& yaml_path);
 // Throws CheckError naming the file and field on a missing, corrupt or hostile file (template
 // names must be plain file names beside the YAML file).

@@ -6,3 +6,7 @@ ag_add_gtest(core/vision/attention_tracker_test SOURCES attention_tracker_test.c
 ag_add_gtest(core/vision/attention_video_test SOURCES attention_video_test.cc
              DEPS ag_core_vision opencv_video opencv_videoio)
 ag_add_gtest(core/vision/face_model_test SOURCES face_model_test.cc DEPS ag_core_vision)
+ag_add_gtest(core/vision/face_acquisition_test SOURCES face_acquisition_test.cc
+             DEPS ag_core_vision ag_core_sim)
+ag_add_gtest(core/vision/face_tracker_test SOURCES face_tracker_test.cc
+             DEPS ag_core_vision ag_core_sim)

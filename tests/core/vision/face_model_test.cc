@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/util/check.h"
 #include "core/vision/face_model.h"
@@ -31,6 +32,13 @@ FaceModel SyntheticModel() {
     m.features[f].v_axis_m = Eigen::Vector3d(0.0, -0.0011, 0.0);
     m.face_template_features_px[f] = Eigen::Vector2d(4.25 + 3 * f, 10.5 + f);
   }
+  // The eye-corner patches leave the eye opening out.
+  for (int f : {kRightEyeOuter, kLeftEyeInner}) {
+    m.features[f].mask = cv::Mat(15, 15, CV_8UC1, cv::Scalar(255));
+    cv::circle(m.features[f].mask, cv::Point(f == kRightEyeOuter ? 12 : 2, 7), 4, cv::Scalar(0),
+               -1);
+  }
+  m.features[kLeftEyeInner].view_m = Eigen::Vector3d(0.1, 0.0, 1.0).normalized();
   m.face_template = cv::Mat(32, 28, CV_8UC1);
   cv::randu(m.face_template, 0, 255);
   m.right_eyeball_m = Eigen::Vector3d(-0.03, 0.0, -0.015);
@@ -84,6 +92,8 @@ TEST_F(FaceModelTest, RoundTripIsExact) {
   SaveFaceModel(m, path_);
   EXPECT_TRUE(fs::exists(dir_ / "alice_face.png"));
   EXPECT_TRUE(fs::exists(dir_ / "alice_mouth_left.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "alice_left_eye_inner_mask.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "alice_mouth_left_mask.png"));
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   const FaceModel r = LoadFaceModel(path_);
@@ -93,6 +103,10 @@ TEST_F(FaceModelTest, RoundTripIsExact) {
     EXPECT_EQ((r.features[f].u_axis_m - m.features[f].u_axis_m).norm(), 0.0);
     EXPECT_EQ((r.features[f].v_axis_m - m.features[f].v_axis_m).norm(), 0.0);
     EXPECT_EQ(cv::norm(r.features[f].patch, m.features[f].patch, cv::NORM_INF), 0.0);
+    EXPECT_EQ(r.features[f].mask.empty(), m.features[f].mask.empty());
+    if (!m.features[f].mask.empty())
+      EXPECT_EQ(cv::norm(r.features[f].mask, m.features[f].mask, cv::NORM_INF), 0.0);
+    EXPECT_EQ((r.features[f].view_m - m.features[f].view_m).norm(), 0.0);
     EXPECT_EQ((r.face_template_features_px[f] - m.face_template_features_px[f]).norm(), 0.0);
   }
   EXPECT_EQ(cv::norm(r.face_template, m.face_template, cv::NORM_INF), 0.0);
@@ -156,6 +170,13 @@ TEST_F(FaceModelTest, BadTemplateImagesAreRefused) {
   ExpectLoadError({"features[2].patch", "decode"});
   fs::remove(patch);
   ExpectLoadError({"features[2].patch", "not found"});
+  SaveFaceModel(SyntheticModel(), path_);
+  cv::imwrite((dir_ / "alice_left_eye_inner_mask.png").string(),
+              cv::Mat(13, 13, CV_8UC1, cv::Scalar(255)));
+  ExpectLoadError({"left_eye_inner", "mask", "size"});
+  cv::imwrite((dir_ / "alice_left_eye_inner_mask.png").string(),
+              cv::Mat(15, 15, CV_8UC1, cv::Scalar(0)));
+  ExpectLoadError({"left_eye_inner", "mask", "quarter"});
 }
 
 TEST_F(FaceModelTest, InvalidModelsAreNotSaved) {

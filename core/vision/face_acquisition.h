@@ -1,0 +1,115 @@
+// Facial model acquisition (the stereo face-tracking paper, section 3.1): find the six features in
+// the left image (automatically with dlib's HOG detector and 68-landmark predictor, or at points an
+// operator clicked), cut a patch around each, stereo-match each patch along its epipolar line in
+// the right image, triangulate, and express everything in a model frame built from the features
+// (face_model.h). The result says why when it fails (no face, a feature without a stereo match, a
+// shape no face has). Not thread-safe only through the detector (one per thread).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "core/geometry/stereo_cameras.h"
+#include "core/vision/face_landmarks.h"
+#include "core/vision/face_model.h"
+
+namespace ag {
+
+struct FaceAcquisitionOptions {
+  double patch_eye_fraction = 0.3;  // patch side / outer-eye-corner distance in the left image
+  int min_patch_side_px = 9;        // odd; at 320x240 and zoom 1 the eyes are ~20 px apart
+  int max_patch_side_px = 41;       // odd
+  int face_template_width_px = 32;  // the low-resolution whole-face template
+  double min_stereo_ncc = 0.7;      // a weaker stereo match is no match
+  double epipolar_band_px = 1.5;    // how far off the epipolar line a match may lie
+  double min_depth_m = 0.3;         // the epipolar search covers depths min..max
+  double max_depth_m = 3.0;
+  double max_ray_gap_m = 0.005;  // rays passing farther apart than this are not one point
+  // The eyeball centre lies this far behind the midpoint of its two corners (along the model's
+  // -z). Adult eyeballs are ~24 mm across and the corners sit near their front.
+  double eyeball_depth_m = 0.011;
+  int max_upsample = 2;  // dlib's detector misses faces under ~80 px: try 2x, 4x
+  // The eye opening, an ellipse between an eye's two corners with these axes as fractions of the
+  // corner distance, is left out of the eye-corner patches (0 height: no mask). Adult eye openings
+  // are about a third as high as wide.
+  // Horizontal slants (deg, about the face's vertical axis) tried for each patch's plane.
+  std::vector<double> slant_candidates_deg = {-50, -35, -20, -10, 0, 10, 20, 35, 50};
+  double eye_opening_width = 1.1;
+  double eye_opening_height = 0.8;
+  bool Check() const;
+};
+
+struct StereoFeature {
+  bool valid = false;
+  Eigen::Vector2d left_px = Eigen::Vector2d::Zero(), right_px = Eigen::Vector2d::Zero();
+  double left_ncc = 0.0;   // c1: the template in the first image (1 at acquisition)
+  double right_ncc = 0.0;  // c2: the stereo match
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  // triangulated, world
+  double ray_gap_m = 0.0;
+};
+
+struct FaceAcquisition {
+  std::optional<FaceModel> model;  // empty on failure, with `error` saying why
+  std::string error;
+  std::array<StereoFeature, kNumFaceFeatures> features;
+  Eigen::Isometry3d world_from_model = Eigen::Isometry3d::Identity();
+  cv::Rect face_box_left;  // the face region in the left image
+};
+
+// Automatic acquisition from one stereo pair (BGR or grey 8-bit).
+FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
+                                 const StereoCameras& cameras, const FaceLandmarkDetector& detector,
+                                 const FaceAcquisitionOptions& options = {});
+
+// Acquisition at given left-image feature points (the manual dialog's clicks). `face_box_left`
+// may be empty: a box is then derived from the points. `acquisition` is "manual" or "automatic".
+FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
+                                   const StereoCameras& cameras,
+                                   const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px,
+                                   cv::Rect face_box_left, const std::string& acquisition,
+                                   const FaceAcquisitionOptions& options = {});
+
+// The stereo match of one left-image point: its patch (side px) searched along the epipolar line
+// between the depths min..max in the right image; triangulated. Grey images. Used by acquisition,
+// recovery and the manual dialog's live feedback.
+StereoFeature MatchAlongEpipolar(const cv::Mat& left_grey, const cv::Mat& right_grey,
+                                 const StereoCameras& cameras, const Eigen::Vector2d& left_px,
+                                 int patch_side_px, const cv::Mat& mask, double min_depth_m,
+                                 double max_depth_m, const FaceAcquisitionOptions& options = {});
+
+// Refines a stereo match with the patch warped by the local plane through `point_m` with normal
+// `normal` (the face's): the left patch is resampled as the right camera would see that plane and
+// searched within radius_px of the point's projection. Across the head's baseline (17 deg at 1 m)
+// an unwarped patch is matched off by up to 1.5 px on the inner eye corners beside the nose.
+StereoFeature RefineStereoMatch(const cv::Mat& left_grey, const cv::Mat& right_grey,
+                                const StereoCameras& cameras, const StereoFeature& match,
+                                const Eigen::Vector3d& normal, int patch_side_px,
+                                const cv::Mat& mask, int radius_px,
+                                const FaceAcquisitionOptions& options = {});
+
+// The mask of an eye-corner patch (side px, centred on left_px[feature]) that leaves out the eye
+// opening; empty for the mouth corners.
+cv::Mat EyeMask(const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, int feature, int side,
+                const FaceAcquisitionOptions& options = {});
+
+// The world displacement of a one-pixel step in the `eye` image on the plane through p with
+// normal n; nullopt when that plane is seen nearly edge-on.
+std::optional<Eigen::Vector3d> PixelStepOnPlane(const StereoCameras& cameras, Eye eye,
+                                                const Eigen::Vector2d& pixel,
+                                                const Eigen::Vector2d& step,
+                                                const Eigen::Vector3d& p, const Eigen::Vector3d& n);
+
+// The model frame of face_model.h from six world points: nullopt if the points do not span it.
+std::optional<Eigen::Isometry3d> ModelFrameFromFeatures(
+    const std::array<Eigen::Vector3d, kNumFaceFeatures>& points_m);
+
+// Grey CV_8U copy (or the image itself if already grey).
+cv::Mat ToGrey(const cv::Mat& image);
+
+}  // namespace ag

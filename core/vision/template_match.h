@@ -1,0 +1,44 @@
+// Template matching for the face tracker: normalised cross-correlation (OpenCV's
+// TM_CCOEFF_NORMED, the correlation the paper's IP5000 board computed) of a template in a small
+// window around a predicted position, with a sub-pixel peak; and the affine resampling that warps a
+// feature patch into the view it is searched in. Pure functions; thread-safe.
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace ag {
+
+struct TemplateMatch {
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // where the template's centre lands
+  double ncc = 0.0;                                     // -1..1
+};
+
+// Best match of `templ` (odd-sided, CV_8U or CV_32F like `image`) whose centre lies within
+// `radius_px` (Chebyshev) of `predicted_px`; the peak is refined by a parabola through its
+// neighbours in x and y. `mask` (CV_8U, like templ, non-zero = used; empty = all) leaves pixels out
+// of the correlation, e.g. the eyeball inside an eye-corner patch. nullopt when the window leaves
+// too little of the image or the template or image is flat.
+std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& templ,
+                                       const Eigen::Vector2d& predicted_px, int radius_px,
+                                       const cv::Mat& mask = cv::Mat());
+
+// matchTemplate's TM_CCOEFF_NORMED with an optional mask, NaN-free (flat regions score -2).
+cv::Mat CorrelationMap(const cv::Mat& image, const cv::Mat& templ, const cv::Mat& mask);
+
+// A `side` x `side` patch (CV_8U, like `image`) whose pixel offsets (u, v) from its centre sample
+// `image` at centre_px + a * (u, v): `a` maps patch pixels to image pixels. Bilinear, borders
+// replicated.
+cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre_px,
+                    const Eigen::Matrix2d& a, int side);
+// The same for a mask: nearest neighbour, and 0 (unused) outside the source.
+cv::Mat SampleMask(const cv::Mat& mask, const Eigen::Vector2d& centre_px, const Eigen::Matrix2d& a,
+                   int side);
+
+// The odd side of a square patch that covers about the area `side` x `side` of a patch after the
+// map `a` (image px per patch px), at least 5.
+int WarpedSide(int side, const Eigen::Matrix2d& a);
+
+}  // namespace ag

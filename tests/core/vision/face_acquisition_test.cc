@@ -1,0 +1,133 @@
+// Model acquisition on the simulator: dlib finds the face in the rendered left image, every
+// feature is stereo-matched along its epipolar line, and the triangulated features and eyeball
+// centres land near the simulator's ground truth; clicked points give the same; bad input is a
+// clear error.
+#include <gtest/gtest.h>
+
+#include "core/geometry/head_ik.h"
+#include "core/sim/stereo_rig.h"
+#include "core/vision/face_acquisition.h"
+
+namespace ag {
+namespace {
+
+struct SimFrame {
+  sim::StereoImages images;
+  StereoCameras cameras;
+  sim::WorldState state;
+};
+
+class FaceAcquisitionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { detector_ = new FaceLandmarkDetector(); }
+  static void TearDownTestSuite() { delete detector_; }
+
+  // look_at_cup at t = 0 (the person looks at the head, 1.15 m away), the head fixating the face.
+  SimFrame Render(double zoom) {
+    sim::Scenario s =
+        sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+    world_ = std::make_unique<sim::World>(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
+    const HeadKinematics kin = sim::ScenarioKinematics(s);
+    sim::StereoRig rig(*world_, kin, sim::ScenarioCamera(s));
+    SimFrame f;
+    f.state = world_->StateAt(0.0);
+    const IkResult ik = SolveFixationIk(kin, f.state.person.HeadOrigin());
+    f.images = rig.Render(0.0, ik.joints, zoom, 0);
+    f.cameras = StereoCameras::FromHead(kin, ik.joints, rig.Intrinsics(zoom), rig.Intrinsics(zoom));
+    return f;
+  }
+  Eigen::Vector3d TrueFeature(const SimFrame& f, int feature) const {
+    return f.state.person.world_from_head * world_->Person().Features()[feature];
+  }
+
+  static FaceLandmarkDetector* detector_;
+  std::unique_ptr<sim::World> world_;
+};
+FaceLandmarkDetector* FaceAcquisitionTest::detector_ = nullptr;
+
+TEST_F(FaceAcquisitionTest, AutomaticAcquisitionAtZoom3MatchesGroundTruth) {
+  // Zoom 3: the outer eye corners ~65 px apart, 21 px patches.
+  const SimFrame f = Render(3.0);
+  const FaceAcquisition a = AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_);
+  ASSERT_TRUE(a.model.has_value()) << a.error;
+  EXPECT_EQ(a.model->acquisition, "automatic");
+  for (int i = 0; i < kNumFaceFeatures; ++i) {
+    const StereoFeature& m = a.features[i];
+    SCOPED_TRACE(FaceFeatureName(i));
+    // Measured 0.90 (mouth) to 0.99 (eye corners) with the slanted, masked patches.
+    EXPECT_GT(m.right_ncc, 0.85);
+    // dlib's landmark lies up to ~1.8 px from the simulator's feature, and the stereo match finds
+    // that same spot: compare the disparity, not the position. Measured at most 0.67 px; 1 px is
+    // 2.4 mm of depth here.
+    const Eigen::Vector3d truth = TrueFeature(f, i);
+    const Eigen::Vector2d tl = *f.cameras.Project(Eye::kLeft, truth);
+    const Eigen::Vector2d tr = *f.cameras.Project(Eye::kRight, truth);
+    EXPECT_LT(std::abs((m.right_px - tr).x() - (m.left_px - tl).x()), 1.0);
+    // 3-D: dlib's 2-D error (2.5 mm per 1.8 px here) plus depth; measured at most 4.1 mm.
+    EXPECT_LT((m.point_m - truth).norm(), 0.005);
+  }
+  // Eyeball centres: 11 mm behind the corners' midpoint; measured 2.7 mm from the simulator's.
+  const Eigen::Vector3d eye = f.state.person.world_from_head * world_->Person().RightEyeCentre();
+  EXPECT_LT((a.world_from_model * a.model->right_eyeball_m - eye).norm(), 0.005);
+  const Eigen::Vector3d eye_l = f.state.person.world_from_head * world_->Person().LeftEyeCentre();
+  EXPECT_LT((a.world_from_model * a.model->left_eyeball_m - eye_l).norm(), 0.005);
+  // The model frame's origin is the eye corners' mean, its x axis toward the person's left.
+  EXPECT_GT(a.world_from_model.linear().col(0).dot(f.state.person.world_from_head.linear().col(0)),
+            0.99);
+  EXPECT_TRUE(a.model->Check()) << a.model->Problem();
+}
+
+TEST_F(FaceAcquisitionTest, ClickedPointsGiveAManualModel) {
+  // Points clicked exactly on the features: only the stereo match remains, off by up to ~1 px of
+  // disparity on the curved mouth corners. Measured 0.06-4.0 mm, mostly in depth.
+  const SimFrame f = Render(3.0);
+  std::array<Eigen::Vector2d, kNumFaceFeatures> clicks;
+  for (int i = 0; i < kNumFaceFeatures; ++i)
+    clicks[i] = *f.cameras.Project(Eye::kLeft, TrueFeature(f, i));
+  const FaceAcquisition a =
+      AcquireFaceModelAt(f.images.left, f.images.right, f.cameras, clicks, cv::Rect(), "manual");
+  ASSERT_TRUE(a.model.has_value()) << a.error;
+  EXPECT_EQ(a.model->acquisition, "manual");
+  for (int i = 0; i < kNumFaceFeatures; ++i) {
+    EXPECT_LT((a.features[i].point_m - TrueFeature(f, i)).norm(), 0.005) << FaceFeatureName(i);
+  }
+  EXPECT_GT(a.face_box_left.area(), 0);
+}
+
+TEST_F(FaceAcquisitionTest, AtZoom1TheModelIsCoarse) {
+  // Zoom 1: the eyes ~22 px apart, 9 px patches found by dlib after a 4x upsample. Each pixel is
+  // 4 mm on the face: measured 2.6-5.9 mm from the truth, so 8 mm. The engine zooms in to
+  // acquire; this is the fallback.
+  const SimFrame wide = Render(1.0);
+  const FaceAcquisition a =
+      AcquireFaceModel(wide.images.left, wide.images.right, wide.cameras, *detector_);
+  ASSERT_TRUE(a.model.has_value()) << a.error;
+  for (int i = 0; i < kNumFaceFeatures; ++i)
+    EXPECT_LT((a.features[i].point_m - TrueFeature(wide, i)).norm(), 0.008) << FaceFeatureName(i);
+}
+
+TEST_F(FaceAcquisitionTest, BadInputIsAClearError) {
+  const SimFrame f = Render(3.0);
+  std::array<Eigen::Vector2d, kNumFaceFeatures> clicks;
+  clicks.fill(Eigen::Vector2d(-5, 10));
+  FaceAcquisition bad =
+      AcquireFaceModelAt(f.images.left, f.images.right, f.cameras, clicks, cv::Rect(), "manual");
+  EXPECT_FALSE(bad.model.has_value());
+  EXPECT_NE(bad.error.find("outside"), std::string::npos) << bad.error;
+  clicks.fill(Eigen::Vector2d(std::nan(""), 10));
+  bad = AcquireFaceModelAt(f.images.left, f.images.right, f.cameras, clicks, cv::Rect(), "manual");
+  EXPECT_FALSE(bad.model.has_value());
+  // All six clicks on one spot: no face shape.
+  clicks.fill(Eigen::Vector2d(160, 120));
+  bad = AcquireFaceModelAt(f.images.left, f.images.right, f.cameras, clicks, cv::Rect(), "manual");
+  EXPECT_FALSE(bad.model.has_value());
+  const cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  bad = AcquireFaceModel(blank, blank, f.cameras, *detector_);
+  EXPECT_FALSE(bad.model.has_value());
+  EXPECT_NE(bad.error.find("no face"), std::string::npos) << bad.error;
+  bad = AcquireFaceModel(cv::Mat(), blank, f.cameras, *detector_);
+  EXPECT_FALSE(bad.model.has_value());
+}
+
+}  // namespace
+}  // namespace ag

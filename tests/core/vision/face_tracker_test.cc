@@ -7,10 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/geometry/head_ik.h"
-#include "core/sim/stereo_rig.h"
 #include "core/util/check.h"
 #include "core/vision/face_tracker.h"
+#include "tests/support/sim_face_scene.h"
 
 namespace ag {
 namespace {
@@ -24,42 +23,6 @@ PoseError Compare(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& tr
           Eigen::AngleAxisd(truth.linear().transpose() * estimate.linear()).angle() * 180 / M_PI};
 }
 
-// A scenario rendered with the head fixating the person's face at a fixed zoom.
-class SimFaceScene {
- public:
-  SimFaceScene(const std::string& scenario, double zoom)
-      : scenario_(sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + scenario)),
-        world_(scenario_, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png"),
-        kin_(sim::ScenarioKinematics(scenario_)),
-        rig_(world_, kin_, sim::ScenarioCamera(scenario_)),
-        k_(rig_.Intrinsics(zoom)),
-        zoom_(zoom) {}
-
-  struct Frame {
-    sim::StereoImages images;
-    StereoCameras cameras;
-    sim::WorldState state;
-  };
-  Frame At(int i) {
-    Frame f;
-    const double t = i / scenario_.frame_rate_hz;
-    f.state = world_.StateAt(t);
-    const IkResult ik = SolveFixationIk(kin_, f.state.person.HeadOrigin());
-    f.images = rig_.Render(t, ik.joints, zoom_, i);
-    f.cameras = StereoCameras::FromHead(kin_, ik.joints, k_, k_);
-    return f;
-  }
-  int Frames(double seconds) const { return static_cast<int>(seconds * scenario_.frame_rate_hz); }
-
- private:
-  sim::Scenario scenario_;
-  sim::World world_;
-  HeadKinematics kin_;
-  sim::StereoRig rig_;
-  CameraIntrinsics k_;
-  double zoom_;
-};
-
 const FaceLandmarkDetector& Detector() {
   static const FaceLandmarkDetector detector;
   return detector;
@@ -71,8 +34,8 @@ struct TrackStats {
 };
 
 TrackStats RunTracker(const std::string& scenario, double seconds) {
-  SimFaceScene scene(scenario, 3.0);
-  const SimFaceScene::Frame first = scene.At(0);
+  testing::SimFaceScene scene(scenario, 3.0);
+  const testing::SimFaceScene::Frame first = scene.At(0);
   const FaceAcquisition a =
       AcquireFaceModel(first.images.left, first.images.right, first.cameras, Detector());
   TrackStats st;
@@ -87,7 +50,7 @@ TrackStats RunTracker(const std::string& scenario, double seconds) {
   double sum_t2 = 0, sum_r2 = 0;
   const bool verbose = std::getenv("AG_VERBOSE") != nullptr;
   for (int i = 1; i < scene.Frames(seconds); ++i) {
-    const SimFaceScene::Frame f = scene.At(i);
+    const testing::SimFaceScene::Frame f = scene.At(i);
     const FaceTrackResult r = tracker.Process(f.images.left, f.images.right, f.cameras);
     ++st.frames;
     if (!r.pose_valid) continue;
@@ -137,8 +100,8 @@ TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
 }
 
 TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {
-  SimFaceScene scene("look_at_cup.json", 3.0);
-  const SimFaceScene::Frame first = scene.At(0);
+  testing::SimFaceScene scene("look_at_cup.json", 3.0);
+  const testing::SimFaceScene::Frame first = scene.At(0);
   const FaceAcquisition a =
       AcquireFaceModel(first.images.left, first.images.right, first.cameras, Detector());
   ASSERT_TRUE(a.model.has_value()) << a.error;
@@ -147,7 +110,7 @@ TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {
   // Never started: the tracker is initialising and searches on its own.
   FaceTracker tracker(*a.model);
   EXPECT_EQ(tracker.State(), FaceTrackState::kInitialising);
-  const SimFaceScene::Frame f = scene.At(5);
+  const testing::SimFaceScene::Frame f = scene.At(5);
   FaceTrackResult r = tracker.Process(f.images.left, f.images.right, f.cameras);
   ASSERT_TRUE(r.pose_valid) << FaceTrackStateName(r.state) << " reliability " << r.reliability;
   EXPECT_TRUE(r.recovered);
@@ -165,7 +128,7 @@ TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {
   r = tracker.Process(blank, blank, f.cameras);
   EXPECT_FALSE(r.pose_valid);
   EXPECT_EQ(r.state, FaceTrackState::kSearching);
-  const SimFaceScene::Frame g = scene.At(8);
+  const testing::SimFaceScene::Frame g = scene.At(8);
   r = tracker.Process(g.images.left, g.images.right, g.cameras);
   ASSERT_TRUE(r.pose_valid);
   EXPECT_TRUE(r.recovered);
@@ -175,8 +138,8 @@ TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {
 }
 
 TEST(FaceTrackerTest, RejectsBadInput) {
-  SimFaceScene scene("look_at_cup.json", 3.0);
-  const SimFaceScene::Frame first = scene.At(0);
+  testing::SimFaceScene scene("look_at_cup.json", 3.0);
+  const testing::SimFaceScene::Frame first = scene.At(0);
   const FaceAcquisition a =
       AcquireFaceModel(first.images.left, first.images.right, first.cameras, Detector());
   ASSERT_TRUE(a.model.has_value()) << a.error;

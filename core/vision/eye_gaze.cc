@@ -1,0 +1,234 @@
+#include "core/vision/eye_gaze.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace ag {
+
+namespace {
+
+struct EyeCorners {
+  int outer, inner;
+  const Eigen::Vector3d& Eyeball(const FaceModel& m, int eye) const {
+    return eye == 0 ? m.right_eyeball_m : m.left_eyeball_m;
+  }
+};
+constexpr EyeCorners kEyes[2] = {{kRightEyeOuter, kRightEyeInner}, {kLeftEyeOuter, kLeftEyeInner}};
+
+// The image's iris radius for an eye at depth along the camera axis.
+std::optional<double> IrisRadiusPx(const StereoCameras& cameras, Eye eye,
+                                   const Eigen::Vector3d& centre, double radius_m) {
+  const Eigen::Vector3d p = cameras.WorldFromCamera(eye).inverse() * centre;
+  if (!(p.z() > 0.05)) return std::nullopt;
+  return cameras.Intrinsics(eye).fx * radius_m / p.z();
+}
+
+// The point where the ray through `pixel` meets the sphere (nearest), or the sphere point
+// nearest the ray when it misses.
+std::optional<Eigen::Vector3d> RayOnSphere(const StereoCameras& cameras, Eye eye,
+                                           const Eigen::Vector2d& pixel,
+                                           const Eigen::Vector3d& centre, double radius) {
+  const auto ray = cameras.RayThrough(eye, pixel);
+  if (!ray) return std::nullopt;
+  const Eigen::Vector3d oc = ray->origin - centre;
+  const double b = oc.dot(ray->direction);
+  const double c = oc.squaredNorm() - radius * radius;
+  const double disc = b * b - c;
+  if (disc >= 0) {
+    const double t = -b - std::sqrt(disc);
+    if (t > 0) return ray->origin + t * ray->direction;
+  }
+  const double t = std::max(0.0, -b);
+  const Eigen::Vector3d closest = ray->origin + t * ray->direction;
+  return centre + radius * (closest - centre).normalized();
+}
+
+}  // namespace
+
+bool EyeGazeOptions::Check() const {
+  return eyeball_radius_m > 0.005 && eyeball_radius_m < 0.02 && iris_radius_m > 0.002 &&
+         iris_radius_m < eyeball_radius_m && opening_width > 0 && opening_width <= 1.5 &&
+         opening_height > 0 && opening_height <= 1.0 && min_contrast >= 0 && min_eye_width_px >= 2;
+}
+
+PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     double iris_radius_px, const EyeGazeOptions& options) {
+  PupilFix out;
+  const double width = (b - a).norm();
+  if (!(width >= options.min_eye_width_px) || !std::isfinite(iris_radius_px)) return out;
+  const Eigen::Vector2d centre = 0.5 * (a + b);
+  const Eigen::Vector2d along = (b - a) / width, across(-along.y(), along.x());
+  const double ax = 0.5 * options.opening_width * width;  // ellipse semi-axes
+  const double ay = 0.5 * options.opening_height * width;
+  const double r = std::max(1.0, 0.8 * iris_radius_px);  // the disc averaged
+  const int margin = static_cast<int>(std::ceil(2 * r)) + 1;
+  const double ext = std::max(ax, ay);
+  cv::Rect roi(static_cast<int>(std::floor(centre.x() - ext)) - margin,
+               static_cast<int>(std::floor(centre.y() - ext)) - margin,
+               static_cast<int>(2 * ext) + 2 * margin + 2,
+               static_cast<int>(2 * ext) + 2 * margin + 2);
+  roi &= cv::Rect(0, 0, grey.cols, grey.rows);
+  if (roi.width < 2 * margin + 3 || roi.height < 2 * margin + 3) return out;
+  cv::Mat region;
+  grey(roi).convertTo(region, CV_32F);
+  const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
+  cv::Mat disc(k, k, CV_32F, cv::Scalar(0));
+  cv::circle(disc, cv::Point(k / 2, k / 2), static_cast<int>(std::lround(r)), cv::Scalar(1), -1);
+  disc /= cv::sum(disc)[0];
+  cv::Mat dark;
+  cv::filter2D(region, dark, CV_32F, disc, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  // The minimum inside the opening ellipse.
+  double best = 1e9;
+  cv::Point best_p(-1, -1);
+  for (int y = 0; y < dark.rows; ++y) {
+    for (int x = 0; x < dark.cols; ++x) {
+      const Eigen::Vector2d d = Eigen::Vector2d(roi.x + x, roi.y + y) - centre;
+      const double u = d.dot(along) / ax, v = d.dot(across) / ay;
+      if (u * u + v * v > 1.0) continue;
+      const float value = dark.at<float>(y, x);
+      if (value < best) {
+        best = value;
+        best_p = cv::Point(x, y);
+      }
+    }
+  }
+  if (best_p.x < 0) return out;
+  auto at = [&](int x, int y) {
+    return static_cast<double>(
+        dark.at<float>(std::clamp(y, 0, dark.rows - 1), std::clamp(x, 0, dark.cols - 1)));
+  };
+  auto peak = [](double l, double m, double h) {
+    const double den = l - 2 * m + h;
+    return den > 0 ? std::clamp(0.5 * (l - h) / den, -0.5, 0.5) : 0.0;
+  };
+  const double dx = peak(at(best_p.x - 1, best_p.y), best, at(best_p.x + 1, best_p.y));
+  const double dy = peak(at(best_p.x, best_p.y - 1), best, at(best_p.x, best_p.y + 1));
+  out.px = Eigen::Vector2d(roi.x + best_p.x + dx, roi.y + best_p.y + dy);
+  // Contrast: the mean of the ring r..2r around it (inside the region) minus the disc.
+  double ring = 0;
+  int n = 0;
+  const int r2 = static_cast<int>(std::ceil(2 * r));
+  for (int y = -r2; y <= r2; ++y)
+    for (int x = -r2; x <= r2; ++x) {
+      const double d = std::hypot(x, y);
+      const int px = best_p.x + x, py = best_p.y + y;
+      if (d < r || d > 2 * r || px < 0 || py < 0 || px >= region.cols || py >= region.rows)
+        continue;
+      ring += region.at<float>(py, px);
+      ++n;
+    }
+  out.contrast = n > 0 ? ring / n - best : 0.0;
+  out.found = out.contrast >= options.min_contrast;
+  if (!out.found || options.pupil_fraction <= 0) return out;
+  // The pupil: the darkest pupil-sized disc within one iris radius of the iris' centre. When a
+  // lid covers part of the iris (looking down) the dark disc's centre drifts toward the visible
+  // part, while the pupil, darker still, shows where the eye points.
+  const double rp = std::max(1.0, options.pupil_fraction * iris_radius_px);
+  const int kp = 2 * static_cast<int>(std::ceil(rp)) + 1;
+  cv::Mat pdisc(kp, kp, CV_32F, cv::Scalar(0));
+  cv::circle(pdisc, cv::Point(kp / 2, kp / 2), static_cast<int>(std::lround(rp)), cv::Scalar(1),
+             -1);
+  pdisc /= cv::sum(pdisc)[0];
+  cv::Mat pdark;
+  cv::filter2D(region, pdark, CV_32F, pdisc, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  const Eigen::Vector2d c0 = out.px - Eigen::Vector2d(roi.x, roi.y);
+  double pbest = 1e9;
+  cv::Point pp(-1, -1);
+  for (int y = 0; y < pdark.rows; ++y)
+    for (int x = 0; x < pdark.cols; ++x) {
+      // Not bounded by the opening: looking down, the pupil sits on the lower lid.
+      if ((Eigen::Vector2d(x, y) - c0).norm() > iris_radius_px) continue;
+      if (pdark.at<float>(y, x) < pbest) {
+        pbest = pdark.at<float>(y, x);
+        pp = cv::Point(x, y);
+      }
+    }
+  // Only a clearly darker spot is a pupil (an evenly dark iris has none).
+  if (pp.x < 0 || !(pbest < best - options.pupil_contrast)) return out;
+  auto pat = [&](int x, int y) {
+    return static_cast<double>(
+        pdark.at<float>(std::clamp(y, 0, pdark.rows - 1), std::clamp(x, 0, pdark.cols - 1)));
+  };
+  const double pdx = peak(pat(pp.x - 1, pp.y), pbest, pat(pp.x + 1, pp.y));
+  const double pdy = peak(pat(pp.x, pp.y - 1), pbest, pat(pp.x, pp.y + 1));
+  out.px = Eigen::Vector2d(roi.x + pp.x + pdx, roi.y + pp.y + pdy);
+  out.pupil = true;
+  return out;
+}
+
+GazeMeasurement MeasureGaze(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras,
+                            const FaceModel& model, const Eigen::Isometry3d& world_from_model,
+                            const EyeGazeOptions& options) {
+  GazeMeasurement out;
+  out.head_direction = world_from_model.linear().col(2);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weight = 0;
+  for (int e = 0; e < 2; ++e) {
+    EyeRay& eye = out.eyes[e];
+    eye.centre_m = world_from_model * kEyes[e].Eyeball(model, e);
+    const Eigen::Vector3d outer = world_from_model * model.features[kEyes[e].outer].position_m;
+    const Eigen::Vector3d inner = world_from_model * model.features[kEyes[e].inner].position_m;
+    Eigen::Vector3d eye_sum = Eigen::Vector3d::Zero(), pupil_sum = Eigen::Vector3d::Zero();
+    double eye_w = 0;
+    for (Eye cam : {Eye::kLeft, Eye::kRight}) {
+      const cv::Mat& grey = cam == Eye::kLeft ? lg : rg;
+      const auto po = cameras.Project(cam, outer), pi = cameras.Project(cam, inner);
+      const auto iris = IrisRadiusPx(cameras, cam, eye.centre_m, options.iris_radius_m);
+      if (!po || !pi || !iris) continue;
+      PupilFix& fix = eye.pupils[cam == Eye::kLeft ? 0 : 1];
+      fix = LocatePupil(grey, *po, *pi, *iris, options);
+      if (!fix.found) continue;
+      const auto p = RayOnSphere(cameras, cam, fix.px, eye.centre_m, options.eyeball_radius_m);
+      if (!p) continue;
+      const double w = fix.contrast;
+      eye_sum += w * (*p - eye.centre_m).normalized();
+      pupil_sum += w * *p;
+      eye_w += w;
+    }
+    if (eye_w <= 0 || !(eye_sum.norm() > 1e-9)) continue;
+    eye.valid = true;
+    eye.direction = eye_sum.normalized();
+    eye.pupil_m = pupil_sum / eye_w;
+    eye.confidence = std::min(1.0, eye_w / (4.0 * std::max(options.min_contrast, 1.0)));
+    sum += eye.confidence * eye.direction;
+    weight += eye.confidence;
+  }
+  out.origin_m = 0.5 * (out.eyes[0].centre_m + out.eyes[1].centre_m);
+  if (weight <= 0 || !(sum.norm() > 1e-9)) return out;
+  out.valid = true;
+  out.direction = sum.normalized();
+  out.confidence = std::min(1.0, weight / 2.0);
+  return out;
+}
+
+bool CalibrateEyeballs(FaceModel* model, const cv::Mat& lg, const cv::Mat& rg,
+                       const StereoCameras& cameras, const Eigen::Isometry3d& world_from_model,
+                       const Eigen::Vector3d& target_m, const EyeGazeOptions& options) {
+  std::array<Eigen::Vector3d, 2> centres;
+  for (int e = 0; e < 2; ++e) {
+    const Eigen::Vector3d outer = world_from_model * model->features[kEyes[e].outer].position_m;
+    const Eigen::Vector3d inner = world_from_model * model->features[kEyes[e].inner].position_m;
+    const Eigen::Vector3d guess = world_from_model * kEyes[e].Eyeball(*model, e);
+    std::array<Eigen::Vector2d, 2> px;
+    for (Eye cam : {Eye::kLeft, Eye::kRight}) {
+      const auto po = cameras.Project(cam, outer), pi = cameras.Project(cam, inner);
+      const auto iris = IrisRadiusPx(cameras, cam, guess, options.iris_radius_m);
+      if (!po || !pi || !iris) return false;
+      const PupilFix fix = LocatePupil(cam == Eye::kLeft ? lg : rg, *po, *pi, *iris, options);
+      if (!fix.found) return false;
+      px[cam == Eye::kLeft ? 0 : 1] = fix.px;
+    }
+    const auto pupil = cameras.Triangulate(px[0], px[1]);
+    if (!pupil) return false;
+    const Eigen::Vector3d from_target = (pupil->point - target_m).normalized();
+    centres[e] = pupil->point + options.eyeball_radius_m * from_target;
+  }
+  const Eigen::Isometry3d model_from_world = world_from_model.inverse();
+  model->right_eyeball_m = model_from_world * centres[0];
+  model->left_eyeball_m = model_from_world * centres[1];
+  return true;
+}
+
+}  // namespace ag

@@ -1,4 +1,5 @@
-// `activegaze-cli run --scenario FILE [--search stepping|fast] [--seed N] [--realtime]
+// `activegaze-cli run --scenario FILE [--search stepping|fast] [--gaze-source simulated|vision]
+//  [--seed N] [--realtime]
 //  [--record DIR | --telemetry OUT.csv] --report OUT.json`: runs a scenario to its end through the
 //  engine (stepped on a
 // virtual clock by default, or threaded in real time) and writes the JSON report (docs/report.md).
@@ -19,6 +20,8 @@ const char kRunUsage[] =
     "run options:\n"
     "  --scenario FILE        scenario JSON\n"
     "  --search stepping|fast the gaze-line search (default fast)\n"
+    "  --gaze-source simulated|vision  the simulated gaze sensor (default) or gaze from the\n"
+    "                         images: face tracker, eye gaze, face zoom\n"
     "  --seed N               override the scenario's seed\n"
     "  --set KEY=V[,KEY=V..]  engine parameters (the GUI's parameter keys, docs/cli.md)\n"
     "  --realtime             threaded real-time mode (default: deterministic stepped mode)\n"
@@ -52,8 +55,9 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
 }
 
 int RunCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"scenario", "search", "seed", "set", "record", "telemetry", "report"},
-                       {"realtime"});
+  const CommandLine cl(
+      args, {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry", "report"},
+      {"realtime"});
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
@@ -72,6 +76,9 @@ int RunCommand(const std::vector<std::string>& args) {
   options.engine.behaviour.search =
       search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   options.realtime = cl.Has("realtime");
+  options.gaze_source = cl.Value("gaze-source").value_or("simulated");
+  if (options.gaze_source != "simulated" && options.gaze_source != "vision")
+    throw std::invalid_argument("--gaze-source must be simulated or vision");
   if (const auto set = cl.Value("set")) ApplyParameterSettings(*set, &options.engine);
   SimSession session(scenario, FaceTexturePath(), options);
   std::unique_ptr<RecordingWriter> recorder;

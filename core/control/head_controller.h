@@ -21,6 +21,9 @@ struct JointTarget {
   // ignores `joints` for them.
   std::array<bool, kNumJoints> velocity_mode = {false, false, false, false};
   JointRates rates;
+  // The lens zoom to pursue (nullopt: leave the zoom where it is). The engine passes it to the
+  // zoom driver; the controller itself drives the joints only.
+  std::optional<double> zoom;
 };
 
 struct HeadControllerOptions {

@@ -43,7 +43,7 @@ bool BehaviourOptions::Check() const {
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
          fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
          joint_margin_rad >= 0 && settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 &&
-         lost_hold_s > 0;
+         lost_hold_s > 0 && face_zoom_eye_px >= 0 && face_zoom_eye_px < 320 && zoom_settle_tol > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -105,8 +105,11 @@ std::optional<JointState> Behaviour::Fixate(const Eigen::Vector3d& point, double
 
 bool Behaviour::Settled(const StereoFrame& frame) {
   if (!target_joints_) return true;
-  if ((frame.joints.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() <=
-      options_.settle_tol_rad)
+  // The images a search scores must be taken at the zoom it asked for (the wide view).
+  const bool zoom_there =
+      !zoom_target_ || std::abs(frame.zoom - *zoom_target_) <= options_.zoom_settle_tol;
+  if (zoom_there && (frame.joints.AsVector() - target_joints_->AsVector()).cwiseAbs().maxCoeff() <=
+                        options_.settle_tol_rad)
     return true;
   if (frame.t_s - move_started_s_ > options_.settle_timeout_s) {
     AddEvent(frame.t_s, "settle_timeout", "the head did not reach its target; going on");

@@ -65,6 +65,12 @@ struct BehaviourOptions {
   PersonTrackerOptions person;
   double attention_hold_s = 0.2;  // p_o above threshold (either camera) this long -> Attention
   double lost_hold_s = 1.0;       // person (or gaze) gone this long -> back to the default pose
+  // Face zoom (issue 7: the gaze tracker keeps the face at high resolution): while tracking the
+  // head, zoom so that a face's outer eye corners (taken as 9 cm apart) are this many px apart
+  // at 320 px width; everywhere else (searching, attention) zoom out to the widest. 0: the
+  // behaviour leaves the zoom alone (the simulated gaze sensor needs no zoom).
+  double face_zoom_eye_px = 0.0;
+  double zoom_settle_tol = 0.05;  // a search waits for the zoom to come within this of its target
   bool Check() const;
 };
 
@@ -118,6 +124,9 @@ class Behaviour {
   void Enter(BehaviourState state, double t);
   std::optional<JointState> GazeStep(const StereoFrame& frame, const std::vector<GazeSample>& gaze);
   std::optional<JointTarget> AttentionStep(const StereoFrame& frame);
+  std::optional<JointTarget> JointStep(const StereoFrame& frame,
+                                       const std::vector<GazeSample>& gaze);
+  std::optional<double> ZoomTarget(const StereoFrame& frame) const;
   std::optional<JointState> Fixate(const Eigen::Vector3d& point, double t);
   bool Settled(const StereoFrame& frame);
   bool Reachable(const Eigen::Vector3d& point) const;
@@ -134,6 +143,7 @@ class Behaviour {
   std::vector<SearchRecord> searches_;
   std::optional<Eigen::Vector3d> face_m_, fixation_;
   std::optional<JointState> target_joints_;
+  std::optional<double> zoom_target_;  // the last zoom asked for
   std::optional<double> last_zdf_;
   bool armed_ = true, steady_ = false, ik_limited_ = false;
   double show_until_s_ = 0.0;

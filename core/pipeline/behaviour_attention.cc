@@ -20,6 +20,34 @@ bool AttentionState(BehaviourState s) {
 
 std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
                                               const std::vector<GazeSample>& gaze) {
+  std::optional<JointTarget> target = JointStep(frame, gaze);
+  zoom_target_ = ZoomTarget(frame);
+  if (zoom_target_) {
+    if (!target) {
+      // Hold the joints where they are going, but still move the zoom.
+      if (!target_joints_) return std::nullopt;
+      target = JointTarget{*target_joints_, frame.t_s};
+    }
+    target->zoom = zoom_target_;
+  }
+  return target;
+}
+
+std::optional<double> Behaviour::ZoomTarget(const StereoFrame& frame) const {
+  if (options_.face_zoom_eye_px <= 0) return std::nullopt;
+  const bool on_face =
+      state_ == BehaviourState::kTrackHead || state_ == BehaviourState::kWaitSteadyGaze;
+  if (!on_face || !face_m_) return camera_.zoom_min;
+  const double z = (*face_m_ - kinematics_.CameraCentre(frame.joints, Eye::kLeft)).norm();
+  const double eye_px = options_.face_zoom_eye_px * camera_.width / 320.0;
+  // fx(zoom) = intercept + slope * zoom; the eyes are eye_px apart when fx = eye_px z / 0.09.
+  const double fx = eye_px * z / 0.09;
+  const double zoom = (fx - camera_.fx_intercept_px) / camera_.fx_slope_px;
+  return std::clamp(zoom, camera_.zoom_min, camera_.zoom_max);
+}
+
+std::optional<JointTarget> Behaviour::JointStep(const StereoFrame& frame,
+                                                const std::vector<GazeSample>& gaze) {
   const double t = frame.t_s;
   if (!default_pose_) default_pose_ = frame.joints;
   for (const GazeSample& g : gaze)

@@ -135,6 +135,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   }
   {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
+    gaze_->OnFrame(frame);
     const std::vector<GazeSample> gaze = gaze_->SamplesUntil(frame.t_s);
     const auto behaviour_start = std::chrono::steady_clock::now();
     if (manual) {
@@ -163,6 +164,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   }
   if (target) {
     target->t_s = frame.t_s;
+    if (target->zoom && zoom_ && std::isfinite(*target->zoom)) zoom_->CommandZoom(*target->zoom);
     controller_.SetTarget(*target);
   }
   snap->frame = frame.index;

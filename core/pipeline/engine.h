@@ -69,6 +69,9 @@ class Engine {
   // Stops the motors at once (the operator's stop button) and holds the head there in manual mode.
   void EmergencyStop();
 
+  // The lens zoom the behaviour asks for goes here (not owned; none: the zoom is left alone).
+  void SetZoomDriver(ZoomDriver* zoom) { zoom_ = zoom; }
+
   // Every frame and the gaze samples it used are written here (not owned; set before running).
   void SetRecorder(RecordingWriter* recorder) { recorder_ = recorder; }
   // Called on the vision thread after each frame.
@@ -115,6 +118,7 @@ class Engine {
   std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
   std::function<void(const Snapshot&)> snapshot_observer_;
   RecordingWriter* recorder_ = nullptr;
+  ZoomDriver* zoom_ = nullptr;
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<bool> running_{false};
   double last_tick_s_ = -1.0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/estimation/steady_gaze.h"
+#include "core/sensors/camera_source.h"
 #include "core/sim/gaze_sensor.h"
 
 namespace ag {
@@ -14,6 +15,9 @@ namespace ag {
 class GazeSource {
  public:
   virtual ~GazeSource() = default;
+  // Each frame, before SamplesUntil(frame.t_s): sources that measure gaze from the images do it
+  // here (vision_gaze_source.h); the others ignore it.
+  virtual void OnFrame(const StereoFrame& frame) { (void)frame; }
   // All samples taken after the previous call, up to and including time t.
   virtual std::vector<GazeSample> SamplesUntil(double t_s) = 0;
   virtual std::string Name() const = 0;

@@ -111,6 +111,18 @@ std::string ReportToJson(const RunReport& r) {
     j["depth_raw_rmse_m"] = num(a.depth_raw_rmse_m);
     j["tracking_fraction"] = a.tracking_fraction;
   }
+  if (r.face.evaluated) {
+    const FaceReport& f = r.face;
+    j["head_translation_rmse_m"] = num(f.head_translation_rmse_m);
+    j["head_rotation_rmse_deg"] = num(f.head_rotation_rmse_deg);
+    j["eye_gaze_median_err_deg"] = num(f.eye_gaze_median_err_deg);
+    j["eye_gaze_raw_median_err_deg"] = num(f.eye_gaze_raw_median_err_deg);
+    j["track_lost_count"] = f.track_lost_count;
+    j["t_recover_s"] = num(f.t_recover_s);
+    j["t_first_model_s"] = num(f.t_first_model_s);
+    j["face_models_acquired"] = f.models_acquired;
+    j["face_tracked_fraction"] = f.tracked_fraction;
+  }
   j["safety_clamps"] = r.safety_clamps;
   return j.dump(2);
 }

@@ -7,6 +7,7 @@
 
 #include "core/pipeline/attention_report.h"
 #include "core/pipeline/behaviour.h"
+#include "core/pipeline/face_report.h"
 #include "core/sim/world.h"
 
 namespace ag {
@@ -34,6 +35,7 @@ struct RunReport {
   int watchdog_holds = 0;
   long safety_clamps = 0;
   AttentionReport attention;  // written when evaluated (a simulated run with attention on)
+  FaceReport face;            // written when evaluated (a simulated run with vision gaze)
 };
 
 SearchEvaluation EvaluateSearch(const sim::World& world, const SearchRecord& record);

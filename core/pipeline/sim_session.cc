@@ -33,9 +33,24 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
                                                 world_.GetScenario().head.initial_zoom);
   source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_.get(),
                                                    zoom_.get(), clock_.get());
-  gaze_ = std::make_unique<SimulatedGazeSource>(world_);
+  THROW_CHECK_MSG(
+      options_.gaze_source == "simulated" || options_.gaze_source == "vision",
+      "gaze source must be 'simulated' or 'vision', got '" << options_.gaze_source << "'");
+  if (options_.gaze_source == "vision") {
+    if (options_.engine.behaviour.face_zoom_eye_px <= 0)
+      options_.engine.behaviour.face_zoom_eye_px = 60.0;
+    auto vision = std::make_unique<VisionGazeSource>(kinematics_, camera_, options_.vision);
+    vision->SetObserver([this](const FaceObservation& o) {
+      std::lock_guard<std::mutex> lock(attention_mutex_);
+      faces_.push_back(o);
+    });
+    gaze_ = std::move(vision);
+  } else {
+    gaze_ = std::make_unique<SimulatedGazeSource>(world_);
+  }
   engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_.get(),
                                      gaze_.get(), clock_.get(), options_.engine);
+  engine_->SetZoomDriver(zoom_.get());
   engine_->SetSnapshotObserver([this](const Snapshot& s) {
     if (auto a = AttentionSampleOf(s)) {
       std::lock_guard<std::mutex> lock(attention_mutex_);
@@ -118,6 +133,14 @@ RunReport SimSession::Report() const {
     samples = attention_;
   }
   report.attention = EvaluateAttention(world_, kinematics_, camera_, samples, report.events);
+  if (options_.gaze_source == "vision") {
+    std::vector<FaceObservation> faces;
+    {
+      std::lock_guard<std::mutex> lock(attention_mutex_);
+      faces = faces_;
+    }
+    report.face = EvaluateFaceTracking(world_, faces);
+  }
   return report;
 }
 

@@ -12,6 +12,7 @@
 #include "core/pipeline/engine.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/session.h"
+#include "core/pipeline/vision_gaze_source.h"
 #include "core/sim/sim_camera_source.h"
 
 namespace ag {
@@ -22,6 +23,10 @@ struct SimRunOptions {
   double until_s = -1.0;             // stop here (-1: the scenario's duration)
   bool stop_after_searches = false;  // end once every planned search has had time to finish
   int expected_searches = 0;  // with stop_after_searches: end after this many completed searches
+  // "simulated": the simulated gaze sensor; "vision": gaze from the images (face tracker and eye
+  // gaze), with the face zoom on (BehaviourOptions::face_zoom_eye_px, 60 px if unset).
+  std::string gaze_source = "simulated";
+  VisionGazeOptions vision;
 };
 
 class SimSession : public Session {
@@ -66,10 +71,11 @@ class SimSession : public Session {
   std::unique_ptr<SimulatedMotorDriver> motors_;
   std::unique_ptr<SimulatedZoomDriver> zoom_;
   std::unique_ptr<sim::SimCameraSource> source_;
-  std::unique_ptr<SimulatedGazeSource> gaze_;
+  std::unique_ptr<GazeSource> gaze_;
   std::unique_ptr<Engine> engine_;
   mutable std::mutex attention_mutex_;
   std::vector<AttentionSample> attention_;  // per frame, for the report
+  std::vector<FaceObservation> faces_;      // per frame with vision gaze, for the report
 };
 
 }  // namespace ag

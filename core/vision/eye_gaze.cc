@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -43,6 +44,31 @@ std::optional<Eigen::Vector3d> RayOnSphere(const StereoCameras& cameras, Eye eye
   const double t = std::max(0.0, -b);
   const Eigen::Vector3d closest = ray->origin + t * ray->direction;
   return centre + radius * (closest - centre).normalized();
+}
+
+}  // namespace
+
+PupilFix LocateIrisInOpening(const cv::Mat& grey, const std::vector<Eigen::Vector2d>& opening,
+                             double iris_radius_px, const EyeGazeOptions& options);
+
+namespace {
+
+// The iris in one image: inside the model's eye opening when it has one, else between the corners.
+PupilFix LocateEye(const cv::Mat& grey, const StereoCameras& cameras, Eye cam,
+                   const FaceModel& model, const Eigen::Isometry3d& world_from_model, int eye,
+                   const Eigen::Vector2d& outer_px, const Eigen::Vector2d& inner_px, double iris_px,
+                   const EyeGazeOptions& options) {
+  const auto& outline = model.eye_opening_m[eye];
+  if (options.use_openings && outline.size() >= 3) {
+    std::vector<Eigen::Vector2d> px;
+    for (const auto& p : outline) {
+      const auto q = cameras.Project(cam, world_from_model * p);
+      if (!q) return {};
+      px.push_back(*q);
+    }
+    return LocateIrisInOpening(grey, px, iris_px, options);
+  }
+  return LocatePupil(grey, outer_px, inner_px, iris_px, options);
 }
 
 }  // namespace
@@ -158,6 +184,84 @@ PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen:
   return out;
 }
 
+PupilFix LocateIrisInOpening(const cv::Mat& grey, const std::vector<Eigen::Vector2d>& opening,
+                             double iris_radius_px, const EyeGazeOptions& options) {
+  PupilFix out;
+  if (opening.size() < 3 || !(iris_radius_px >= 1.0) || !std::isfinite(iris_radius_px)) return out;
+  Eigen::Vector2d lo = opening[0], hi = opening[0];
+  for (const auto& p : opening) {
+    if (!p.allFinite()) return out;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (hi.x() - lo.x() < options.min_eye_width_px) return out;
+  const double r = iris_radius_px;
+  const int pad = static_cast<int>(std::ceil(r)) + 2;
+  cv::Rect roi(static_cast<int>(std::floor(lo.x())) - pad,
+               static_cast<int>(std::floor(lo.y())) - pad,
+               static_cast<int>(std::ceil(hi.x() - lo.x())) + 2 * pad + 1,
+               static_cast<int>(std::ceil(hi.y() - lo.y())) + 2 * pad + 1);
+  roi &= cv::Rect(0, 0, grey.cols, grey.rows);
+  if (roi.width < 5 || roi.height < 5) return out;
+  cv::Mat mask(roi.size(), CV_8UC1, cv::Scalar(0));
+  std::vector<cv::Point> poly;
+  for (const auto& p : opening)
+    poly.emplace_back(static_cast<int>(std::lround(p.x() - roi.x)),
+                      static_cast<int>(std::lround(p.y() - roi.y)));
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
+  std::vector<cv::Point> pixels;
+  cv::findNonZero(mask, pixels);
+  if (pixels.size() < 10) return out;
+  std::vector<float> values;
+  double total = 0;
+  for (const cv::Point& p : pixels) {
+    values.push_back(grey.at<std::uint8_t>(roi.y + p.y, roi.x + p.x));
+    total += values.back();
+  }
+  const double n = static_cast<double>(pixels.size());
+  const double min_inside = std::max(3.0, 0.1 * M_PI * r * r);
+  cv::Mat score(roi.size(), CV_32F, cv::Scalar(-1e6));
+  double best = -1e6;
+  cv::Point best_c(-1, -1);
+  const double r2 = r * r;
+  for (int cy = 0; cy < roi.height; ++cy) {
+    for (int cx = 0; cx < roi.width; ++cx) {
+      double in_sum = 0;
+      int in_n = 0;
+      for (std::size_t i = 0; i < pixels.size(); ++i) {
+        const double dx = pixels[i].x - cx, dy = pixels[i].y - cy;
+        if (dx * dx + dy * dy <= r2) {
+          in_sum += values[i];
+          ++in_n;
+        }
+      }
+      if (in_n < min_inside || n - in_n < 5) continue;
+      const double s = (total - in_sum) / (n - in_n) - in_sum / in_n;
+      score.at<float>(cy, cx) = static_cast<float>(s);
+      if (s > best) {
+        best = s;
+        best_c = cv::Point(cx, cy);
+      }
+    }
+  }
+  if (best_c.x < 0) return out;
+  auto at = [&](int x, int y) {
+    const float v =
+        score.at<float>(std::clamp(y, 0, score.rows - 1), std::clamp(x, 0, score.cols - 1));
+    return v < -1e5f ? best : static_cast<double>(v);
+  };
+  auto peak = [](double l, double m, double h) {
+    const double den = l - 2 * m + h;
+    return den < 0 ? std::clamp(0.5 * (l - h) / den, -0.5, 0.5) : 0.0;
+  };
+  const double dx = peak(at(best_c.x - 1, best_c.y), best, at(best_c.x + 1, best_c.y));
+  const double dy = peak(at(best_c.x, best_c.y - 1), best, at(best_c.x, best_c.y + 1));
+  out.px = Eigen::Vector2d(roi.x + best_c.x + dx, roi.y + best_c.y + dy);
+  out.contrast = best;
+  out.found = best >= options.min_contrast;
+  return out;
+}
+
 GazeMeasurement MeasureGaze(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras,
                             const FaceModel& model, const Eigen::Isometry3d& world_from_model,
                             const EyeGazeOptions& options) {
@@ -178,7 +282,7 @@ GazeMeasurement MeasureGaze(const cv::Mat& lg, const cv::Mat& rg, const StereoCa
       const auto iris = IrisRadiusPx(cameras, cam, eye.centre_m, options.iris_radius_m);
       if (!po || !pi || !iris) continue;
       PupilFix& fix = eye.pupils[cam == Eye::kLeft ? 0 : 1];
-      fix = LocatePupil(grey, *po, *pi, *iris, options);
+      fix = LocateEye(grey, cameras, cam, model, world_from_model, e, *po, *pi, *iris, options);
       if (!fix.found) continue;
       const auto p = RayOnSphere(cameras, cam, fix.px, eye.centre_m, options.eyeball_radius_m);
       if (!p) continue;
@@ -216,7 +320,8 @@ bool CalibrateEyeballs(FaceModel* model, const cv::Mat& lg, const cv::Mat& rg,
       const auto po = cameras.Project(cam, outer), pi = cameras.Project(cam, inner);
       const auto iris = IrisRadiusPx(cameras, cam, guess, options.iris_radius_m);
       if (!po || !pi || !iris) return false;
-      const PupilFix fix = LocatePupil(cam == Eye::kLeft ? lg : rg, *po, *pi, *iris, options);
+      const PupilFix fix = LocateEye(cam == Eye::kLeft ? lg : rg, cameras, cam, *model,
+                                     world_from_model, e, *po, *pi, *iris, options);
       if (!fix.found) return false;
       px[cam == Eye::kLeft ? 0 : 1] = fix.px;
     }

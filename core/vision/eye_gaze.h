@@ -10,6 +10,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,6 +34,7 @@ struct EyeGazeOptions {
   // when darker than the iris disc by pupil_contrast grey levels (0 fraction: iris only).
   double pupil_fraction = 0.4;
   double pupil_contrast = 6.0;
+  bool use_openings = true;  // search inside the model's eye openings when it has them
   bool Check() const;
 };
 
@@ -65,6 +67,12 @@ struct GazeMeasurement {
 PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& corner_a,
                      const Eigen::Vector2d& corner_b, double iris_radius_px,
                      const EyeGazeOptions& options = {});
+
+// The iris inside a known eye opening (its outline in the image): the iris-sized disc whose
+// visible part (disc and opening) is darkest against the rest of the opening. The disc may reach
+// beyond the opening, so an iris half under a lid (looking down) is still centred right.
+PupilFix LocateIrisInOpening(const cv::Mat& grey, const std::vector<Eigen::Vector2d>& opening_px,
+                             double iris_radius_px, const EyeGazeOptions& options = {});
 
 GazeMeasurement MeasureGaze(const cv::Mat& left_grey, const cv::Mat& right_grey,
                             const StereoCameras& cameras, const FaceModel& model,

@@ -217,11 +217,11 @@ std::optional<Eigen::Isometry3d> ModelFrameFromFeatures(
   return world_from_model;
 }
 
-FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
-                                   const StereoCameras& cameras,
-                                   const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px,
-                                   cv::Rect box, const std::string& acquisition,
-                                   const FaceAcquisitionOptions& options) {
+FaceAcquisition AcquireFaceModelAt(
+    const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+    const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect box,
+    const std::string& acquisition, const FaceAcquisitionOptions& options,
+    const std::array<std::vector<Eigen::Vector2d>, 2>& eye_outlines_left_px) {
   FaceAcquisition out;
   if (!options.Check()) {
     out.error = "invalid acquisition options";
@@ -241,12 +241,14 @@ FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
   const double eye_px = (left_px[kLeftEyeOuter] - left_px[kRightEyeOuter]).norm();
   const int side = OddClamp(options.patch_eye_fraction * eye_px, options.min_patch_side_px,
                             options.max_patch_side_px);
+  FaceAcquisitionOptions stereo = options;
+  if (eye_px < options.small_face_eye_px) stereo.min_stereo_ncc = options.min_stereo_ncc_small;
   std::array<cv::Mat, kNumFaceFeatures> masks;
   for (int f = 0; f < kNumFaceFeatures; ++f) masks[f] = EyeMask(left_px, f, side, options);
   std::array<Eigen::Vector3d, kNumFaceFeatures> points;
   for (int f = 0; f < kNumFaceFeatures; ++f) {
     out.features[f] = MatchAlongEpipolar(lg, rg, cameras, left_px[f], side, masks[f],
-                                         options.min_depth_m, options.max_depth_m, options);
+                                         options.min_depth_m, options.max_depth_m, stereo);
     // The unwarped patch only finds the match roughly (the views differ by the vergence angle);
     // the threshold applies after the warped refinement below.
     if (out.features[f].right_ncc <= -1.5 || out.features[f].ray_gap_m > options.max_ray_gap_m) {
@@ -276,7 +278,7 @@ FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
     for (int f = 0; f < kNumFaceFeatures; ++f) {
       if (pass == 0) {
         const StereoFeature refined =
-            RefineStereoMatch(lg, rg, cameras, out.features[f], normal, side, masks[f], 2, options);
+            RefineStereoMatch(lg, rg, cameras, out.features[f], normal, side, masks[f], 2, stereo);
         if (refined.right_ncc > out.features[f].right_ncc) out.features[f] = refined;
       } else {
         // The baseline is horizontal, so the stereo match sees each patch's horizontal slant
@@ -292,7 +294,7 @@ FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
               (cameras.world_from_left.translation() - out.features[f].point_m).normalized();
           if (std::abs(view.dot(n)) < 0.3) continue;
           const StereoFeature refined =
-              RefineStereoMatch(lg, rg, cameras, out.features[f], n, side, masks[f], 2, options);
+              RefineStereoMatch(lg, rg, cameras, out.features[f], n, side, masks[f], 2, stereo);
           if (refined.right_ncc > best.right_ncc) {
             best = refined;
             normals[f] = n;
@@ -307,7 +309,7 @@ FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
     if (!out.features[f].valid) {
       std::ostringstream why;
       why << FaceFeatureName(f) << ": no stereo match (correlation " << out.features[f].right_ncc
-          << ", needs " << options.min_stereo_ncc << "; rays " << out.features[f].ray_gap_m * 1000
+          << ", needs " << stereo.min_stereo_ncc << "; rays " << out.features[f].ray_gap_m * 1000
           << " mm apart)";
       out.error = why.str();
       return out;
@@ -348,6 +350,33 @@ FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
         0.5 * (model.features[a].position_m + model.features[b].position_m) -
         options.eyeball_depth_m * Eigen::Vector3d::UnitZ();
     (eye == 0 ? model.right_eyeball_m : model.left_eyeball_m) = centre;
+  }
+  // The eye openings, lifted from the left image onto each eye's corner plane.
+  for (int e = 0; e < 2; ++e) {
+    const int outer = e == 0 ? kRightEyeOuter : kLeftEyeOuter;
+    const int inner = e == 0 ? kRightEyeInner : kLeftEyeInner;
+    std::vector<Eigen::Vector2d> outline = eye_outlines_left_px[e];
+    if (outline.size() < 3) {
+      outline.clear();
+      const Eigen::Vector2d a = left_px[outer], b = left_px[inner], c = 0.5 * (a + b);
+      const Eigen::Vector2d along = 0.5 * (b - a), across(-along.y(), along.x());
+      for (int i = 0; i < 8; ++i) {
+        const double phi = 2 * M_PI * i / 8;
+        // An eye opening is about a third as high as wide.
+        outline.push_back(c + std::cos(phi) * along + std::sin(phi) * 0.35 * across);
+      }
+    }
+    const Eigen::Vector3d on_plane = 0.5 * (points[outer] + points[inner]);
+    const Eigen::Vector3d n = frame->linear().col(2);
+    for (const Eigen::Vector2d& px : outline) {
+      const auto ray = cameras.RayThrough(Eye::kLeft, px);
+      if (!ray || std::abs(ray->direction.dot(n)) < 0.2) continue;
+      const double t = (on_plane - ray->origin).dot(n) / ray->direction.dot(n);
+      if (t > 0)
+        model.eye_opening_m[e].push_back(model_from_world * (ray->origin + t * ray->direction));
+    }
+    if (model.eye_opening_m[e].size() < 3 || model.eye_opening_m[e].size() > 16)
+      model.eye_opening_m[e].clear();
   }
   // The whole-face template: the face box, or a box around the features.
   if (box.area() <= 0) {
@@ -399,7 +428,10 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
   }
   std::array<Eigen::Vector2d, kNumFaceFeatures> px;
   for (int f = 0; f < kNumFaceFeatures; ++f) px[f] = faces[0].landmarks[FaceFeatureIbugIndex(f)];
-  return AcquireFaceModelAt(left, right, cameras, px, faces[0].box, "automatic", options);
+  std::array<std::vector<Eigen::Vector2d>, 2> outlines;
+  for (int i = 36; i < 42; ++i) outlines[0].push_back(faces[0].landmarks[i]);  // person's right
+  for (int i = 42; i < 48; ++i) outlines[1].push_back(faces[0].landmarks[i]);
+  return AcquireFaceModelAt(left, right, cameras, px, faces[0].box, "automatic", options, outlines);
 }
 
 }  // namespace ag

@@ -27,8 +27,14 @@ struct FaceAcquisitionOptions {
   int max_patch_side_px = 41;       // odd
   int face_template_width_px = 32;  // the low-resolution whole-face template
   double min_stereo_ncc = 0.7;      // a weaker stereo match is no match
-  double epipolar_band_px = 1.5;    // how far off the epipolar line a match may lie
-  double min_depth_m = 0.3;         // the epipolar search covers depths min..max
+  // Small faces (outer eye corners closer than small_face_eye_px in the left image) correlate
+  // worse across the cameras' view change (9 px patches of a 22 px eye distance at zoom 1: the
+  // mouth corners match at 0.55-0.70); their model is a provisional one that the engine replaces
+  // once it has zoomed in (vision_gaze_source.h).
+  double small_face_eye_px = 35.0;
+  double min_stereo_ncc_small = 0.5;
+  double epipolar_band_px = 1.5;  // how far off the epipolar line a match may lie
+  double min_depth_m = 0.3;       // the epipolar search covers depths min..max
   double max_depth_m = 3.0;
   double max_ray_gap_m = 0.005;  // rays passing farther apart than this are not one point
   // The eyeball centre lies this far behind the midpoint of its two corners (along the model's
@@ -69,11 +75,14 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
 
 // Acquisition at given left-image feature points (the manual dialog's clicks). `face_box_left`
 // may be empty: a box is then derived from the points. `acquisition` is "manual" or "automatic".
-FaceAcquisition AcquireFaceModelAt(const cv::Mat& left, const cv::Mat& right,
-                                   const StereoCameras& cameras,
-                                   const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px,
-                                   cv::Rect face_box_left, const std::string& acquisition,
-                                   const FaceAcquisitionOptions& options = {});
+// `eye_outlines_left_px` (the person's right, left eye) outline the eye openings in the left
+// image (dlib's landmarks 36-41, 42-47); without them an ellipse between each eye's corners
+// stands in (eye_opening_width x eye_opening_height).
+FaceAcquisition AcquireFaceModelAt(
+    const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+    const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect face_box_left,
+    const std::string& acquisition, const FaceAcquisitionOptions& options = {},
+    const std::array<std::vector<Eigen::Vector2d>, 2>& eye_outlines_left_px = {});
 
 // The stereo match of one left-image point: its patch (side px) searched along the epipolar line
 // between the depths min..max in the right image; triangulated. Grey images. Used by acquisition,

@@ -135,6 +135,13 @@ std::string FaceModel::Problem() const {
   if (!right_eyeball_m.allFinite() || !left_eyeball_m.allFinite() || right_eyeball_m.norm() > 0.2 ||
       left_eyeball_m.norm() > 0.2)
     return "eyeball centres must be finite and within 0.2 m of the origin";
+  for (const auto& outline : eye_opening_m) {
+    if (!outline.empty() && (outline.size() < 3 || outline.size() > 16))
+      return "an eye opening needs 3 to 16 points";
+    for (const auto& p : outline)
+      if (!p.allFinite() || p.norm() > 0.2)
+        return "eye opening points must be finite and within 0.2 m of the origin";
+  }
   return {};
 }
 
@@ -161,6 +168,12 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
   fs << "acquisition" << model.acquisition;
   WriteVec3(fs, "right_eyeball_m", model.right_eyeball_m);
   WriteVec3(fs, "left_eyeball_m", model.left_eyeball_m);
+  for (int e = 0; e < 2; ++e) {
+    if (model.eye_opening_m[e].empty()) continue;
+    fs << (e == 0 ? "right_eye_opening_m" : "left_eye_opening_m") << "[:";
+    for (const auto& p : model.eye_opening_m[e]) fs << p.x() << p.y() << p.z();
+    fs << "]";
+  }
   const std::string face_name = stem + "_face.png";
   write_png(model.face_template, face_name);
   fs << "face_template" << face_name;
@@ -224,6 +237,23 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
     model.right_eyeball_m =
         ReadVec3(root["right_eyeball_m"], yaml_path + ": field 'right_eyeball_m'");
     model.left_eyeball_m = ReadVec3(root["left_eyeball_m"], yaml_path + ": field 'left_eyeball_m'");
+    for (int e = 0; e < 2; ++e) {
+      const char* key = e == 0 ? "right_eye_opening_m" : "left_eye_opening_m";
+      const cv::FileNode node = root[key];
+      if (node.empty()) continue;
+      const std::string where = yaml_path + ": field '" + key + "'";
+      THROW_CHECK_MSG(node.isSeq() && node.size() % 3 == 0 && node.size() >= 9 && node.size() <= 48,
+                      where << " must list 3 to 16 points as x, y, z numbers");
+      for (std::size_t i = 0; i < node.size(); i += 3) {
+        Eigen::Vector3d p;
+        for (int k = 0; k < 3; ++k) {
+          const cv::FileNode v = node[static_cast<int>(i) + k];
+          THROW_CHECK_MSG(v.isReal() || v.isInt(), where << " must hold numbers");
+          p(k) = static_cast<double>(v);
+        }
+        model.eye_opening_m[e].push_back(p);
+      }
+    }
     const std::string face_where = yaml_path + ": field 'face_template'";
     model.face_template =
         ReadTemplate(TemplatePath(dir, ReadString(root["face_template"], face_where), face_where),

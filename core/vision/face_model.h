@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -47,6 +48,9 @@ struct FaceModel {
   // Eyeball centres in the model frame (the person's right and left eye), m.
   Eigen::Vector3d right_eyeball_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d left_eyeball_m = Eigen::Vector3d::Zero();
+  // The outlines of the eye openings (the person's right, left eye; model frame, on the plane of
+  // that eye's corners): where the eyeball shows between the lids. Empty: not known.
+  std::array<std::vector<Eigen::Vector3d>, 2> eye_opening_m;
 
   // Sizes, finiteness, a face-like shape (outer eye corners 4-16 cm apart, mouth below the eyes).
   // Returns an empty string when valid, else what is wrong.

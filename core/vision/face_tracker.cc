@@ -258,6 +258,17 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
   // 2. Each feature near where the template puts it, then along its epipolar line.
   const double eye_px = template_eye_px_ * best_k;
   const double depth = cameras.left.fx * model_.OuterEyeDistanceM() / eye_px;
+  {
+    Eigen::Vector2d eyes = Eigen::Vector2d::Zero();
+    for (int f : {kRightEyeOuter, kRightEyeInner, kLeftEyeInner, kLeftEyeOuter})
+      eyes += 0.25 *
+              (Eigen::Vector2d(best_loc.x, best_loc.y) + model_.face_template_features_px[f]) *
+              best_k;
+    if (const auto ray = cameras.RayThrough(Eye::kLeft, eyes)) {
+      const double cos_a = ray->direction.dot(cameras.world_from_left.linear().col(2));
+      if (cos_a > 0.1) r.face_guess_m = ray->origin + ray->direction * depth / cos_a;
+    }
+  }
   const Eigen::Vector3d cameras_mid =
       0.5 * (cameras.world_from_left.translation() + cameras.world_from_right.translation());
   const int radius = std::max(3, static_cast<int>(std::lround(0.12 * eye_px)));

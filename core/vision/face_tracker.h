@@ -77,6 +77,9 @@ struct FaceTrackResult {
   std::array<FaceTrackFeature, kNumFaceFeatures> features;
   cv::Rect face_box_left;  // the reprojected features' box (empty when not tracking)
   bool recovered = false;  // this frame resumed tracking after a search
+  // While searching: where the whole-face template put the eyes' midpoint (world; depth from the
+  // template's scale), when it matched. Lets the head keep the face in view and zoom in on it.
+  std::optional<Eigen::Vector3d> face_guess_m;
 };
 
 class FaceTracker {

@@ -1,4 +1,4 @@
-foreach(name behaviour search_scenarios randomised_search engine_modes session overlay)
+foreach(name behaviour search_scenarios randomised_search engine_modes session overlay vision_gaze)
   ag_add_gtest(core/pipeline/${name}_test SOURCES ${name}_test.cc DEPS ag_core_pipeline)
 endforeach()
 set_tests_properties(core/pipeline/randomised_search_test PROPERTIES TIMEOUT 900)

@@ -33,8 +33,9 @@ struct GazeStats {
   }
 };
 
-GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate) {
-  testing::SimFaceScene scene(scenario, 3.0);
+GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, double zoom = 3.0) {
+  if (const char* z = std::getenv("AG_ZOOM")) zoom = std::atof(z);
+  testing::SimFaceScene scene(scenario, zoom);
   static const FaceLandmarkDetector detector;
   const testing::SimFaceScene::Frame first = scene.At(0);
   FaceAcquisition a =

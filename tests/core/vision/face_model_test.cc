@@ -1,6 +1,7 @@
 // Face model files: a model survives a save/load round trip exactly; every kind of corrupt or
 // hostile file is a clear error naming the file and the field; a failed save leaves the saved model
 // intact.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -41,6 +42,9 @@ FaceModel SyntheticModel() {
   m.features[kLeftEyeInner].view_m = Eigen::Vector3d(0.1, 0.0, 1.0).normalized();
   m.face_template = cv::Mat(32, 28, CV_8UC1);
   cv::randu(m.face_template, 0, 255);
+  for (int i = 0; i < 6; ++i)
+    m.eye_opening_m[0].push_back(
+        Eigen::Vector3d(-0.03 + 0.015 * std::cos(i), 0.005 * std::sin(i), -0.005));
   m.right_eyeball_m = Eigen::Vector3d(-0.03, 0.0, -0.015);
   m.left_eyeball_m = Eigen::Vector3d(0.03, 0.0, -0.015);
   return m;
@@ -111,6 +115,10 @@ TEST_F(FaceModelTest, RoundTripIsExact) {
   }
   EXPECT_EQ(cv::norm(r.face_template, m.face_template, cv::NORM_INF), 0.0);
   EXPECT_EQ((r.right_eyeball_m - m.right_eyeball_m).norm(), 0.0);
+  ASSERT_EQ(r.eye_opening_m[0].size(), 6u);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ((r.eye_opening_m[0][i] - m.eye_opening_m[0][i]).norm(), 0.0);
+  EXPECT_TRUE(r.eye_opening_m[1].empty());
   EXPECT_EQ((r.left_eyeball_m - m.left_eyeball_m).norm(), 0.0);
 }
 
@@ -145,6 +153,9 @@ TEST_F(FaceModelTest, BadFieldsNameTheField) {
   restore();
   Edit("acquisition: automatic", "acquisition: guessed");
   ExpectLoadError({"acquisition"});
+  restore();
+  Edit("right_eye_opening_m: [", "right_eye_opening_m: [ 1.,");
+  ExpectLoadError({"right_eye_opening_m"});
   restore();
 }
 

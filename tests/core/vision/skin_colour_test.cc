@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/util/check.h"
 #include <opencv2/imgcodecs.hpp>
+#include "core/util/check.h"
 
 #include "core/vision/skin_colour.h"
 
@@ -45,8 +45,8 @@ TEST(SkinChartTest, TheShippedChartSeesTheSimulatedFaceAsSkin) {
   ASSERT_FALSE(face.empty());
   const cv::Mat p = chart.ProbabilityMap(face);
   // Cheeks of the photo (x 190-210 / 240-260, y 130-150) against its dark background corner.
-  const double cheeks = (cv::mean(p(cv::Rect(190, 130, 20, 20)))[0] +
-                         cv::mean(p(cv::Rect(240, 130, 20, 20)))[0]) / 2;
+  const double cheeks =
+      (cv::mean(p(cv::Rect(190, 130, 20, 20)))[0] + cv::mean(p(cv::Rect(240, 130, 20, 20)))[0]) / 2;
   const double corner = cv::mean(p(cv::Rect(0, 0, 40, 40)))[0];
   std::printf("p_s cheeks %.2f, corner %.2f\n", cheeks, corner);
   EXPECT_GT(cheeks, 0.6);

@@ -1,0 +1,35 @@
+// The face-tracking part of the run report (docs/report.md), with --gaze-source vision: the
+// tracked head pose and the measured eye gaze against the simulator's truth.
+//  - head_translation_rmse_m, head_rotation_rmse_deg: the tracked model pose against the true head
+//    pose carried by the rigid offset fixed when that model was acquired (the model frame is the
+//    tracker's own; a re-acquired model gets its own offset);
+//  - eye_gaze_median_err_deg: the angle between the gaze the engine got (smoothed) and the true
+//    gaze (both eyes' directions averaged); eye_gaze_raw_median_err_deg: unsmoothed;
+//  - track_lost_count: times the track was lost after the first acquisition; t_recover_s: the
+//    longest time from losing the face to tracking it again (-1: never lost).
+#pragma once
+
+#include <vector>
+
+#include "core/pipeline/vision_gaze_source.h"
+#include "core/sim/world.h"
+
+namespace ag {
+
+struct FaceReport {
+  bool evaluated = false;
+  double head_translation_rmse_m = -1.0;
+  double head_rotation_rmse_deg = -1.0;
+  double eye_gaze_median_err_deg = -1.0;
+  double eye_gaze_raw_median_err_deg = -1.0;
+  int track_lost_count = 0;
+  double t_recover_s = -1.0;
+  double t_first_model_s = -1.0;  // when the first model was acquired (-1: never)
+  int models_acquired = 0;
+  double tracked_fraction = 0.0;  // of the frames after the first acquisition
+};
+
+FaceReport EvaluateFaceTracking(const sim::World& world,
+                                const std::vector<FaceObservation>& observations);
+
+}  // namespace ag

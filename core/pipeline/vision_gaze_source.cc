@@ -1,0 +1,157 @@
+#include "core/pipeline/vision_gaze_source.h"
+
+#include <cmath>
+
+#include "core/util/check.h"
+#include "core/util/logging.h"
+
+namespace ag {
+
+namespace {
+
+double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
+                  const Eigen::Isometry3d& world_from_model) {
+  const auto a =
+      cameras.Project(Eye::kLeft, world_from_model * model.features[kRightEyeOuter].position_m);
+  const auto b =
+      cameras.Project(Eye::kLeft, world_from_model * model.features[kLeftEyeOuter].position_m);
+  return a && b ? (*a - *b).norm() : 0.0;
+}
+
+Eigen::Vector3d CamerasMidpoint(const StereoCameras& c) {
+  return 0.5 * (c.world_from_left.translation() + c.world_from_right.translation());
+}
+
+}  // namespace
+
+bool VisionGazeOptions::Check() const {
+  return acquisition.Check() && tracker.Check() && eyes.Check() && smoothing.Check() &&
+         acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0;
+}
+
+VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+                                   const VisionGazeOptions& options)
+    : kinematics_(kinematics), camera_(camera), options_(options), smoother_(options.smoothing) {
+  THROW_CHECK_MSG(options_.Check(), "vision gaze: options out of range");
+}
+
+VisionGazeSource::~VisionGazeSource() = default;
+
+void VisionGazeSource::SetModel(const FaceModel& model) {
+  tracker_.emplace(model, options_.tracker);
+  model_eye_px_ = 1e9;  // a given model is never replaced automatically
+  ++generation_;
+  smoother_.Reset();
+}
+
+bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
+                               const StereoCameras& cameras, FaceObservation* obs) {
+  if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
+  FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
+  if (!a.model) {
+    AG_LOG(INFO) << "face acquisition: " << a.error;
+    return false;
+  }
+  // The person looks at the head while being acquired: calibrate the eyeballs on it.
+  if (!CalibrateEyeballs(&*a.model, ToGrey(left), ToGrey(right), cameras, a.world_from_model,
+                         CamerasMidpoint(cameras), options_.eyes))
+    AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
+  tracker_.emplace(*a.model, options_.tracker);
+  tracker_->StartAt(a.world_from_model);
+  model_eye_px_ = OuterEyePx(cameras, *a.model, a.world_from_model);
+  ++generation_;
+  smoother_.Reset();
+  obs->acquired = true;
+  AG_LOG(INFO) << "face model acquired at t = " << obs->t_s << " s (generation " << generation_
+               << ", outer eye corners " << model_eye_px_ << " px apart)";
+  return true;
+}
+
+void VisionGazeSource::OnFrame(const StereoFrame& frame) {
+  FaceObservation obs;
+  obs.t_s = frame.t_s;
+  const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
+  const StereoCameras cameras = StereoCameras::FromHead(kinematics_, frame.joints, k, k);
+  const double width_scale = 320.0 / k.width;
+  if (!tracker_) {
+    if (frame.t_s - last_attempt_s_ >= options_.acquire_interval_s) {
+      last_attempt_s_ = frame.t_s;
+      Acquire(frame.left, frame.right, cameras, &obs);
+    }
+  }
+  std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
+  if (tracker_ && !obs.acquired) {
+    const FaceTrackResult r = tracker_->Process(frame.left, frame.right, cameras);
+    face_only = r.face_guess_m;
+    obs.state = r.state;
+    obs.pose_valid = r.pose_valid;
+    obs.world_from_model = r.world_from_model;
+    obs.reliability = r.reliability;
+    obs.recovered = r.recovered;
+    for (int f = 0; f < kNumFaceFeatures; ++f) obs.left_px[f] = r.features[f].match.left_px;
+  } else if (tracker_) {
+    obs.state = FaceTrackState::kTracking;
+    obs.pose_valid = true;
+  }
+  if (obs.acquired) {
+    // The acquisition's own pose: the tracker starts there.
+    const FaceTrackResult r = tracker_->Process(frame.left, frame.right, cameras);
+    obs.pose_valid = r.pose_valid;
+    obs.world_from_model = r.world_from_model;
+    obs.reliability = r.reliability;
+    obs.state = r.state;
+  }
+  obs.model_generation = generation_;
+  if (obs.pose_valid) {
+    const GazeMeasurement g = MeasureGaze(ToGrey(frame.left), ToGrey(frame.right), cameras,
+                                          tracker_->Model(), obs.world_from_model, options_.eyes);
+    obs.gaze = g;
+    if (g.valid) {
+      GazeSample s;
+      s.t_s = frame.t_s;
+      s.origin_m = g.origin_m;
+      s.direction = g.direction;
+      s.confidence = std::clamp(g.confidence * obs.reliability, 0.0, 1.0);
+      const GazeSample smoothed = smoother_.Add(s);
+      obs.sample = smoothed;
+      pending_.push_back(smoothed);
+      // Re-acquire a small model at high resolution while the person looks at the head.
+      const double eye_px = OuterEyePx(cameras, tracker_->Model(), obs.world_from_model);
+      const Eigen::Vector3d to_head = (CamerasMidpoint(cameras) - g.origin_m).normalized();
+      const double off_deg =
+          std::acos(std::clamp(to_head.dot(g.direction), -1.0, 1.0)) * 180.0 / M_PI;
+      if (model_eye_px_ * width_scale < options_.reacquire_below_eye_px &&
+          eye_px >= 1.5 * model_eye_px_ && off_deg <= options_.look_at_head_deg) {
+        FaceObservation again = obs;
+        if (Acquire(frame.left, frame.right, cameras, &again)) {
+          obs.acquired = true;
+          obs.model_generation = generation_;
+        }
+      }
+    }
+    if (!g.valid) face_only = obs.world_from_model.translation();
+  } else {
+    smoother_.Reset();
+  }
+  if (!obs.sample && face_only) {
+    // Confidence 0: the steady-gaze detector skips it; the behaviour still learns where the face
+    // is, keeps it in view and zooms in, so the tracker can find it again.
+    GazeSample s;
+    s.t_s = frame.t_s;
+    s.origin_m = *face_only;
+    s.direction = (CamerasMidpoint(cameras) - *face_only).normalized();
+    s.confidence = 0.0;
+    pending_.push_back(s);
+  }
+  if (observer_) observer_(obs);
+}
+
+std::vector<GazeSample> VisionGazeSource::SamplesUntil(double t_s) {
+  std::vector<GazeSample> out;
+  std::vector<GazeSample> keep;
+  for (const GazeSample& s : pending_) (s.t_s <= t_s + 1e-6 ? out : keep).push_back(s);
+  pending_.swap(keep);
+  return out;
+}
+
+}  // namespace ag

@@ -1,0 +1,91 @@
+// Gaze from the camera images (issue 7): the stereo face tracker and eye gaze behind the engine's
+// GazeSource interface, so the behaviour runs from the images alone.
+//  - No model yet: automatic acquisition (dlib) every acquire_interval_s; the person is taken to
+//    look at the head meanwhile (the usual "look at the camera" start), which calibrates the
+//    eyeball centres on the cameras' midpoint.
+//  - Tracking: one FaceTracker step and one gaze measurement per frame, turned into a GazeSample
+//    at the frame's time (origin: midway between the eyeball centres).
+//  - Re-acquisition at high resolution: a model cut from a small face (zoom 1) is acquired again
+//    once the behaviour has zoomed in and the person looks at the head.
+// Every frame's result is passed to an observer (the report, the GUI). Not thread-safe: the vision
+// thread calls OnFrame then SamplesUntil.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/estimation/gaze_smoother.h"
+#include "core/geometry/camera_model.h"
+#include "core/geometry/head_kinematics.h"
+#include "core/pipeline/gaze_source.h"
+#include "core/vision/eye_gaze.h"
+#include "core/vision/face_tracker.h"
+
+namespace ag {
+
+struct VisionGazeOptions {
+  FaceAcquisitionOptions acquisition;
+  FaceTrackerOptions tracker;
+  EyeGazeOptions eyes;
+  GazeSmootherOptions smoothing;
+  double acquire_interval_s = 0.5;  // between acquisition attempts while there is no model
+  // A model whose outer eye corners were closer than this in the image (px at 320 px width) is
+  // acquired again once they are 1.5 times as far apart (the zoom came in) ...
+  double reacquire_below_eye_px = 40.0;
+  // ... and the measured gaze points within this of the head (the person looks at it).
+  double look_at_head_deg = 8.0;
+  bool Check() const;
+};
+
+struct FaceObservation {
+  double t_s = 0.0;
+  FaceTrackState state = FaceTrackState::kInitialising;
+  bool pose_valid = false;
+  Eigen::Isometry3d world_from_model = Eigen::Isometry3d::Identity();
+  double reliability = 0.0;
+  bool recovered = false;
+  bool acquired = false;                // a (new) model was acquired on this frame
+  int model_generation = 0;             // 0: no model yet; +1 per acquisition
+  std::optional<GazeMeasurement> gaze;  // raw, this frame
+  std::optional<GazeSample> sample;     // smoothed, as the engine gets it
+  std::array<Eigen::Vector2d, kNumFaceFeatures> left_px;  // tracked features (pose_valid)
+};
+
+class VisionGazeSource : public GazeSource {
+ public:
+  VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+                   const VisionGazeOptions& options = {});
+  ~VisionGazeSource() override;
+
+  void OnFrame(const StereoFrame& frame) override;
+  std::vector<GazeSample> SamplesUntil(double t_s) override;
+  std::string Name() const override { return "vision"; }
+
+  void SetObserver(std::function<void(const FaceObservation&)> observer) {
+    observer_ = std::move(observer);
+  }
+  // Starts from a saved or clicked model instead of acquiring one.
+  void SetModel(const FaceModel& model);
+  const FaceModel* Model() const { return tracker_ ? &tracker_->Model() : nullptr; }
+
+ private:
+  bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+               FaceObservation* obs);
+
+  HeadKinematics kinematics_;
+  ZoomCameraModel camera_;
+  VisionGazeOptions options_;
+  std::unique_ptr<FaceLandmarkDetector> detector_;  // loaded on first use (about a second)
+  std::optional<FaceTracker> tracker_;
+  double model_eye_px_ = 0.0;  // outer-eye distance in the image the model was cut from
+  double last_attempt_s_ = -1e9;
+  int generation_ = 0;
+  GazeSmoother smoother_;
+  std::vector<GazeSample> pending_;
+  std::function<void(const FaceObservation&)> observer_;
+};
+
+}  // namespace ag

@@ -1,0 +1,59 @@
+// The engine with gaze from the images (--gaze-source vision) on the simulator: the face model is
+// acquired while the person looks at the head, the face zoom comes in, the face is tracked, and
+// the report carries the face-tracking keys. Also: a bad gaze-source name is a clear error.
+#include <gtest/gtest.h>
+
+#include "core/pipeline/sim_session.h"
+#include "core/util/check.h"
+
+namespace ag {
+namespace {
+
+const std::string kFace = std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png";
+
+sim::Scenario LookAtCup() {
+  return sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+}
+
+TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
+  SimRunOptions options;
+  options.gaze_source = "vision";
+  options.until_s = 4.0;  // the person looks at the head until 2 s, then at the cup
+  SimSession session(LookAtCup(), kFace, options);
+  double max_zoom = 0;
+  bool tracked_head = false;
+  session.SetFrameCallback([&](const StereoFrame& frame, const Snapshot& s) {
+    max_zoom = std::max(max_zoom, frame.zoom);
+    tracked_head |= s.state == BehaviourState::kTrackHead;
+  });
+  const RunReport report = session.Run();
+  EXPECT_EQ(report.gaze_source, "vision");
+  ASSERT_TRUE(report.face.evaluated);
+  const FaceReport& f = report.face;
+  std::cout << "first model at " << f.t_first_model_s << " s, " << f.models_acquired
+            << " models, tracked " << f.tracked_fraction << ", translation RMSE "
+            << f.head_translation_rmse_m * 1000 << " mm, rotation RMSE " << f.head_rotation_rmse_deg
+            << " deg, gaze median " << f.eye_gaze_median_err_deg << " deg, max zoom " << max_zoom
+            << "\n";
+  // Measured: the first (zoom 1) model at 0.5 s, replaced at 34 and 52 px between the eyes as
+  // the zoom comes in (3 models); tracked on every frame after; 1.9 mm and 2.6 deg RMSE.
+  EXPECT_GE(f.models_acquired, 2);  // the zoom-1 model is replaced at high resolution
+  EXPECT_LE(f.t_first_model_s, 1.0);
+  EXPECT_GT(f.tracked_fraction, 0.9);
+  EXPECT_LT(f.head_translation_rmse_m, 0.004);
+  EXPECT_LT(f.head_rotation_rmse_deg, 5.0);
+  EXPECT_GT(f.eye_gaze_median_err_deg, 0.0);
+  EXPECT_TRUE(tracked_head);
+  // face_zoom_eye_px = 60 at 1.15 m: zoom ~2.7.
+  EXPECT_GT(max_zoom, 2.3);
+  EXPECT_LT(max_zoom, 3.2);
+}
+
+TEST(VisionGazeTest, UnknownGazeSourceIsAnError) {
+  SimRunOptions options;
+  options.gaze_source = "telepathy";
+  EXPECT_THROW(SimSession(LookAtCup(), kFace, options), CheckError);
+}
+
+}  // namespace
+}  // namespace ag

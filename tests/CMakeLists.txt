@@ -4,7 +4,8 @@ target_include_directories(ag_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ag_test_main PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen Threads::Threads
                       ag_core_util)
 target_compile_definitions(ag_test_main PUBLIC
-  AG_RESOURCE_DIR="${AG_RESOURCE_DIR}" AG_SHARED_DATA_DIR="${AG_SHARED_DATA_DIR}")
+  AG_RESOURCE_DIR="${AG_RESOURCE_DIR}" AG_SHARED_DATA_DIR="${AG_SHARED_DATA_DIR}"
+  AG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(core)
 add_subdirectory(cli)

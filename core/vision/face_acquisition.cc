@@ -411,6 +411,23 @@ FaceAcquisition AcquireFaceModelAt(
   return out;
 }
 
+std::optional<DetectedFeatures> DetectFaceFeatures(const cv::Mat& image,
+                                                   const FaceLandmarkDetector& detector,
+                                                   const FaceAcquisitionOptions& options) {
+  std::vector<DetectedFace> faces;
+  for (int up = 0; up <= options.max_upsample && faces.empty(); ++up)
+    faces = detector.Detect(image, up);
+  if (faces.empty()) return std::nullopt;
+  DetectedFeatures out;
+  for (int f = 0; f < kNumFaceFeatures; ++f)
+    out.px[f] = faces[0].landmarks[FaceFeatureIbugIndex(f)];
+  for (int i = 36; i < 42; ++i) out.eye_outlines_px[0].push_back(faces[0].landmarks[i]);
+  for (int i = 42; i < 48; ++i) out.eye_outlines_px[1].push_back(faces[0].landmarks[i]);
+  out.box = faces[0].box;
+  out.score = faces[0].score;
+  return out;
+}
+
 FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
                                  const StereoCameras& cameras, const FaceLandmarkDetector& detector,
                                  const FaceAcquisitionOptions& options) {
@@ -419,19 +436,13 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
     out.error = "acquisition needs two 8-bit images";
     return out;
   }
-  std::vector<DetectedFace> faces;
-  for (int up = 0; up <= options.max_upsample && faces.empty(); ++up)
-    faces = detector.Detect(left, up);
-  if (faces.empty()) {
+  const auto found = DetectFaceFeatures(left, detector, options);
+  if (!found) {
     out.error = "no face found in the left image";
     return out;
   }
-  std::array<Eigen::Vector2d, kNumFaceFeatures> px;
-  for (int f = 0; f < kNumFaceFeatures; ++f) px[f] = faces[0].landmarks[FaceFeatureIbugIndex(f)];
-  std::array<std::vector<Eigen::Vector2d>, 2> outlines;
-  for (int i = 36; i < 42; ++i) outlines[0].push_back(faces[0].landmarks[i]);  // person's right
-  for (int i = 42; i < 48; ++i) outlines[1].push_back(faces[0].landmarks[i]);
-  return AcquireFaceModelAt(left, right, cameras, px, faces[0].box, "automatic", options, outlines);
+  return AcquireFaceModelAt(left, right, cameras, found->px, found->box, "automatic", options,
+                            found->eye_outlines_px);
 }
 
 }  // namespace ag

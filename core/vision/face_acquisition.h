@@ -68,6 +68,19 @@ struct FaceAcquisition {
   cv::Rect face_box_left;  // the face region in the left image
 };
 
+// The automatic acquisition's first step on one image: dlib's best face, its six features, its
+// eye outlines (landmarks 36-41, 42-47) and box; upsampling up to max_upsample times until a face
+// is found. nullopt when there is none.
+struct DetectedFeatures {
+  std::array<Eigen::Vector2d, kNumFaceFeatures> px;
+  std::array<std::vector<Eigen::Vector2d>, 2> eye_outlines_px;  // the person's right, left eye
+  cv::Rect box;
+  double score = 0.0;
+};
+std::optional<DetectedFeatures> DetectFaceFeatures(const cv::Mat& image,
+                                                   const FaceLandmarkDetector& detector,
+                                                   const FaceAcquisitionOptions& options = {});
+
 // Automatic acquisition from one stereo pair (BGR or grey 8-bit).
 FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
                                  const StereoCameras& cameras, const FaceLandmarkDetector& detector,

@@ -4,6 +4,8 @@
 // clear error.
 #include <gtest/gtest.h>
 
+#include <opencv2/core/persistence.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include "core/geometry/head_ik.h"
 #include "core/sim/stereo_rig.h"
 #include "core/vision/face_acquisition.h"
@@ -127,6 +129,37 @@ TEST_F(FaceAcquisitionTest, BadInputIsAClearError) {
   EXPECT_NE(bad.error.find("no face"), std::string::npos) << bad.error;
   bad = AcquireFaceModel(cv::Mat(), blank, f.cameras, *detector_);
   EXPECT_FALSE(bad.model.has_value());
+}
+
+}  // namespace
+}  // namespace ag
+
+namespace ag {
+namespace {
+
+// A real photograph: the automatic acquisition's feature finding (dlib) against positions marked
+// by hand (tests/data/astronaut_features.json says how).
+TEST(FaceAcquisitionPhotoTest, FindsTheHandMarkedFeaturesOnTheAstronautPhoto) {
+  const std::string data = std::string(AG_TEST_DATA_DIR) + "/astronaut_features.json";
+  cv::FileStorage marks(data, cv::FileStorage::READ | cv::FileStorage::FORMAT_JSON);
+  ASSERT_TRUE(marks.isOpened()) << data;
+  const cv::Mat photo = cv::imread(std::string(AG_SHARED_DATA_DIR) + "/face_texture/astronaut.png");
+  ASSERT_FALSE(photo.empty());
+  const FaceLandmarkDetector detector;
+  const auto found = DetectFaceFeatures(photo, detector);
+  ASSERT_TRUE(found.has_value());
+  // The outer eye corners are ~63 px apart in this 512x512 photo; the hand marks and dlib differ
+  // by 1.1-3.4 px (the mouth corners most, where the lip line fades). Tolerance 4 px: 6% of the
+  // eye distance, under the 0.1 inter-ocular error that landmark benchmarks count as a failure.
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const cv::FileNode p = marks["features_px"][FaceFeatureName(f)];
+    ASSERT_TRUE(p.isSeq() && p.size() == 2) << FaceFeatureName(f);
+    const Eigen::Vector2d hand(static_cast<double>(p[0]), static_cast<double>(p[1]));
+    const double err = (found->px[f] - hand).norm();
+    ::testing::Test::RecordProperty(std::string(FaceFeatureName(f)) + "_err_px",
+                                    std::to_string(err));
+    EXPECT_LT(err, 4.0) << FaceFeatureName(f) << " at " << found->px[f].transpose();
+  }
 }
 
 }  // namespace

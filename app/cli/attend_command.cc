@@ -14,6 +14,7 @@
 
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
+#include "app/cli/frame_reader.h"
 #include "app/cli/resources.h"
 #include "core/vision/attention_tracker.h"
 
@@ -28,50 +29,9 @@ const char kAttendUsage[] =
     "  --max-frames N         stop after N frames\n"
     "  --overlay DIR          also write every frame with the particles and centroid drawn\n";
 
-namespace {
-
-// Frames from a folder of images or a video file, in order.
-class FrameReader {
- public:
-  FrameReader(const std::optional<std::string>& images, const std::optional<std::string>& video) {
-    if (images) {
-      if (!std::filesystem::is_directory(*images))
-        throw std::runtime_error(*images + ": not a folder of images");
-      for (const auto& e : std::filesystem::directory_iterator(*images)) {
-        std::string ext = e.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-        if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp")
-          files_.push_back(e.path().string());
-      }
-      std::sort(files_.begin(), files_.end());
-      if (files_.empty()) throw std::runtime_error(*images + ": no .png/.jpg images");
-    } else {
-      if (!std::filesystem::exists(*video)) throw std::runtime_error(*video + ": no such file");
-      capture_.open(*video);
-      if (!capture_.isOpened()) throw std::runtime_error(*video + ": cannot open as a video");
-    }
-  }
-  bool Next(cv::Mat* frame) {
-    if (!files_.empty()) {
-      if (next_ >= files_.size()) return false;
-      *frame = cv::imread(files_[next_], cv::IMREAD_COLOR);
-      if (frame->empty()) throw std::runtime_error(files_[next_] + ": not a readable image");
-      ++next_;
-      return true;
-    }
-    return capture_.read(*frame) && !frame->empty();
-  }
-
- private:
-  std::vector<std::string> files_;
-  std::size_t next_ = 0;
-  cv::VideoCapture capture_;
-};
-
-}  // namespace
-
 int AttendCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"images", "video", "out", "chart", "scale", "max-frames", "overlay"}, {});
+  const CommandLine cl(args, {"images", "video", "out", "chart", "scale", "max-frames", "overlay"},
+                       {});
   const auto images = cl.Value("images"), video = cl.Value("video"), out_path = cl.Value("out");
   if (images.has_value() == video.has_value() || !out_path)
     throw std::invalid_argument("attend needs (--images DIR | --video FILE) --out TRACK.csv");
@@ -88,7 +48,8 @@ int AttendCommand(const std::vector<std::string>& args) {
   cv::Mat frame, small;
   long n = 0, present = 0;
   while (n < max_frames && reader.Next(&frame)) {
-    cv::resize(frame, small, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::resize(frame, small, cv::Size(), scale, scale,
+               scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
     if (!tracker) tracker = std::make_unique<AttentionTracker>(small.cols, small.rows, chart);
     const AttentionEstimate e = tracker->Process(small);
     char row[160];

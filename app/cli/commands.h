@@ -28,4 +28,7 @@ extern const char kSkinChartUsage[];
 int AttendCommand(const std::vector<std::string>& args);
 extern const char kAttendUsage[];
 
+int TrackFaceCommand(const std::vector<std::string>& args);
+extern const char kTrackFaceUsage[];
+
 }  // namespace ag::cli

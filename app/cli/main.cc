@@ -21,12 +21,14 @@ void PrintUsage() {
             << "  run          run a scenario through the engine and write a report\n"
             << "  replay       feed a recording back through the engine\n"
             << "  attend       motion + skin attention on one camera's images or video\n"
+            << "  track-face   monocular face tracking and head pose on images or a video\n"
             << "  skin-chart   build the skin chrominance chart from labelled pixels\n\n"
             << "  --help, --version\n\n"
             << ag::cli::kKinematicsUsage << "\n"
             << ag::cli::kLandmarksUsage << "\n"
             << ag::cli::kRenderUsage << "\n"
             << ag::cli::kAttendUsage << "\n"
+            << ag::cli::kTrackFaceUsage << "\n"
             << ag::cli::kSkinChartUsage;
 }
 
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     if (command == "run") return ag::cli::RunCommand(args);
     if (command == "replay") return ag::cli::ReplayCommand(args);
     if (command == "attend") return ag::cli::AttendCommand(args);
+    if (command == "track-face") return ag::cli::TrackFaceCommand(args);
     if (command == "skin-chart") return ag::cli::SkinChartCommand(args);
     std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
     return 2;

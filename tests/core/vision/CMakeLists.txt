@@ -11,3 +11,4 @@ ag_add_gtest(core/vision/face_acquisition_test SOURCES face_acquisition_test.cc
 ag_add_gtest(core/vision/face_tracker_test SOURCES face_tracker_test.cc
              DEPS ag_core_vision ag_core_sim)
 ag_add_gtest(core/vision/eye_gaze_test SOURCES eye_gaze_test.cc DEPS ag_core_vision ag_core_sim)
+ag_add_gtest(core/vision/mono_face_tracker_test SOURCES mono_face_tracker_test.cc DEPS ag_core_vision ag_core_sim)

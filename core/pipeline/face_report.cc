@@ -29,7 +29,10 @@ FaceReport EvaluateFaceTracking(const sim::World& world,
   int posed = 0, after_first = 0, tracked = 0;
   std::vector<double> gaze_err, raw_err;
   bool was_tracking = false;
-  double lost_since = -1.0;
+  double lost_since = -1.0, longest_loss = -1.0;
+  bool covered = false;
+  double reappeared_s = -1.0;  // the face came out from behind the hand; not yet tracked
+  double worst_after_occlusion = -1.0;
   for (const FaceObservation& o : observations) {
     if (o.acquired) {
       ++r.models_acquired;
@@ -38,11 +41,18 @@ FaceReport EvaluateFaceTracking(const sim::World& world,
     if (o.model_generation == 0) continue;
     ++after_first;
     const sim::WorldState state = world.StateAt(o.t_s);
+    if (state.person.face_covered && !covered) ++r.occlusions;
+    if (!state.person.face_covered && covered) reappeared_s = o.t_s;
+    covered = state.person.face_covered;
     if (o.pose_valid) {
       ++tracked;
       if (lost_since >= 0) {
-        r.t_recover_s = std::max(r.t_recover_s, o.t_s - lost_since);
+        longest_loss = std::max(longest_loss, o.t_s - lost_since);
         lost_since = -1.0;
+      }
+      if (reappeared_s >= 0) {
+        worst_after_occlusion = std::max(worst_after_occlusion, o.t_s - reappeared_s);
+        reappeared_s = -1.0;
       }
       auto it = head_from_model.find(o.model_generation);
       if (it == head_from_model.end())
@@ -72,6 +82,7 @@ FaceReport EvaluateFaceTracking(const sim::World& world,
     r.head_translation_rmse_m = std::sqrt(sum_t2 / posed);
     r.head_rotation_rmse_deg = std::sqrt(sum_r2 / posed);
   }
+  r.t_recover_s = r.occlusions > 0 ? worst_after_occlusion : longest_loss;
   r.eye_gaze_median_err_deg = Median(gaze_err);
   r.eye_gaze_raw_median_err_deg = Median(raw_err);
   r.tracked_fraction = after_first > 0 ? static_cast<double>(tracked) / after_first : 0.0;

@@ -5,8 +5,10 @@
 //    tracker's own; a re-acquired model gets its own offset);
 //  - eye_gaze_median_err_deg: the angle between the gaze the engine got (smoothed) and the true
 //    gaze (both eyes' directions averaged); eye_gaze_raw_median_err_deg: unsmoothed;
-//  - track_lost_count: times the track was lost after the first acquisition; t_recover_s: the
-//    longest time from losing the face to tracking it again (-1: never lost).
+//  - track_lost_count: times the track was lost after the first acquisition; t_recover_s: after
+//    each occlusion (the scenario's hand over the face), the time from the face reappearing
+//    (face_covered ends) to the first tracked frame, the worst over the occlusions; without
+//    occlusions, the longest time from losing the face to tracking it again (-1: never lost).
 #pragma once
 
 #include <vector>
@@ -24,6 +26,7 @@ struct FaceReport {
   double eye_gaze_raw_median_err_deg = -1.0;
   int track_lost_count = 0;
   double t_recover_s = -1.0;
+  int occlusions = 0;             // occlusions seen after the first acquisition
   double t_first_model_s = -1.0;  // when the first model was acquired (-1: never)
   int models_acquired = 0;
   double tracked_fraction = 0.0;  // of the frames after the first acquisition

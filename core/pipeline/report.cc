@@ -119,6 +119,7 @@ std::string ReportToJson(const RunReport& r) {
     j["eye_gaze_raw_median_err_deg"] = num(f.eye_gaze_raw_median_err_deg);
     j["track_lost_count"] = f.track_lost_count;
     j["t_recover_s"] = num(f.t_recover_s);
+    j["face_occlusions"] = f.occlusions;
     j["t_first_model_s"] = num(f.t_first_model_s);
     j["face_models_acquired"] = f.models_acquired;
     j["face_tracked_fraction"] = f.tracked_fraction;

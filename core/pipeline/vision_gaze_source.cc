@@ -82,7 +82,17 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
   if (tracker_ && !obs.acquired) {
     const FaceTrackResult r = tracker_->Process(frame.left, frame.right, cameras);
-    face_only = r.face_guess_m;
+    // A whole-face template match counts only near where the face was last tracked (a hand in
+    // front of the face matches it too).
+    // The template's scale steps are coarse, so its depth is too: compare directions, and keep
+    // the last tracked range.
+    if (r.face_guess_m && last_face_m_) {
+      const Eigen::Vector3d mid = CamerasMidpoint(cameras);
+      const double range = (*last_face_m_ - mid).norm();
+      const Eigen::Vector3d dir = (*r.face_guess_m - mid).normalized();
+      const Eigen::Vector3d guess = mid + range * dir;
+      if ((guess - *last_face_m_).norm() <= options_.face_guess_radius_m) face_only = guess;
+    }
     obs.state = r.state;
     obs.pose_valid = r.pose_valid;
     obs.world_from_model = r.world_from_model;
@@ -103,6 +113,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   }
   obs.model_generation = generation_;
   if (obs.pose_valid) {
+    last_face_m_ = obs.world_from_model.translation();
     const GazeMeasurement g = MeasureGaze(ToGrey(frame.left), ToGrey(frame.right), cameras,
                                           tracker_->Model(), obs.world_from_model, options_.eyes);
     obs.gaze = g;

@@ -37,6 +37,9 @@ struct VisionGazeOptions {
   double reacquire_below_eye_px = 40.0;
   // ... and the measured gaze points within this of the head (the person looks at it).
   double look_at_head_deg = 8.0;
+  // While the track is lost, the whole-face template's face position keeps the head on the face
+  // only within this of where the face was last tracked.
+  double face_guess_radius_m = 0.15;
   bool Check() const;
 };
 
@@ -82,6 +85,7 @@ class VisionGazeSource : public GazeSource {
   std::optional<FaceTracker> tracker_;
   double model_eye_px_ = 0.0;  // outer-eye distance in the image the model was cut from
   double last_attempt_s_ = -1e9;
+  std::optional<Eigen::Vector3d> last_face_m_;
   int generation_ = 0;
   GazeSmoother smoother_;
   std::vector<GazeSample> pending_;

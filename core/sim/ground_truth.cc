@@ -64,6 +64,7 @@ FrameTruth ComputeTruth(const World& world, const WorldState& s, int frame,
   t.right_hand_m = p.right_hand_m;
   t.left_hand_m = p.left_hand_m;
   t.waving = p.waving;
+  t.face_covered = p.face_covered;
   const CameraIntrinsics* ks[2] = {&left, &right};
   CameraTruth* cs[2] = {&t.left, &t.right};
   for (int e = 0; e < 2; ++e) {
@@ -105,6 +106,7 @@ std::string TruthToJsonLine(const FrameTruth& t) {
     j["gaze_hit_m"] = t.gaze_hit ? Vec(t.gaze_hit->point_m) : json(nullptr);
     j["hands_m"] = {{"right", Vec(t.right_hand_m)}, {"left", Vec(t.left_hand_m)}};
     j["waving"] = t.waving;
+    j["face_covered"] = t.face_covered;
   }
   json objects = json::array();
   for (const auto& o : t.objects) {

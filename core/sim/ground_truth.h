@@ -43,6 +43,7 @@ struct FrameTruth {
   std::optional<RayHit> gaze_hit;  // where the combined gaze ray lands
   Eigen::Vector3d right_hand_m = Eigen::Vector3d::Zero(), left_hand_m = Eigen::Vector3d::Zero();
   bool waving = false;
+  bool face_covered = false;  // a hand in front of the face (scenario occlusions)
   std::vector<ObjectState> objects;
   CameraTruth left, right;
 };

@@ -171,6 +171,14 @@ void ParsePerson(Reader& r, PersonSpec* p) {
     w.frequency_hz = k.Number("frequency_hz", 1.5, 0.1, 5.0);
     p->waves.push_back(w);
   });
+  r.List("occlusions", 100, [&](Reader& k, std::size_t) {
+    Occlusion o;
+    o.hand = k.String("hand", "right", {"left", "right"});
+    o.start_s = k.RequiredNumber("start_s", 0.0, 1e6);
+    o.end_s = k.RequiredNumber("end_s", 0.0, 1e6);
+    k.Fail(o.end_s <= o.start_s, "end_s", "must be after start_s");
+    p->occlusions.push_back(o);
+  });
 }
 
 void ParseObject(Reader& r, ObjectSpec* o) {

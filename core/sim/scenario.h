@@ -33,6 +33,14 @@ struct Wave {
   double frequency_hz = 1.5;  // side-to-side cycles per second
 };
 
+// The person covers their face with a hand from start_s to end_s (moving it in and out over
+// 0.3 s each way): an occlusion for the face tracker.
+struct Occlusion {
+  std::string hand = "right";  // "left" or "right" (the person's)
+  double start_s = 0.0;
+  double end_s = 1.0;
+};
+
 struct PersonSpec {
   bool present = true;
   double enter_s = 0.0;            // not in the world before this
@@ -41,6 +49,7 @@ struct PersonSpec {
   std::vector<PathPoint> path;     // at least one
   std::vector<GazeKeyframe> gaze;  // empty: looks at the robot head
   std::vector<Wave> waves;
+  std::vector<Occlusion> occlusions;
   double head_follow = 0.4;          // fraction of a gaze shift made by the head (rest: eyes)
   double fixation_jitter_deg = 0.3;  // eye micro-movements during fixations (std dev)
 };

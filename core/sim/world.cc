@@ -293,6 +293,15 @@ PersonState World::PersonAt(double t, const std::vector<ObjectState>& objects) c
       hand = rest + weight * (raised - rest);
       if (weight > 0.5) p.waving = true;
     }
+    for (const Occlusion& o : spec.occlusions) {
+      if ((o.hand == "left") != left || t < o.start_s || t > o.end_s + 0.3) continue;
+      const double weight =
+          SmoothStep((t - o.start_s) / 0.3) * (1.0 - SmoothStep((t - o.end_s) / 0.3));
+      // The palm ~10 cm in front of the eyes, across the middle of the face.
+      const Eigen::Vector3d cover(0.0, eye_h - 0.01, 0.20);
+      hand = rest + weight * (cover - rest);
+      if (weight > 0.5) p.face_covered = true;
+    }
     Eigen::Vector3d to_hand = hand - shoulder;
     double d = std::min(to_hand.norm(), kUpperArmM + kForearmM - 0.01);
     const Eigen::Vector3d u = to_hand.normalized();

@@ -40,6 +40,7 @@ struct PersonState {
   Eigen::Vector3d right_eye_gaze = -Eigen::Vector3d::UnitZ();         // unit, world
   Eigen::Vector3d left_eye_gaze = -Eigen::Vector3d::UnitZ();
   Eigen::Vector3d right_hand_m = Eigen::Vector3d::Zero(), left_hand_m = Eigen::Vector3d::Zero();
+  bool face_covered = false;  // a hand is (more than half way) in front of the face
   Eigen::Vector3d right_elbow_m = Eigen::Vector3d::Zero(), left_elbow_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d right_shoulder_m = Eigen::Vector3d::Zero(),
                   left_shoulder_m = Eigen::Vector3d::Zero();

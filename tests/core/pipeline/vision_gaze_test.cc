@@ -49,6 +49,25 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   EXPECT_LT(max_zoom, 3.2);
 }
 
+TEST(VisionGazeTest, RecoversAfterAHandCoversTheFace) {
+  // head_pose_sweep until 10 s: a hand over the face from 8.5 to 9.3 s. Measured: the track is
+  // lost once and back on the first frame after the hand has left (t_recover_s 0.0; the issue
+  // asks 0.5 s); the head holds still meanwhile (the whole-face template's matches on the hand
+  // are ignored, being away from the last face position).
+  SimRunOptions options;
+  options.gaze_source = "vision";
+  options.until_s = 10.0;
+  SimSession session(
+      sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/head_pose_sweep.json"), kFace,
+      options);
+  const RunReport report = session.Run();
+  ASSERT_TRUE(report.face.evaluated);
+  EXPECT_EQ(report.face.occlusions, 1);
+  EXPECT_GE(report.face.t_recover_s, 0.0);
+  EXPECT_LE(report.face.t_recover_s, 0.5);
+  EXPECT_LT(report.face.head_translation_rmse_m, 0.008);
+}
+
 TEST(VisionGazeTest, UnknownGazeSourceIsAnError) {
   SimRunOptions options;
   options.gaze_source = "telepathy";

@@ -100,16 +100,16 @@ TEST(EyeGazeTest, LookAtCupGaze) {
 }
 
 TEST(EyeGazeTest, HeadPoseSweepGaze) {
-  // +-30 deg yaw, +-20 deg pitch, the eyes doing a fifth of each shift. Measured median 1.0 deg
-  // (90th percentile 4.4); the issue asks a median <= 5 deg.
+  // +-30 deg yaw, +-20 deg pitch, the eyes doing a fifth of each shift; no gaze while a hand
+  // covers the face. Measured median 2.6 deg (90th percentile 10.9); the issue asks <= 5 deg.
   const GazeStats st = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_GT(st.measured, st.frames * 9 / 10);
   EXPECT_LT(st.median_deg, 5.0);
 }
 
 TEST(EyeGazeTest, CalibrationHelps) {
-  // Eyeball centres guessed 11 mm behind the corners are ~2 mm off: measured median 10.1 deg
-  // uncalibrated, 1.0 deg calibrated.
+  // Eyeball centres guessed 11 mm behind the corners are ~2 mm off: measured median 7.8 deg
+  // uncalibrated, 2.6 deg calibrated.
   const GazeStats raw = RunGaze("head_pose_sweep.json", 16.0, false);
   const GazeStats cal = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_LT(cal.median_deg, raw.median_deg);

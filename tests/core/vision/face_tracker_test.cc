@@ -30,6 +30,8 @@ const FaceLandmarkDetector& Detector() {
 
 struct TrackStats {
   int frames = 0, tracked = 0;
+  int uncovered = 0, tracked_uncovered = 0;  // frames without a hand over the face
+  double recover_s = -1.0;                   // after an occlusion: face back -> tracked (worst)
   double translation_rmse_m = 0, rotation_rmse_deg = 0, max_rotation_deg = 0;
 };
 
@@ -49,12 +51,23 @@ TrackStats RunTracker(const std::string& scenario, double seconds) {
       first.state.person.world_from_head.inverse() * a.world_from_model;
   double sum_t2 = 0, sum_r2 = 0;
   const bool verbose = std::getenv("AG_VERBOSE") != nullptr;
+  bool covered = false;
+  double reappeared = -1.0;
   for (int i = 1; i < scene.Frames(seconds); ++i) {
     const testing::SimFaceScene::Frame f = scene.At(i);
     const FaceTrackResult r = tracker.Process(f.images.left, f.images.right, f.cameras);
     ++st.frames;
+    const double t = i / 30.0;
+    if (covered && !f.state.person.face_covered) reappeared = t;
+    covered = f.state.person.face_covered;
+    if (!covered) ++st.uncovered;
     if (!r.pose_valid) continue;
     ++st.tracked;
+    if (!covered) ++st.tracked_uncovered;
+    if (reappeared >= 0) {
+      st.recover_s = std::max(st.recover_s, t - reappeared);
+      reappeared = -1.0;
+    }
     const PoseError e =
         Compare(r.world_from_model, f.state.person.world_from_head * head_from_model);
     sum_t2 += e.translation_m * e.translation_m;
@@ -90,11 +103,17 @@ TEST(FaceTrackerTest, FollowsAGazeShiftToTheCup) {
 }
 
 TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
-  // head_pose_sweep: +-30 deg yaw, +-20 deg pitch. Measured 0.82 mm and 1.58 deg RMSE (max 11 deg
-  // while a turned-away eye corner is dropped): translation meets the issue's 2 mm, rotation
-  // does not meet its 1 deg. The bound guards what there is.
+  // head_pose_sweep: +-30 deg yaw, +-20 deg pitch, a hand over the face from 8.5 to 9.3 s.
+  // Measured 0.95 mm and 1.85 deg RMSE over the tracked frames (max 10.5 deg while a turned-away
+  // eye corner is dropped): translation meets the issue's 2 mm, rotation does not meet its 1 deg.
+  // The bound guards what there is. Tracking resumes on the frame the hand has left the face
+  // (the issue: within 0.5 s).
   const TrackStats st = RunTracker("head_pose_sweep.json", 16.0);
-  EXPECT_EQ(st.tracked, st.frames);
+  std::cout << "tracked " << st.tracked_uncovered << "/" << st.uncovered
+            << " frames without the hand; recovered " << st.recover_s << " s after it left\n";
+  EXPECT_GE(st.tracked_uncovered, st.uncovered - 15);  // 0.5 s after the hand leaves, at most
+  EXPECT_GE(st.recover_s, 0.0);
+  EXPECT_LE(st.recover_s, 0.5);
   EXPECT_LT(st.translation_rmse_m, 0.002);
   EXPECT_LT(st.rotation_rmse_deg, 2.5);
 }

@@ -263,6 +263,85 @@
     </message>
 </context>
 <context>
+    <name>ag::FaceModelDialog</name>
+    <message>
+        <source>Right eye, outer corner</source>
+        <translation>Rechtes Auge, äußerer Winkel</translation>
+    </message>
+    <message>
+        <source>Right eye, inner corner</source>
+        <translation>Rechtes Auge, innerer Winkel</translation>
+    </message>
+    <message>
+        <source>Left eye, inner corner</source>
+        <translation>Linkes Auge, innerer Winkel</translation>
+    </message>
+    <message>
+        <source>Left eye, outer corner</source>
+        <translation>Linkes Auge, äußerer Winkel</translation>
+    </message>
+    <message>
+        <source>Mouth, right corner</source>
+        <translation>Mund, rechter Winkel</translation>
+    </message>
+    <message>
+        <source>Mouth, left corner</source>
+        <translation>Mund, linker Winkel</translation>
+    </message>
+    <message>
+        <source>Save face model</source>
+        <translation>Gesichtsmodell speichern</translation>
+    </message>
+    <message>
+        <source>Face models (*.yml *.yaml)</source>
+        <translation>Gesichtsmodelle (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>correlation %1</source>
+        <translation>Korrelation %1</translation>
+    </message>
+    <message>
+        <source>no stereo match</source>
+        <translation>keine Stereo-Zuordnung</translation>
+    </message>
+    <message>
+        <source>%1 of 6 features placed</source>
+        <translation>%1 von 6 Merkmalen gesetzt</translation>
+    </message>
+    <message>
+        <source>Place all six features first.</source>
+        <translation>Zuerst alle sechs Merkmale setzen.</translation>
+    </message>
+    <message>
+        <source>The model could not be built: %1</source>
+        <translation>Das Modell konnte nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>The model could not be saved: %1</source>
+        <translation>Das Modell konnte nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>Gesichtsmodell</translation>
+    </message>
+    <message>
+        <source>Click each feature in the left image (drag a point to adjust it). The right image shows its stereo match and correlation.</source>
+        <translation>Klicken Sie jedes Merkmal im linken Bild an (ziehen Sie einen Punkt, um ihn zu verschieben). Das rechte Bild zeigt seine Stereo-Zuordnung und Korrelation.</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+</context>
+<context>
     <name>ag::ImageView</name>
     <message>
         <source>No image</source>
@@ -479,6 +558,18 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>Attention</source>
         <translation>Aufmerksamkeit</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>Gesichtsmodell</translation>
+    </message>
+    <message>
+        <source>There is no stereo frame yet.</source>
+        <translation>Es gibt noch kein Stereobild.</translation>
+    </message>
+    <message>
+        <source>Face model from this frame...</source>
+        <translation>Gesichtsmodell aus diesem Bild...</translation>
     </message>
 </context>
 <context>

@@ -263,6 +263,85 @@
     </message>
 </context>
 <context>
+    <name>ag::FaceModelDialog</name>
+    <message>
+        <source>Right eye, outer corner</source>
+        <translation>右目の目尻</translation>
+    </message>
+    <message>
+        <source>Right eye, inner corner</source>
+        <translation>右目の目頭</translation>
+    </message>
+    <message>
+        <source>Left eye, inner corner</source>
+        <translation>左目の目頭</translation>
+    </message>
+    <message>
+        <source>Left eye, outer corner</source>
+        <translation>左目の目尻</translation>
+    </message>
+    <message>
+        <source>Mouth, right corner</source>
+        <translation>口の右端</translation>
+    </message>
+    <message>
+        <source>Mouth, left corner</source>
+        <translation>口の左端</translation>
+    </message>
+    <message>
+        <source>Save face model</source>
+        <translation>顔モデルを保存</translation>
+    </message>
+    <message>
+        <source>Face models (*.yml *.yaml)</source>
+        <translation>顔モデル (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>correlation %1</source>
+        <translation>相関 %1</translation>
+    </message>
+    <message>
+        <source>no stereo match</source>
+        <translation>ステレオ対応なし</translation>
+    </message>
+    <message>
+        <source>%1 of 6 features placed</source>
+        <translation>6 個中 %1 個の特徴点を配置</translation>
+    </message>
+    <message>
+        <source>Place all six features first.</source>
+        <translation>先に 6 個の特徴点をすべて配置してください。</translation>
+    </message>
+    <message>
+        <source>The model could not be built: %1</source>
+        <translation>モデルを作成できません: %1</translation>
+    </message>
+    <message>
+        <source>The model could not be saved: %1</source>
+        <translation>モデルを保存できません: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>顔モデル</translation>
+    </message>
+    <message>
+        <source>Click each feature in the left image (drag a point to adjust it). The right image shows its stereo match and correlation.</source>
+        <translation>左画像で各特徴点をクリックしてください (点をドラッグして調整できます)。右画像にステレオ対応と相関が表示されます。</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>閉じる</translation>
+    </message>
+</context>
+<context>
     <name>ag::ImageView</name>
     <message>
         <source>No image</source>
@@ -479,6 +558,18 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>Attention</source>
         <translation>注意獲得</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>顔モデル</translation>
+    </message>
+    <message>
+        <source>There is no stereo frame yet.</source>
+        <translation>まだステレオ画像がありません。</translation>
+    </message>
+    <message>
+        <source>Face model from this frame...</source>
+        <translation>このフレームから顔モデル...</translation>
     </message>
 </context>
 <context>

@@ -263,6 +263,85 @@
     </message>
 </context>
 <context>
+    <name>ag::FaceModelDialog</name>
+    <message>
+        <source>Right eye, outer corner</source>
+        <translation>Höger öga, yttre vrå</translation>
+    </message>
+    <message>
+        <source>Right eye, inner corner</source>
+        <translation>Höger öga, inre vrå</translation>
+    </message>
+    <message>
+        <source>Left eye, inner corner</source>
+        <translation>Vänster öga, inre vrå</translation>
+    </message>
+    <message>
+        <source>Left eye, outer corner</source>
+        <translation>Vänster öga, yttre vrå</translation>
+    </message>
+    <message>
+        <source>Mouth, right corner</source>
+        <translation>Munnen, höger mungipa</translation>
+    </message>
+    <message>
+        <source>Mouth, left corner</source>
+        <translation>Munnen, vänster mungipa</translation>
+    </message>
+    <message>
+        <source>Save face model</source>
+        <translation>Spara ansiktsmodell</translation>
+    </message>
+    <message>
+        <source>Face models (*.yml *.yaml)</source>
+        <translation>Ansiktsmodeller (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>correlation %1</source>
+        <translation>korrelation %1</translation>
+    </message>
+    <message>
+        <source>no stereo match</source>
+        <translation>ingen stereomatchning</translation>
+    </message>
+    <message>
+        <source>%1 of 6 features placed</source>
+        <translation>%1 av 6 punkter placerade</translation>
+    </message>
+    <message>
+        <source>Place all six features first.</source>
+        <translation>Placera först alla sex punkter.</translation>
+    </message>
+    <message>
+        <source>The model could not be built: %1</source>
+        <translation>Modellen kunde inte byggas: %1</translation>
+    </message>
+    <message>
+        <source>The model could not be saved: %1</source>
+        <translation>Modellen kunde inte sparas: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Sparade %1</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>Ansiktsmodell</translation>
+    </message>
+    <message>
+        <source>Click each feature in the left image (drag a point to adjust it). The right image shows its stereo match and correlation.</source>
+        <translation>Klicka på varje punkt i vänster bild (dra en punkt för att justera den). Höger bild visar dess stereomatchning och korrelation.</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Spara...</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Stäng</translation>
+    </message>
+</context>
+<context>
     <name>ag::ImageView</name>
     <message>
         <source>No image</source>
@@ -479,6 +558,18 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>Attention</source>
         <translation>Uppmärksamhet</translation>
+    </message>
+    <message>
+        <source>Face model</source>
+        <translation>Ansiktsmodell</translation>
+    </message>
+    <message>
+        <source>There is no stereo frame yet.</source>
+        <translation>Det finns ingen stereobild ännu.</translation>
+    </message>
+    <message>
+        <source>Face model from this frame...</source>
+        <translation>Ansiktsmodell från den här bilden...</translation>
     </message>
 </context>
 <context>

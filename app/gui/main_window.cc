@@ -1,4 +1,5 @@
 #include "app/gui/main_window.h"
+#include "widgets/face_model_dialog.h"
 
 #include <QActionGroup>
 #include <QCloseEvent>
@@ -94,6 +95,8 @@ void MainWindow::BuildActions() {
   open_scenario_->setShortcut(QKeySequence::Open);
   open_recording_ = new QAction(this);
   open_cameras_ = new QAction(this);
+  face_model_ = new QAction(this);
+  face_model_->setObjectName("face_model_action");
   quit_ = new QAction(this);
   quit_->setShortcut(QKeySequence::Quit);
   reset_view_ = new QAction(this);
@@ -111,6 +114,7 @@ void MainWindow::BuildActions() {
     if (!dir.isEmpty()) OpenRecording(dir, false);
   });
   connect(open_cameras_, &QAction::triggered, this, [this] { ChooseCameras(); });
+  connect(face_model_, &QAction::triggered, this, [this] { OpenFaceModelDialog(); });
   connect(quit_, &QAction::triggered, this, &QWidget::close);
   connect(reset_view_, &QAction::triggered, this, [this] {
     scene_->ResetView();
@@ -183,6 +187,8 @@ void MainWindow::BuildDocks() {
 void MainWindow::BuildMenus() {
   file_menu_ = menuBar()->addMenu(QString());
   file_menu_->addActions({open_scenario_, open_recording_, open_cameras_});
+  file_menu_->addSeparator();
+  file_menu_->addAction(face_model_);
   file_menu_->addSeparator();
   file_menu_->addAction(quit_);
   run_menu_ = menuBar()->addMenu(QString());
@@ -404,6 +410,21 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
+void MainWindow::OpenFaceModelDialog() {
+  // Freeze: pause, then take the frame on screen with the head's pose and zoom at its exposure.
+  controller_.Pause();
+  const auto snap = bridge_.Latest();
+  const Session* session = controller_.CurrentSession();
+  if (!snap || !session || snap->left.empty() || snap->right.empty()) {
+    QMessageBox::information(this, tr("Face model"), tr("There is no stereo frame yet."));
+    return;
+  }
+  const CameraIntrinsics k = session->Camera().AtZoom(snap->zoom);
+  const StereoCameras cameras = StereoCameras::FromHead(session->Kinematics(), snap->joints, k, k);
+  FaceModelDialog dialog(snap->left, snap->right, cameras, this);
+  dialog.exec();
+}
+
 void MainWindow::Retranslate() {
   setWindowTitle(tr("ActiveGaze"));
   plots_->setTabText(0, tr("Steady gaze"));
@@ -419,6 +440,7 @@ void MainWindow::Retranslate() {
   open_scenario_->setText(tr("Open scenario..."));
   open_recording_->setText(tr("Open recording..."));
   open_cameras_->setText(tr("Cameras..."));
+  face_model_->setText(tr("Face model from this frame..."));
   quit_->setText(tr("Quit"));
   reset_view_->setText(tr("Reset views"));
   file_menu_->setTitle(tr("&File"));

@@ -69,6 +69,7 @@ class MainWindow : public QMainWindow {
   void UpdateRunActions();
   void SourceChosen(int index);
   void ChooseCameras();
+  void OpenFaceModelDialog();
 
   QString resource_dir_;
   LanguageManager* languages_;
@@ -89,7 +90,7 @@ class MainWindow : public QMainWindow {
   LogPanel* log_;
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
-  QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
+  QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_, *face_model_,
       *quit_, *reset_view_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;

@@ -214,8 +214,7 @@ StereoFeature FaceModelDialog::MatchPoint(int f) const {
                                        mask, options.min_depth_m, options.max_depth_m, options);
   if (m.right_ncc > -1.5) {
     // Refined with the patch warped as the right camera sees a plane facing the cameras.
-    const Eigen::Vector3d mid =
-        0.5 * (cameras_.world_from_left.translation() + cameras_.world_from_right.translation());
+    const Eigen::Vector3d mid = cameras_.Midpoint();
     const StereoFeature refined =
         RefineStereoMatch(left_grey_, right_grey_, cameras_, m, (mid - m.point_m).normalized(),
                           side, mask, 2, options);

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/util/check.h"
+#include "core/util/file_io.h"
 #include "core/util/logging.h"
 
 namespace ag {
@@ -164,16 +165,8 @@ std::string ZoomCameraToYamlString(const ZoomCameraModel& model) {
 
 void WriteZoomCameraYaml(const std::string& path, const ZoomCameraModel& model) {
   const std::string text = ZoomCameraToYamlString(model);
-  // Write to a temporary file and rename, so a failed write never destroys a saved calibration.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    THROW_CHECK_MSG(out.good(), path << ": cannot write camera file");
-    out << text;
-    out.flush();
-    THROW_CHECK_MSG(out.good(), path << ": write failed");
-  }
-  THROW_CHECK_MSG(std::rename(tmp.c_str(), path.c_str()) == 0, path << ": cannot replace file");
+  // A failed write never destroys a saved calibration.
+  ReplaceTextFile(path, text, "camera file");
 }
 
 ZoomCameraModel ReadZoomCameraYaml(const std::string& path) {

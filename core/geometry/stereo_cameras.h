@@ -26,6 +26,10 @@ struct StereoCameras {
   const Eigen::Isometry3d& WorldFromCamera(Eye eye) const {
     return eye == Eye::kLeft ? world_from_left : world_from_right;
   }
+  // Midway between the two optical centres (where a person looking "at the head" looks).
+  Eigen::Vector3d Midpoint() const {
+    return 0.5 * (world_from_left.translation() + world_from_right.translation());
+  }
   // Pixel of a world point; nullopt behind the camera.
   std::optional<Eigen::Vector2d> Project(Eye eye, const Eigen::Vector3d& p_in_world) const;
   // d(pixel)/d(world point) at p, by central differences of Project (1e-5 m).

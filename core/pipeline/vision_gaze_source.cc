@@ -18,10 +18,6 @@ double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
   return a && b ? (*a - *b).norm() : 0.0;
 }
 
-Eigen::Vector3d CamerasMidpoint(const StereoCameras& c) {
-  return 0.5 * (c.world_from_left.translation() + c.world_from_right.translation());
-}
-
 }  // namespace
 
 bool VisionGazeOptions::Check() const {
@@ -53,8 +49,8 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
     return false;
   }
   // The person looks at the head while being acquired: calibrate the eyeballs on it.
-  if (!CalibrateEyeballs(&*a.model, ToGrey(left), ToGrey(right), cameras, a.world_from_model,
-                         CamerasMidpoint(cameras), options_.eyes))
+  if (!CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
+                         options_.eyes))
     AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
   tracker_.emplace(*a.model, options_.tracker);
   tracker_->StartAt(a.world_from_model);
@@ -73,21 +69,23 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
   const StereoCameras cameras = StereoCameras::FromHead(kinematics_, frame.joints, k, k);
   const double width_scale = 320.0 / k.width;
+  // Grey once: acquisition, tracking and the gaze all work on grey images.
+  const cv::Mat left = ToGrey(frame.left), right = ToGrey(frame.right);
   if (!tracker_) {
     if (frame.t_s - last_attempt_s_ >= options_.acquire_interval_s) {
       last_attempt_s_ = frame.t_s;
-      Acquire(frame.left, frame.right, cameras, &obs);
+      Acquire(left, right, cameras, &obs);
     }
   }
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
   if (tracker_ && !obs.acquired) {
-    const FaceTrackResult r = tracker_->Process(frame.left, frame.right, cameras);
+    const FaceTrackResult r = tracker_->Process(left, right, cameras);
     // A whole-face template match counts only near where the face was last tracked (a hand in
     // front of the face matches it too).
     // The template's scale steps are coarse, so its depth is too: compare directions, and keep
     // the last tracked range.
     if (r.face_guess_m && last_face_m_) {
-      const Eigen::Vector3d mid = CamerasMidpoint(cameras);
+      const Eigen::Vector3d mid = cameras.Midpoint();
       const double range = (*last_face_m_ - mid).norm();
       const Eigen::Vector3d dir = (*r.face_guess_m - mid).normalized();
       const Eigen::Vector3d guess = mid + range * dir;
@@ -105,7 +103,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   }
   if (obs.acquired) {
     // The acquisition's own pose: the tracker starts there.
-    const FaceTrackResult r = tracker_->Process(frame.left, frame.right, cameras);
+    const FaceTrackResult r = tracker_->Process(left, right, cameras);
     obs.pose_valid = r.pose_valid;
     obs.world_from_model = r.world_from_model;
     obs.reliability = r.reliability;
@@ -114,8 +112,8 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   obs.model_generation = generation_;
   if (obs.pose_valid) {
     last_face_m_ = obs.world_from_model.translation();
-    const GazeMeasurement g = MeasureGaze(ToGrey(frame.left), ToGrey(frame.right), cameras,
-                                          tracker_->Model(), obs.world_from_model, options_.eyes);
+    const GazeMeasurement g =
+        MeasureGaze(left, right, cameras, tracker_->Model(), obs.world_from_model, options_.eyes);
     obs.gaze = g;
     if (g.valid) {
       GazeSample s;
@@ -128,13 +126,13 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       pending_.push_back(smoothed);
       // Re-acquire a small model at high resolution while the person looks at the head.
       const double eye_px = OuterEyePx(cameras, tracker_->Model(), obs.world_from_model);
-      const Eigen::Vector3d to_head = (CamerasMidpoint(cameras) - g.origin_m).normalized();
+      const Eigen::Vector3d to_head = (cameras.Midpoint() - g.origin_m).normalized();
       const double off_deg =
           std::acos(std::clamp(to_head.dot(g.direction), -1.0, 1.0)) * 180.0 / M_PI;
       if (model_eye_px_ * width_scale < options_.reacquire_below_eye_px &&
           eye_px >= 1.5 * model_eye_px_ && off_deg <= options_.look_at_head_deg) {
         FaceObservation again = obs;
-        if (Acquire(frame.left, frame.right, cameras, &again)) {
+        if (Acquire(left, right, cameras, &again)) {
           obs.acquired = true;
           obs.model_generation = generation_;
         }
@@ -150,7 +148,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     GazeSample s;
     s.t_s = frame.t_s;
     s.origin_m = *face_only;
-    s.direction = (CamerasMidpoint(cameras) - *face_only).normalized();
+    s.direction = (cameras.Midpoint() - *face_only).normalized();
     s.confidence = 0.0;
     pending_.push_back(s);
   }

@@ -75,6 +75,7 @@ class VisionGazeSource : public GazeSource {
   const FaceModel* Model() const { return tracker_ ? &tracker_->Model() : nullptr; }
 
  private:
+  // Grey images.
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                FaceObservation* obs);
 

@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/vision/template_match.h"
+
 namespace ag {
 
 namespace {
@@ -71,6 +73,17 @@ PupilFix LocateEye(const cv::Mat& grey, const StereoCameras& cameras, Eye cam,
   return LocatePupil(grey, outer_px, inner_px, iris_px, options);
 }
 
+// The mean of `image` (CV_32F) over a disc of radius r about every pixel.
+cv::Mat DiscMean(const cv::Mat& image, double r) {
+  const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
+  cv::Mat disc(k, k, CV_32F, cv::Scalar(0));
+  cv::circle(disc, cv::Point(k / 2, k / 2), static_cast<int>(std::lround(r)), cv::Scalar(1), -1);
+  disc /= cv::sum(disc)[0];
+  cv::Mat mean;
+  cv::filter2D(image, mean, CV_32F, disc, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  return mean;
+}
+
 }  // namespace
 
 bool EyeGazeOptions::Check() const {
@@ -99,12 +112,7 @@ PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen:
   if (roi.width < 2 * margin + 3 || roi.height < 2 * margin + 3) return out;
   cv::Mat region;
   grey(roi).convertTo(region, CV_32F);
-  const int k = 2 * static_cast<int>(std::ceil(r)) + 1;
-  cv::Mat disc(k, k, CV_32F, cv::Scalar(0));
-  cv::circle(disc, cv::Point(k / 2, k / 2), static_cast<int>(std::lround(r)), cv::Scalar(1), -1);
-  disc /= cv::sum(disc)[0];
-  cv::Mat dark;
-  cv::filter2D(region, dark, CV_32F, disc, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  const cv::Mat dark = DiscMean(region, r);
   // The minimum inside the opening ellipse.
   double best = 1e9;
   cv::Point best_p(-1, -1);
@@ -125,10 +133,8 @@ PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen:
     return static_cast<double>(
         dark.at<float>(std::clamp(y, 0, dark.rows - 1), std::clamp(x, 0, dark.cols - 1)));
   };
-  auto peak = [](double l, double m, double h) {
-    const double den = l - 2 * m + h;
-    return den > 0 ? std::clamp(0.5 * (l - h) / den, -0.5, 0.5) : 0.0;
-  };
+  // A minimum: the parabola through the negated values.
+  auto peak = [](double l, double m, double h) { return ParabolaPeak(-l, -m, -h); };
   const double dx = peak(at(best_p.x - 1, best_p.y), best, at(best_p.x + 1, best_p.y));
   const double dy = peak(at(best_p.x, best_p.y - 1), best, at(best_p.x, best_p.y + 1));
   out.px = Eigen::Vector2d(roi.x + best_p.x + dx, roi.y + best_p.y + dy);
@@ -152,13 +158,7 @@ PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen:
   // lid covers part of the iris (looking down) the dark disc's centre drifts toward the visible
   // part, while the pupil, darker still, shows where the eye points.
   const double rp = std::max(1.0, options.pupil_fraction * iris_radius_px);
-  const int kp = 2 * static_cast<int>(std::ceil(rp)) + 1;
-  cv::Mat pdisc(kp, kp, CV_32F, cv::Scalar(0));
-  cv::circle(pdisc, cv::Point(kp / 2, kp / 2), static_cast<int>(std::lround(rp)), cv::Scalar(1),
-             -1);
-  pdisc /= cv::sum(pdisc)[0];
-  cv::Mat pdark;
-  cv::filter2D(region, pdark, CV_32F, pdisc, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  const cv::Mat pdark = DiscMean(region, rp);
   const Eigen::Vector2d c0 = out.px - Eigen::Vector2d(roi.x, roi.y);
   double pbest = 1e9;
   cv::Point pp(-1, -1);
@@ -250,12 +250,8 @@ PupilFix LocateIrisInOpening(const cv::Mat& grey, const std::vector<Eigen::Vecto
         score.at<float>(std::clamp(y, 0, score.rows - 1), std::clamp(x, 0, score.cols - 1));
     return v < -1e5f ? best : static_cast<double>(v);
   };
-  auto peak = [](double l, double m, double h) {
-    const double den = l - 2 * m + h;
-    return den < 0 ? std::clamp(0.5 * (l - h) / den, -0.5, 0.5) : 0.0;
-  };
-  const double dx = peak(at(best_c.x - 1, best_c.y), best, at(best_c.x + 1, best_c.y));
-  const double dy = peak(at(best_c.x, best_c.y - 1), best, at(best_c.x, best_c.y + 1));
+  const double dx = ParabolaPeak(at(best_c.x - 1, best_c.y), best, at(best_c.x + 1, best_c.y));
+  const double dy = ParabolaPeak(at(best_c.x, best_c.y - 1), best, at(best_c.x, best_c.y + 1));
   out.px = Eigen::Vector2d(roi.x + best_c.x + dx, roi.y + best_c.y + dy);
   out.contrast = best;
   out.found = best >= options.min_contrast;

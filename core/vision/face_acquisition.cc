@@ -74,12 +74,8 @@ StereoFeature EpipolarSearch(const cv::Mat& right_grey, const StereoCameras& cam
     y = std::clamp(y, 0, response.rows - 1);
     return static_cast<double>(response.at<float>(y, x));
   };
-  auto peak = [](double a, double b, double c) {
-    const double d = a - 2 * b + c;
-    return d < 0 ? std::clamp(0.5 * (a - c) / d, -0.5, 0.5) : 0.0;
-  };
-  const double dx = peak(at(best_p.x - 1, best_p.y), best, at(best_p.x + 1, best_p.y));
-  const double dy = peak(at(best_p.x, best_p.y - 1), best, at(best_p.x, best_p.y + 1));
+  const double dx = ParabolaPeak(at(best_p.x - 1, best_p.y), best, at(best_p.x + 1, best_p.y));
+  const double dy = ParabolaPeak(at(best_p.x, best_p.y - 1), best, at(best_p.x, best_p.y + 1));
   out.right_px = Eigen::Vector2d(roi.x + best_p.x + h + dx, roi.y + best_p.y + h + dy);
   out.right_ncc = std::min(1.0, best);
   const auto tri = cameras.Triangulate(left_px, out.right_px);
@@ -259,8 +255,7 @@ FaceAcquisition AcquireFaceModelAt(
   }
   // Two refinement passes with the patch warped by the face plane: first facing the cameras'
   // midpoint, then the plane of the model frame the first pass gives.
-  const Eigen::Vector3d cameras_mid =
-      0.5 * (cameras.world_from_left.translation() + cameras.world_from_right.translation());
+  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
   std::optional<Eigen::Isometry3d> frame;
   std::array<Eigen::Vector3d, kNumFaceFeatures> normals;
   for (int pass = 0; pass < 2; ++pass) {

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/util/check.h"
+#include "core/util/file_io.h"
 
 namespace ag {
 
@@ -203,13 +204,7 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
   fs << "]";
   const std::string text = fs.releaseAndGetString();
   const std::string tmp = yaml_path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    THROW_CHECK_MSG(out.good(), yaml_path << ": cannot write face model");
-    out << text;
-    out.flush();
-    THROW_CHECK_MSG(out.good(), yaml_path << ": write failed");
-  }
+  WriteTextFile(tmp, text, "face model", yaml_path);
   renames.emplace_back(tmp, yaml_path);
   for (const auto& [from, to] : renames)
     THROW_CHECK_MSG(std::rename(from.c_str(), to.c_str()) == 0, to << ": cannot replace file");

@@ -66,7 +66,11 @@ FaceTracker::FaceTracker(FaceModel model, FaceTrackerOptions options)
   THROW_CHECK_MSG(problem.empty(), "face tracker: invalid face model: " << problem);
   THROW_CHECK_MSG(options_.Check(), "face tracker: options out of range");
   for (const auto& f : model_.features) model_points_.push_back(f.position_m);
-  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    normals_[f] = PatchNormal(model_.features[f]);
+    const FaceFeatureModel& fm = model_.features[f];
+    masks_[f] = fm.mask.empty() ? cv::Mat(fm.patch.size(), CV_8UC1, cv::Scalar(255)) : fm.mask;
+  }
   template_eye_px_ = (model_.face_template_features_px[kLeftEyeOuter] -
                       model_.face_template_features_px[kRightEyeOuter])
                          .norm();
@@ -162,8 +166,7 @@ FaceTrackResult FaceTracker::Track(const cv::Mat& lg, const cv::Mat& rg,
     }
     std::optional<TemplateMatch> ml;
     cv::Mat mask_l;
-    const cv::Mat full_mask =
-        fm.mask.empty() ? cv::Mat(fm.patch.size(), CV_8UC1, cv::Scalar(255)) : fm.mask;
+    const cv::Mat& full_mask = masks_[f];
     for (std::size_t c = 0; c < tilts.size(); ++c) {
       const Eigen::Matrix2d a_l = *jl * rot * AxesOnPlane(fm, tilts[c]);  // left px per patch px
       if (!(std::abs(a_l.determinant()) > 1e-4)) continue;
@@ -269,8 +272,7 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
       if (cos_a > 0.1) r.face_guess_m = ray->origin + ray->direction * depth / cos_a;
     }
   }
-  const Eigen::Vector3d cameras_mid =
-      0.5 * (cameras.world_from_left.translation() + cameras.world_from_right.translation());
+  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
   const int radius = std::max(3, static_cast<int>(std::lround(0.12 * eye_px)));
   FaceAcquisitionOptions stereo;
   stereo.min_stereo_ncc = options_.min_feature_ncc;

@@ -109,6 +109,7 @@ class FaceTracker {
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> model_points_;
   std::array<Eigen::Vector3d, kNumFaceFeatures> normals_;  // per-patch plane normals, model frame
+  std::array<cv::Mat, kNumFaceFeatures> masks_;            // the patches' masks, all-255 where none
   double template_eye_px_ = 0.0;  // outer-eye distance in the face template
 };
 

@@ -15,14 +15,13 @@ namespace {
 // Windows wider than this (px) are searched coarse to fine.
 constexpr int kCoarseAbove = 4;
 
-// Vertex of the parabola through (-1, a), (0, b), (1, c), clamped to half a pixel.
+}  // namespace
+
 double ParabolaPeak(double a, double b, double c) {
   const double denom = a - 2 * b + c;
   if (!(denom < 0)) return 0.0;
   return std::clamp(0.5 * (a - c) / denom, -0.5, 0.5);
 }
-
-}  // namespace
 
 namespace {
 

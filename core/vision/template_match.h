@@ -25,6 +25,10 @@ std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& temp
                                        const Eigen::Vector2d& predicted_px, int radius_px,
                                        const cv::Mat& mask = cv::Mat());
 
+// Sub-pixel peak: the vertex offset (-0.5..0.5) of the parabola through (-1, left), (0, centre),
+// (1, right) when centre is a maximum, else 0. For a minimum pass the values negated.
+double ParabolaPeak(double left, double centre, double right);
+
 // matchTemplate's TM_CCOEFF_NORMED with an optional mask, NaN-free (flat regions score -2).
 cv::Mat CorrelationMap(const cv::Mat& image, const cv::Mat& templ, const cv::Mat& mask);
 

@@ -22,7 +22,8 @@ double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
 
 bool VisionGazeOptions::Check() const {
   return acquisition.Check() && tracker.Check() && eyes.Check() && smoothing.Check() &&
-         acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0;
+         acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0 &&
+         confirm_frames >= 1;
 }
 
 VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -97,11 +98,17 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     obs.reliability = r.reliability;
     obs.recovered = r.recovered;
     for (int f = 0; f < kNumFaceFeatures; ++f) obs.left_px[f] = r.features[f].match.left_px;
+    streak_ = r.pose_valid ? (r.recovered ? 1 : streak_ + 1) : 0;
+    if (r.pose_valid && streak_ < options_.confirm_frames) {
+      obs.pose_valid = false;
+      obs.confirming = true;
+    }
   } else if (tracker_) {
     obs.state = FaceTrackState::kTracking;
     obs.pose_valid = true;
   }
   if (obs.acquired) {
+    streak_ = options_.confirm_frames;  // a fresh model is its own confirmation
     // The acquisition's own pose: the tracker starts there.
     const FaceTrackResult r = tracker_->Process(left, right, cameras);
     obs.pose_valid = r.pose_valid;

@@ -40,6 +40,9 @@ struct VisionGazeOptions {
   // While the track is lost, the whole-face template's face position keeps the head on the face
   // only within this of where the face was last tracked.
   double face_guess_radius_m = 0.15;
+  // A track recovered after a loss counts (gaze samples, the face's position) only once it has
+  // held this many consecutive frames: a false recovery seldom survives the next frames.
+  int confirm_frames = 3;
   bool Check() const;
 };
 
@@ -50,6 +53,7 @@ struct FaceObservation {
   Eigen::Isometry3d world_from_model = Eigen::Isometry3d::Identity();
   double reliability = 0.0;
   bool recovered = false;
+  bool confirming = false;              // tracked, but not yet confirmed since a recovery
   bool acquired = false;                // a (new) model was acquired on this frame
   int model_generation = 0;             // 0: no model yet; +1 per acquisition
   std::optional<GazeMeasurement> gaze;  // raw, this frame
@@ -87,6 +91,7 @@ class VisionGazeSource : public GazeSource {
   double model_eye_px_ = 0.0;  // outer-eye distance in the image the model was cut from
   double last_attempt_s_ = -1e9;
   std::optional<Eigen::Vector3d> last_face_m_;
+  int streak_ = 0;  // consecutive tracked frames since the last loss
   int generation_ = 0;
   GazeSmoother smoother_;
   std::vector<GazeSample> pending_;

@@ -55,19 +55,76 @@ PupilFix LocateIrisInOpening(const cv::Mat& grey, const std::vector<Eigen::Vecto
 
 namespace {
 
+// The model's eye opening `eye` projected into camera `cam`; empty when it has none or a point is
+// behind the camera.
+std::vector<Eigen::Vector2d> OpeningPx(const StereoCameras& cameras, Eye cam,
+                                       const FaceModel& model,
+                                       const Eigen::Isometry3d& world_from_model, int eye) {
+  std::vector<Eigen::Vector2d> px;
+  for (const auto& p : model.eye_opening_m[eye]) {
+    const auto q = cameras.Project(cam, world_from_model * p);
+    if (!q) return {};
+    px.push_back(*q);
+  }
+  return px;
+}
+
+bool FitsModel(const FaceModel& model, int eye, const EyeGazeOptions& options) {
+  return options.use_openings && options.fit_eye_model && model.eye_opening_m[eye].size() >= 3;
+}
+
+double IrisAngle(const FaceModel& model, int eye, const EyeGazeOptions& options) {
+  return model.iris_angle_rad[eye] > 0
+             ? model.iris_angle_rad[eye]
+             : std::asin(std::min(0.95, options.iris_radius_m / options.eyeball_radius_m));
+}
+
+EyeFitOptions FitOptions(const EyeGazeOptions& options) {
+  EyeFitOptions f = options.fit;
+  f.eyeball_radius_m = options.eyeball_radius_m;
+  return f;
+}
+
+// One eye's gaze by fitting the eyeball model in both images.
+void FitEye(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras,
+            const FaceModel& model, const Eigen::Isometry3d& world_from_model, int e,
+            const EyeGazeOptions& options, EyeRay* eye) {
+  const EyeFitOptions fo = FitOptions(options);
+  std::array<EyeViewPixels, 2> traced;
+  std::vector<const EyeViewPixels*> views;
+  for (Eye cam : {Eye::kLeft, Eye::kRight}) {
+    const int k = cam == Eye::kLeft ? 0 : 1;
+    const auto px = OpeningPx(cameras, cam, model, world_from_model, e);
+    if (px.empty()) continue;
+    traced[k] = TraceEyePixels(k == 0 ? lg : rg, cameras, cam, px, eye->centre_m,
+                               fo.eyeball_radius_m, fo.inset_px);
+    views.push_back(&traced[k]);
+  }
+  const EyeFit fit =
+      FitEyeDirection(views, world_from_model.linear(), IrisAngle(model, e, options), fo);
+  if (!fit.valid) return;
+  eye->valid = true;
+  eye->direction = fit.direction;
+  eye->pupil_m = eye->centre_m + options.eyeball_radius_m * fit.direction;
+  eye->confidence = std::clamp(fit.score, 0.0, 1.0);
+  for (Eye cam : {Eye::kLeft, Eye::kRight}) {
+    const auto q = cameras.Project(cam, eye->pupil_m);
+    PupilFix& fix = eye->pupils[cam == Eye::kLeft ? 0 : 1];
+    fix.found = q.has_value();
+    if (q) fix.px = *q;
+    fix.contrast = fit.score;
+    fix.pupil = true;
+  }
+}
+
 // The iris in one image: inside the model's eye opening when it has one, else between the corners.
 PupilFix LocateEye(const cv::Mat& grey, const StereoCameras& cameras, Eye cam,
                    const FaceModel& model, const Eigen::Isometry3d& world_from_model, int eye,
                    const Eigen::Vector2d& outer_px, const Eigen::Vector2d& inner_px, double iris_px,
                    const EyeGazeOptions& options) {
-  const auto& outline = model.eye_opening_m[eye];
-  if (options.use_openings && outline.size() >= 3) {
-    std::vector<Eigen::Vector2d> px;
-    for (const auto& p : outline) {
-      const auto q = cameras.Project(cam, world_from_model * p);
-      if (!q) return {};
-      px.push_back(*q);
-    }
+  if (options.use_openings && model.eye_opening_m[eye].size() >= 3) {
+    const auto px = OpeningPx(cameras, cam, model, world_from_model, eye);
+    if (px.empty()) return {};
     return LocateIrisInOpening(grey, px, iris_px, options);
   }
   return LocatePupil(grey, outer_px, inner_px, iris_px, options);
@@ -268,6 +325,17 @@ GazeMeasurement MeasureGaze(const cv::Mat& lg, const cv::Mat& rg, const StereoCa
   for (int e = 0; e < 2; ++e) {
     EyeRay& eye = out.eyes[e];
     eye.centre_m = world_from_model * kEyes[e].Eyeball(model, e);
+    if (FitsModel(model, e, options)) {
+      // Too few pixels (a small face) or no fit: the dark-disc method below.
+      FitEye(lg, rg, cameras, model, world_from_model, e, options, &eye);
+      if (eye.valid) {
+        sum += eye.confidence * eye.direction;
+        weight += eye.confidence;
+        continue;
+      }
+      eye = EyeRay();
+      eye.centre_m = world_from_model * kEyes[e].Eyeball(model, e);
+    }
     const Eigen::Vector3d outer = world_from_model * model.features[kEyes[e].outer].position_m;
     const Eigen::Vector3d inner = world_from_model * model.features[kEyes[e].inner].position_m;
     Eigen::Vector3d eye_sum = Eigen::Vector3d::Zero(), pupil_sum = Eigen::Vector3d::Zero();
@@ -307,7 +375,29 @@ bool CalibrateEyeballs(FaceModel* model, const cv::Mat& lg, const cv::Mat& rg,
                        const StereoCameras& cameras, const Eigen::Isometry3d& world_from_model,
                        const Eigen::Vector3d& target_m, const EyeGazeOptions& options) {
   std::array<Eigen::Vector3d, 2> centres;
+  std::array<double, 2> angles = model->iris_angle_rad;
   for (int e = 0; e < 2; ++e) {
+    if (FitsModel(*model, e, options)) {
+      std::vector<EyeCalibrationInput> inputs;
+      for (Eye cam : {Eye::kLeft, Eye::kRight}) {
+        EyeCalibrationInput in;
+        in.grey = cam == Eye::kLeft ? &lg : &rg;
+        in.cam = cam;
+        in.opening_px = OpeningPx(cameras, cam, *model, world_from_model, e);
+        if (!in.opening_px.empty()) inputs.push_back(std::move(in));
+      }
+      const Eigen::Vector3d guess = world_from_model * kEyes[e].Eyeball(*model, e);
+      const double a0 = IrisAngle(*model, e, options);
+      const EyeCalibration cal =
+          CalibrateEye(inputs, cameras, guess, (target_m - guess).normalized(), 0.004,
+                       std::max(0.2, a0 - 0.15), std::min(1.0, a0 + 0.15), FitOptions(options));
+      if (cal.valid) {
+        centres[e] = cal.centre_m;
+        angles[e] = cal.iris_angle_rad;
+        continue;
+      }
+      // Too small to fit: the dark-disc calibration below.
+    }
     const Eigen::Vector3d outer = world_from_model * model->features[kEyes[e].outer].position_m;
     const Eigen::Vector3d inner = world_from_model * model->features[kEyes[e].inner].position_m;
     const Eigen::Vector3d guess = world_from_model * kEyes[e].Eyeball(*model, e);
@@ -329,6 +419,7 @@ bool CalibrateEyeballs(FaceModel* model, const cv::Mat& lg, const cv::Mat& rg,
   const Eigen::Isometry3d model_from_world = world_from_model.inverse();
   model->right_eyeball_m = model_from_world * centres[0];
   model->left_eyeball_m = model_from_world * centres[1];
+  model->iris_angle_rad = angles;
   return true;
 }
 

@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/geometry/stereo_cameras.h"
+#include "core/vision/eye_fit.h"
 #include "core/vision/face_model.h"
 
 namespace ag {
@@ -35,6 +36,10 @@ struct EyeGazeOptions {
   double pupil_fraction = 0.4;
   double pupil_contrast = 6.0;
   bool use_openings = true;  // search inside the model's eye openings when it has them
+  // With the model's eye openings: fit the eyeball model to the opening pixels (eye_fit.h)
+  // instead of locating a dark disc and casting its ray onto the sphere.
+  bool fit_eye_model = true;
+  EyeFitOptions fit;  // its eyeball_radius_m is replaced by eyeball_radius_m above
   bool Check() const;
 };
 

@@ -143,6 +143,9 @@ std::string FaceModel::Problem() const {
       if (!p.allFinite() || p.norm() > 0.2)
         return "eye opening points must be finite and within 0.2 m of the origin";
   }
+  for (double a : iris_angle_rad)
+    if (!(a == 0.0 || (a >= 0.2 && a <= 1.0)))
+      return "iris angles must be 0 (not calibrated) or 0.2-1.0 rad";
   return {};
 }
 
@@ -175,6 +178,9 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
     for (const auto& p : model.eye_opening_m[e]) fs << p.x() << p.y() << p.z();
     fs << "]";
   }
+  for (int e = 0; e < 2; ++e)
+    if (model.iris_angle_rad[e] > 0)
+      fs << (e == 0 ? "right_iris_angle_rad" : "left_iris_angle_rad") << model.iris_angle_rad[e];
   const std::string face_name = stem + "_face.png";
   write_png(model.face_template, face_name);
   fs << "face_template" << face_name;
@@ -248,6 +254,14 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
         }
         model.eye_opening_m[e].push_back(p);
       }
+    }
+    for (int e = 0; e < 2; ++e) {
+      const char* key = e == 0 ? "right_iris_angle_rad" : "left_iris_angle_rad";
+      const cv::FileNode node = root[key];
+      if (node.empty()) continue;
+      THROW_CHECK_MSG(node.isReal() || node.isInt(),
+                      yaml_path << ": field '" << key << "' must be a number");
+      model.iris_angle_rad[e] = static_cast<double>(node);
     }
     const std::string face_where = yaml_path + ": field 'face_template'";
     model.face_template =

@@ -51,6 +51,9 @@ struct FaceModel {
   // The outlines of the eye openings (the person's right, left eye; model frame, on the plane of
   // that eye's corners): where the eyeball shows between the lids. Empty: not known.
   std::array<std::vector<Eigen::Vector3d>, 2> eye_opening_m;
+  // The iris' half-angle seen from each eyeball centre (the person's right, left eye), rad, as
+  // calibrated (eye_gaze.h); 0: not calibrated (the gaze options' default is used).
+  std::array<double, 2> iris_angle_rad = {0.0, 0.0};
 
   // Sizes, finiteness, a face-like shape (outer eye corners 4-16 cm apart, mouth below the eyes).
   // Returns an empty string when valid, else what is wrong.

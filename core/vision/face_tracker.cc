@@ -79,6 +79,7 @@ FaceTracker::FaceTracker(FaceModel model, FaceTrackerOptions options)
 
 void FaceTracker::StartAt(const Eigen::Isometry3d& world_from_model) {
   pose_ = world_from_model;
+  pose_valid_once_ = true;
   for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
   state_ = FaceTrackState::kTracking;
 }
@@ -213,6 +214,7 @@ FaceTrackResult FaceTracker::Track(const cv::Mat& lg, const cv::Mat& rg,
   if (Fit(&r) && r.reliability >= options_.lost_reliability) {
     r.pose_valid = true;
     pose_ = r.world_from_model;
+    pose_valid_once_ = true;
     Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
     for (const auto& m : model_points_) {
       const auto px = cameras.Project(Eye::kLeft, pose_ * m);
@@ -273,6 +275,25 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
     }
   }
   const Eigen::Vector3d cameras_mid = cameras.Midpoint();
+  // 2a. The head seldom turns much while the face is out of sight: try tracking from the last
+  //     orientation, the face moved to where the template found it at the last range (the
+  //     template's scale steps are coarse, and the stereo search is only +-2 px).
+  if (r.face_guess_m && pose_valid_once_) {
+    const Eigen::Isometry3d last = pose_;
+    const double range = (last.translation() - cameras_mid).norm();
+    Eigen::Isometry3d resume = last;
+    resume.translation() = cameras_mid + range * (*r.face_guess_m - cameras_mid).normalized();
+    pose_ = resume;
+    state_ = FaceTrackState::kTracking;
+    FaceTrackResult tracked = Track(lg, rg, cameras);
+    if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
+      tracked.recovered = true;
+      tracked.face_guess_m = r.face_guess_m;
+      return tracked;
+    }
+    pose_ = last;
+    state_ = FaceTrackState::kSearching;
+  }
   const int radius = std::max(3, static_cast<int>(std::lround(0.12 * eye_px)));
   FaceAcquisitionOptions stereo;
   stereo.min_stereo_ncc = options_.min_feature_ncc;

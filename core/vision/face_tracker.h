@@ -107,6 +107,7 @@ class FaceTracker {
   FaceTrackerOptions options_;
   FaceTrackState state_ = FaceTrackState::kInitialising;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  bool pose_valid_once_ = false;  // pose_ has been a tracked (or given) pose
   std::vector<Eigen::Vector3d> model_points_;
   std::array<Eigen::Vector3d, kNumFaceFeatures> normals_;  // per-patch plane normals, model frame
   std::array<cv::Mat, kNumFaceFeatures> masks_;            // the patches' masks, all-255 where none

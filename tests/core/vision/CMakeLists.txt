@@ -10,5 +10,6 @@ ag_add_gtest(core/vision/face_acquisition_test SOURCES face_acquisition_test.cc
              DEPS ag_core_vision ag_core_sim)
 ag_add_gtest(core/vision/face_tracker_test SOURCES face_tracker_test.cc
              DEPS ag_core_vision ag_core_sim)
+ag_add_gtest(core/vision/eye_fit_test SOURCES eye_fit_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/eye_gaze_test SOURCES eye_gaze_test.cc DEPS ag_core_vision ag_core_sim)
 ag_add_gtest(core/vision/mono_face_tracker_test SOURCES mono_face_tracker_test.cc DEPS ag_core_vision ag_core_sim)

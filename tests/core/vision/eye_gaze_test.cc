@@ -1,6 +1,7 @@
-// Eye gaze on the simulator: pupils found inside the tracked eye openings, eyeball centres
-// calibrated while the person looks at the head, and the combined gaze direction compared with
-// the simulator's (both eyes' true directions averaged), frame by frame while the face is tracked.
+// Eye gaze on the simulator: the eyeball model fitted inside the tracked eye openings, eyeball
+// centres and iris sizes calibrated while the person looks at the head, and the combined gaze
+// direction compared with the simulator's (both eyes' true directions averaged), frame by frame
+// while the face is tracked.
 #include <algorithm>
 #include <cstdlib>
 #include <vector>
@@ -33,7 +34,8 @@ struct GazeStats {
   }
 };
 
-GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, double zoom = 3.0) {
+GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, double zoom = 3.0,
+                  const EyeGazeOptions& options = {}) {
   if (const char* z = std::getenv("AG_ZOOM")) zoom = std::atof(z);
   testing::SimFaceScene scene(scenario, zoom);
   static const FaceLandmarkDetector detector;
@@ -48,8 +50,8 @@ GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, d
   if (calibrate) {
     // At t = 0 the person looks at the head.
     EXPECT_TRUE(CalibrateEyeballs(&*a.model, ToGrey(first.images.left), ToGrey(first.images.right),
-                                  first.cameras, a.world_from_model,
-                                  scene.World().RobotHeadPoint()));
+                                  first.cameras, a.world_from_model, scene.World().RobotHeadPoint(),
+                                  options));
   }
   FaceTracker tracker(*a.model);
   tracker.StartAt(a.world_from_model);
@@ -61,7 +63,7 @@ GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, d
     ++st.frames;
     if (!r.pose_valid) continue;
     const GazeMeasurement g = MeasureGaze(ToGrey(f.images.left), ToGrey(f.images.right), f.cameras,
-                                          tracker.Model(), r.world_from_model);
+                                          tracker.Model(), r.world_from_model, options);
     if (!g.valid) continue;
     ++st.measured;
     const Eigen::Vector3d truth =
@@ -87,29 +89,38 @@ GazeStats RunGaze(const std::string& scenario, double seconds, bool calibrate, d
 
 TEST(EyeGazeTest, LookAtCupGaze) {
   // The person looks at the head for 2 s, then at the cup: the eyes turn ~30 deg down in the head
-  // and the pupil sinks half under the simulated lower lid (the simulator's eye openings do not
-  // follow the gaze as real lids do), so the visible dark disc lies above the pupil.
+  // and the iris sinks half under the simulated lower lid (the simulator's eye openings do not
+  // follow the gaze as real lids do); the eyeball-model fit only uses the visible part.
   const GazeStats st = RunGaze("look_at_cup.json", 6.0, true);
   EXPECT_GT(st.measured, st.frames * 9 / 10);
   const double at_head = st.MedianBetween(0.0, 2.0), at_cup = st.MedianBetween(2.5, 6.0);
   std::cout << "median error looking at the head " << at_head << " deg, at the cup " << at_cup
             << " deg\n";
   EXPECT_LT(at_head, 2.0);  // measured 0.5 deg; the issue asks 5
-  // Measured 14 deg: the issue's 5 deg is NOT met for this downward gaze. The bound guards it.
-  EXPECT_LT(at_cup, 16.0);
+  EXPECT_LT(at_cup, 5.0);   // measured 2.5 deg (the dark-disc method: 9.9 deg)
+}
+
+TEST(EyeGazeTest, ModelFitBeatsTheDarkDisc) {
+  // The same downward gaze with the older method (the darkest iris-sized disc in the opening,
+  // its ray cast onto the eyeball): measured 9.9 deg at the cup against the fit's 2.5 deg.
+  EyeGazeOptions disc;
+  disc.fit_eye_model = false;
+  const GazeStats old = RunGaze("look_at_cup.json", 6.0, true, 3.0, disc);
+  const GazeStats fit = RunGaze("look_at_cup.json", 6.0, true);
+  EXPECT_LT(fit.MedianBetween(2.5, 6.0) + 3.0, old.MedianBetween(2.5, 6.0));
 }
 
 TEST(EyeGazeTest, HeadPoseSweepGaze) {
   // +-30 deg yaw, +-20 deg pitch, the eyes doing a fifth of each shift; no gaze while a hand
-  // covers the face. Measured median 2.6 deg (90th percentile 10.9); the issue asks <= 5 deg.
+  // covers the face. Measured median 1.2 deg (90th percentile 5.8); the issue asks <= 5 deg.
   const GazeStats st = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_GT(st.measured, st.frames * 9 / 10);
-  EXPECT_LT(st.median_deg, 5.0);
+  EXPECT_LT(st.median_deg, 3.0);
 }
 
 TEST(EyeGazeTest, CalibrationHelps) {
-  // Eyeball centres guessed 11 mm behind the corners are ~2 mm off: measured median 7.8 deg
-  // uncalibrated, 2.6 deg calibrated.
+  // Eyeball centres guessed 11 mm behind the corners are ~2 mm off and the iris size is the
+  // default: measured median 10.8 deg uncalibrated, 1.2 deg calibrated.
   const GazeStats raw = RunGaze("head_pose_sweep.json", 16.0, false);
   const GazeStats cal = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_LT(cal.median_deg, raw.median_deg);

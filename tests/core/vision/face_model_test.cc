@@ -47,6 +47,7 @@ FaceModel SyntheticModel() {
         Eigen::Vector3d(-0.03 + 0.015 * std::cos(i), 0.005 * std::sin(i), -0.005));
   m.right_eyeball_m = Eigen::Vector3d(-0.03, 0.0, -0.015);
   m.left_eyeball_m = Eigen::Vector3d(0.03, 0.0, -0.015);
+  m.iris_angle_rad[0] = 0.5321;  // calibrated right eye; the left one not calibrated
   return m;
 }
 
@@ -120,6 +121,8 @@ TEST_F(FaceModelTest, RoundTripIsExact) {
     EXPECT_EQ((r.eye_opening_m[0][i] - m.eye_opening_m[0][i]).norm(), 0.0);
   EXPECT_TRUE(r.eye_opening_m[1].empty());
   EXPECT_EQ((r.left_eyeball_m - m.left_eyeball_m).norm(), 0.0);
+  EXPECT_EQ(r.iris_angle_rad[0], m.iris_angle_rad[0]);
+  EXPECT_EQ(r.iris_angle_rad[1], 0.0);
 }
 
 TEST_F(FaceModelTest, MissingAndCorruptFilesAreClearErrors) {
@@ -156,6 +159,12 @@ TEST_F(FaceModelTest, BadFieldsNameTheField) {
   restore();
   Edit("right_eye_opening_m: [", "right_eye_opening_m: [ 1.,");
   ExpectLoadError({"right_eye_opening_m"});
+  restore();
+  Edit("right_iris_angle_rad: 5.3210000000000002e-01", "right_iris_angle_rad: [ 1 ]");
+  ExpectLoadError({"right_iris_angle_rad"});
+  restore();
+  Edit("right_iris_angle_rad: 5.3210000000000002e-01", "right_iris_angle_rad: 3.0");
+  ExpectLoadError({"iris angles"});
   restore();
 }
 
@@ -197,6 +206,9 @@ TEST_F(FaceModelTest, InvalidModelsAreNotSaved) {
   EXPECT_FALSE(fs::exists(path_));
   m = SyntheticModel();
   m.features[kMouthLeft].patch = cv::Mat();
+  EXPECT_THROW(SaveFaceModel(m, path_), CheckError);
+  m = SyntheticModel();
+  m.iris_angle_rad[1] = NAN;
   EXPECT_THROW(SaveFaceModel(m, path_), CheckError);
 }
 

@@ -42,8 +42,9 @@ bool BehaviourOptions::Check() const {
          line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
          fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
-         joint_margin_rad >= 0 && settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 &&
-         lost_hold_s > 0 && face_zoom_eye_px >= 0 && face_zoom_eye_px < 320 && zoom_settle_tol > 0;
+         repeat_search_deg >= 0 && repeat_search_deg < 90 && joint_margin_rad >= 0 &&
+         settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 && lost_hold_s > 0 &&
+         face_zoom_eye_px >= 0 && face_zoom_eye_px < 320 && zoom_settle_tol > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -150,6 +151,17 @@ void Behaviour::StartSearch(double t) {
   AddEvent(t, "motion_onset", "to the line");
 }
 
+bool Behaviour::RepeatsLastSearch() const {
+  if (options_.repeat_search_deg <= 0 || searches_.empty()) return false;
+  const auto line = detector_.MeanLine();
+  if (!line) return false;
+  const GazeLine& last = searches_.back().line;
+  const double cos_angle =
+      line->direction_in_world.normalized().dot(last.direction_in_world.normalized());
+  return cos_angle >= std::cos(options_.repeat_search_deg * M_PI / 180.0) &&
+         (line->origin_in_world - last.origin_in_world).norm() <= 0.05;
+}
+
 void Behaviour::FinishSearch(double t, double found_d, double score) {
   SearchRecord& r = searches_.back();
   r.completed = true;
@@ -192,7 +204,10 @@ std::optional<JointState> Behaviour::GazeStep(const StereoFrame& frame,
   switch (state_) {
     case BehaviourState::kTrackHead:
     case BehaviourState::kWaitSteadyGaze: {
-      if (steady && armed_) {
+      if (steady && armed_ && RepeatsLastSearch()) {
+        armed_ = false;
+        AddEvent(t, "search_skipped", "the same fixation as the last search");
+      } else if (steady && armed_) {
         StartSearch(t);
       } else {
         Enter(

@@ -59,7 +59,12 @@ struct BehaviourOptions {
   double joint_margin_rad = 0.0087;  // targets stay this far inside the joint limits (the safety
                                      // layer's margin), so the head can always settle on them
   double first_peak_margin = 0.01;   // fast search: the nearest peak within this of the best score
-  double settle_timeout_s = 1.0;     // a move that has not settled by then counts as done
+  // A steady gaze whose mean line is within this angle of the last searched line (origins within
+  // 5 cm) is the same fixation, already searched: it is not searched again (0: always search).
+  // Gaze from the images drops out while the head looks away for a search, which ends the steady
+  // window without the person having looked elsewhere.
+  double repeat_search_deg = 5.0;
+  double settle_timeout_s = 1.0;  // a move that has not settled by then counts as done
   // Attention (Fig. 9 process A): on when a skin chart is given (empty path: no attention).
   std::string skin_chart_path;
   PersonTrackerOptions person;
@@ -77,7 +82,8 @@ struct BehaviourOptions {
 struct EngineEvent {
   double t_s = 0.0;
   std::string name;  // state:NAME, steady_gaze_on, steady_gaze_off, motion_onset, motion_done,
-                     // search_started, object_found, ik_limit, watchdog_hold, error
+                     // search_started, search_skipped, object_found, ik_limit,
+                     // watchdog_hold, error
   std::string detail;
 };
 
@@ -131,6 +137,7 @@ class Behaviour {
   bool Settled(const StereoFrame& frame);
   bool Reachable(const Eigen::Vector3d& point) const;
   void StartSearch(double t);
+  bool RepeatsLastSearch() const;
   void FinishSearch(double t, double found_d, double score);
   std::vector<double> LineDistances(double start_m, double end_m) const;
 

@@ -70,6 +70,50 @@ TEST(BehaviourTest, TracksTheHeadSearchesOnSteadyGazeShowsAndReturns) {
   }
 }
 
+// Steady on line A, a burst of gaze noise after the search (gaze from the images drops out while
+// the head looks away), steady on A again, then on line B: A is searched once, B once.
+std::vector<SearchRecord> SearchesWithANoiseBurst(double repeat_search_deg,
+                                                  std::vector<EngineEvent>* events) {
+  Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
+  world_from_base.translation() = Eigen::Vector3d(0, 1.2, 0);
+  const HeadKinematics kin(HeadGeometry::Default(), world_from_base);
+  BehaviourOptions options;
+  options.show_s = 0.5;
+  options.repeat_search_deg = repeat_search_deg;
+  Behaviour b(kin, DefaultZoomCamera(), options);
+  cv::Mat image(240, 320, CV_8UC3);
+  cv::randu(image, 0, 255);
+  StereoFrame frame;
+  frame.left = frame.right = image;
+  const Eigen::Vector3d face(0.0, 1.22, 1.15);
+  const Eigen::Vector3d a = GazeDirectionFromYawPitch(DegToRad(10), DegToRad(-40));
+  const Eigen::Vector3d c = GazeDirectionFromYawPitch(DegToRad(-25), DegToRad(-35));
+  std::optional<JointTarget> target;
+  for (int n = 0; n < 30 * 24; ++n) {
+    const double t = n / 30.0;
+    Eigen::Vector3d g = t < 11.0 ? a : c;
+    if (t >= 5.0 && t < 6.0)  // the noise burst
+      g = GazeDirectionFromYawPitch(DegToRad(n % 2 ? 40 : -20), DegToRad(n % 3 ? -10 : -60));
+    frame.index = n;
+    frame.t_s = t;
+    if (target) frame.joints = target->joints;
+    target = b.OnFrame(frame, {{t, face, g, 0.9}});
+  }
+  *events = b.Events();
+  return b.Searches();
+}
+
+TEST(BehaviourTest, TheSameFixationIsSearchedOnce) {
+  std::vector<EngineEvent> events;
+  const auto searches = SearchesWithANoiseBurst(5.0, &events);
+  ASSERT_EQ(searches.size(), 2u);
+  EXPECT_GT(searches[1].t_steady_s, 11.0);  // the second search is line B's
+  EXPECT_TRUE(std::any_of(events.begin(), events.end(),
+                          [](const EngineEvent& e) { return e.name == "search_skipped"; }));
+  // Without the rule, A is searched again after the burst.
+  EXPECT_EQ(SearchesWithANoiseBurst(0.0, &events).size(), 3u);
+}
+
 TEST(BehaviourTest, IdleWithoutGaze) {
   const HeadKinematics kin;
   Behaviour b(kin, DefaultZoomCamera(), BehaviourOptions());

@@ -1,6 +1,10 @@
 // The engine with gaze from the images (--gaze-source vision) on the simulator: the face model is
 // acquired while the person looks at the head, the face zoom comes in, the face is tracked, and
 // the report carries the face-tracking keys. Also: a bad gaze-source name is a clear error.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "core/pipeline/sim_session.h"
@@ -68,26 +72,30 @@ TEST(VisionGazeTest, RecoversAfterAHandCoversTheFace) {
   EXPECT_LT(report.face.head_translation_rmse_m, 0.008);
 }
 
-TEST(VisionGazeTest, FindsTheThreeObjectsFromTheEyes) {
-  // three_objects from the images alone: the person looks at the cup, the box, then the ball,
-  // 30-45 deg below the head. Each steady gaze starts a fast search, which zooms out and turns the
-  // head away from the face; back at the face, the track is recovered from the last orientation.
-  // Measured: 3/3 found, 2.7, 5.4 and 3.3 cm from the objects; eye gaze median 2.1 deg.
-  SimRunOptions options;
-  options.gaze_source = "vision";
-  SimSession session(
-      sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/three_objects.json"), kFace,
-      options);
-  const RunReport report = session.Run();
-  ASSERT_EQ(report.searches.size(), 3u);
-  for (const auto& s : report.searches) {
-    EXPECT_TRUE(s.found) << s.true_object_id << ": found " << s.found_object_id << ", "
-                         << s.object_error_m << " m off";
-    EXPECT_EQ(s.found_object_id, s.true_object_id);
+TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {
+  // look_at_cup and three_objects from the images alone: the person looks at the objects 30-45
+  // deg below the head. Each steady gaze starts a fast search, which zooms out and turns the head
+  // away from the face; back at the face, the track is recovered from the last orientation.
+  // Measured: look_at_cup 1/1 (1.6 cm), three_objects 3/3 (2.7, 5.4, 3.3 cm); eye gaze median
+  // 2.0 and 2.1 deg.
+  for (const auto& [name, searches] :
+       std::vector<std::pair<std::string, std::size_t>>{{"look_at_cup", 1}, {"three_objects", 3}}) {
+    SimRunOptions options;
+    options.gaze_source = "vision";
+    SimSession session(
+        sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name + ".json"), kFace,
+        options);
+    const RunReport report = session.Run();
+    ASSERT_EQ(report.searches.size(), searches) << name;
+    for (const auto& s : report.searches) {
+      EXPECT_TRUE(s.found) << name << ", " << s.true_object_id << ": found '" << s.found_object_id
+                           << "', " << s.object_error_m << " m off";
+      EXPECT_EQ(s.found_object_id, s.true_object_id) << name;
+    }
+    EXPECT_EQ(report.success_rate, 1.0) << name;
+    // The issue asks 5 deg for the eye gaze; measured 2.0-2.1.
+    EXPECT_LT(report.face.eye_gaze_median_err_deg, 5.0) << name;
   }
-  EXPECT_EQ(report.success_rate, 1.0);
-  // The issue asks 5 deg for the eye gaze; measured 2.1.
-  EXPECT_LT(report.face.eye_gaze_median_err_deg, 5.0);
 }
 
 TEST(VisionGazeTest, UnknownGazeSourceIsAnError) {

@@ -3,8 +3,9 @@
 // searched in the left image, stereo-matched in the right, the pose fitted) with and without the
 // per-patch tilt search, the recovery search (whole-face template at 10 scales, then features
 // along their epipolar lines), and the BGR-to-grey conversion of one stereo pair as the baseline
-// every frame pays anyway. One OpenCV thread (one core). The issue aims at >= 1000 frames/s for
-// the tracking step; the paper took 30 ms. Compare the rows of one run:
+// every frame pays anyway; and the eye gaze on the tracked poses, by the eyeball-model fit (the
+// default) and by the older dark-disc method. One OpenCV thread (one core). The issue aims at >=
+// 1000 frames/s for the tracking step; the paper took 30 ms. Compare the rows of one run:
 //   ./build/bench/face_track_bench --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 #include <opencv2/core/utility.hpp>
@@ -14,6 +15,7 @@
 
 #include "core/geometry/head_ik.h"
 #include "core/sim/stereo_rig.h"
+#include "core/vision/eye_gaze.h"
 #include "core/vision/face_tracker.h"
 
 namespace ag {
@@ -22,8 +24,9 @@ namespace {
 struct Sequence {
   std::vector<cv::Mat> left, right, left_bgr, right_bgr;
   std::vector<StereoCameras> cameras;
-  FaceModel model;
+  FaceModel model;  // eyeballs calibrated on frame 0 (the person looks at the head)
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> poses;  // tracked, per frame (identity where lost)
 };
 
 const Sequence& Frames() {
@@ -51,6 +54,15 @@ const Sequence& Frames() {
     if (!a.model) throw std::runtime_error("acquisition failed: " + a.error);
     out.model = *a.model;
     out.start = a.world_from_model;
+    CalibrateEyeballs(&out.model, out.left[0], out.right[0], out.cameras[0], out.start,
+                      world.RobotHeadPoint());
+    FaceTracker tracker(out.model);
+    tracker.StartAt(out.start);
+    out.poses.push_back(out.start);
+    for (std::size_t i = 1; i < out.left.size(); ++i) {
+      const FaceTrackResult r = tracker.Process(out.left[i], out.right[i], out.cameras[i]);
+      out.poses.push_back(r.pose_valid ? r.world_from_model : Eigen::Isometry3d::Identity());
+    }
     return out;
   }();
   return seq;
@@ -96,6 +108,24 @@ void BM_Recovery(benchmark::State& state) {
   state.counters["found"] = static_cast<double>(found) / state.iterations();
 }
 
+void EyeGaze(benchmark::State& state, bool fit) {
+  cv::setNumThreads(1);
+  const Sequence& seq = Frames();
+  EyeGazeOptions options;
+  options.fit_eye_model = fit;
+  std::size_t i = 0;
+  long valid = 0;
+  for (auto _ : state) {
+    const GazeMeasurement g =
+        MeasureGaze(seq.left[i], seq.right[i], seq.cameras[i], seq.model, seq.poses[i], options);
+    if (g.valid) ++valid;
+    i = (i + 1) % seq.left.size();
+  }
+  state.counters["valid"] = static_cast<double>(valid) / state.iterations();
+}
+void BM_EyeGazeModelFit(benchmark::State& state) { EyeGaze(state, true); }
+void BM_EyeGazeDarkDisc(benchmark::State& state) { EyeGaze(state, false); }
+
 void BM_GreyConversionBaseline(benchmark::State& state) {
   cv::setNumThreads(1);
   const Sequence& seq = Frames();
@@ -111,6 +141,8 @@ BENCHMARK(BM_GreyConversionBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStepNoTiltSearch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Recovery)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EyeGazeModelFit)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EyeGazeDarkDisc)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace ag

@@ -111,6 +111,10 @@
         <source>Kalman process noise</source>
         <translation>Kalman-Prozessrauschen</translation>
     </message>
+    <message>
+        <source>Same fixation within</source>
+        <translation>Gleiche Fixation innerhalb</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

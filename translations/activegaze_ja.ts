@@ -111,6 +111,10 @@
         <source>Kalman process noise</source>
         <translation>カルマン過程ノイズ</translation>
     </message>
+    <message>
+        <source>Same fixation within</source>
+        <translation>同じ注視とみなす範囲</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

@@ -111,6 +111,10 @@
         <source>Kalman process noise</source>
         <translation>Kalman-processbrus</translation>
     </message>
+    <message>
+        <source>Same fixation within</source>
+        <translation>Samma fixering inom</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

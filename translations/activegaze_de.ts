@@ -575,6 +575,14 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>Face model from this frame...</source>
         <translation>Gesichtsmodell aus diesem Bild...</translation>
     </message>
+    <message>
+        <source>Gaze from the images</source>
+        <translation>Blick aus den Bildern</translation>
+    </message>
+    <message>
+        <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
+        <translation>Das Gesicht verfolgen und den Blick in den Bildern messen statt den simulierten Blicksensor zu verwenden (öffnet das Szenario neu)</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -830,6 +838,14 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>--plot must be steady or attention</source>
         <translation>--plot muss steady oder attention sein</translation>
+    </message>
+    <message>
+        <source>Where a scenario&apos;s gaze comes from: simulated (the sensor) or vision (the images).</source>
+        <translation>Woher der Blick eines Szenarios kommt: simulated (der Sensor) oder vision (die Bilder).</translation>
+    </message>
+    <message>
+        <source>--gaze-source must be simulated or vision</source>
+        <translation>--gaze-source muss simulated oder vision sein</translation>
     </message>
 </context>
 </TS>

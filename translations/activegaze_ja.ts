@@ -575,6 +575,14 @@ or one side-by-side stream (a file or a device number):</source>
         <source>Face model from this frame...</source>
         <translation>このフレームから顔モデル...</translation>
     </message>
+    <message>
+        <source>Gaze from the images</source>
+        <translation>画像から視線を計測</translation>
+    </message>
+    <message>
+        <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
+        <translation>シミュレートされた視線センサーの代わりに、画像で顔を追跡し視線を計測します（シナリオを開き直します）</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -830,6 +838,14 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>--plot must be steady or attention</source>
         <translation>--plot は steady または attention です</translation>
+    </message>
+    <message>
+        <source>Where a scenario&apos;s gaze comes from: simulated (the sensor) or vision (the images).</source>
+        <translation>シナリオの視線の取得元: simulated（センサー）または vision（画像）。</translation>
+    </message>
+    <message>
+        <source>--gaze-source must be simulated or vision</source>
+        <translation>--gaze-source は simulated または vision でなければなりません</translation>
     </message>
 </context>
 </TS>

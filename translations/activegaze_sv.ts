@@ -575,6 +575,14 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>Face model from this frame...</source>
         <translation>Ansiktsmodell från den här bilden...</translation>
     </message>
+    <message>
+        <source>Gaze from the images</source>
+        <translation>Blick från bilderna</translation>
+    </message>
+    <message>
+        <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
+        <translation>Följ ansiktet och mät blicken i bilderna i stället för att använda den simulerade blicksensorn (öppnar scenariot på nytt)</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -830,6 +838,14 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>--plot must be steady or attention</source>
         <translation>--plot måste vara steady eller attention</translation>
+    </message>
+    <message>
+        <source>Where a scenario&apos;s gaze comes from: simulated (the sensor) or vision (the images).</source>
+        <translation>Varifrån ett scenarios blick kommer: simulated (sensorn) eller vision (bilderna).</translation>
+    </message>
+    <message>
+        <source>--gaze-source must be simulated or vision</source>
+        <translation>--gaze-source måste vara simulated eller vision</translation>
     </message>
 </context>
 </TS>

@@ -29,11 +29,12 @@ void SessionController::SetSpeed(double factor) {
 }
 
 void SessionController::OpenScenario(const QString& path) {
-  const std::string p = path.toStdString(), face = face_photo_;
+  const std::string p = path.toStdString(), face = face_photo_, gaze = gaze_source_;
   const EngineOptions options = options_;
-  Open(tr("scenario %1").arg(path), [p, face, options] {
+  Open(tr("scenario %1").arg(path), [p, face, options, gaze] {
     SimRunOptions run;
     run.engine = options;
+    run.gaze_source = gaze;
     return std::make_unique<SimSession>(sim::LoadScenario(p), face, run);
   });
 }

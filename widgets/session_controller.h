@@ -31,6 +31,10 @@ class SessionController : public QObject {
 
   void SetOptions(const EngineOptions& options) { options_ = options; }
   void SetFacePhotoPath(const std::string& path) { face_photo_ = path; }
+  // Where a simulated run's gaze comes from: "simulated" (the gaze sensor) or "vision" (the face
+  // tracker and eye gaze on the images, with the face zoom). Applies to the next scenario opened.
+  void SetGazeSource(const std::string& source) { gaze_source_ = source; }
+  const std::string& GazeSource() const { return gaze_source_; }
   void SetSpeed(double factor);
 
   // Each builds the session on a worker thread; sessionOpened or openFailed follows.
@@ -69,6 +73,7 @@ class SessionController : public QObject {
   CoreBridge* bridge_;
   EngineOptions options_;
   std::string face_photo_;
+  std::string gaze_source_ = "simulated";
   double speed_ = 1.0;
   std::shared_ptr<Session> session_;  // shared only to cross from the loading thread
   std::unique_ptr<SessionRunner> runner_;

@@ -1,6 +1,7 @@
 // `activegaze [--scenario FILE] [--recording DIR] [--screenshot OUT.png] [--quit-after SECONDS]
-//  [--language xx] [--speed X] [--layer images|skin|motion] [--plot steady|attention]`: the
-// operator GUI. With --scenario (or --recording) the run starts as soon as it is loaded;
+//  [--language xx] [--speed X] [--layer images|skin|motion] [--plot steady|attention]
+//  [--gaze-source simulated|vision]`: the operator GUI. With --scenario (or --recording) the run
+//  starts as soon as it is loaded;
 // without, the first shipped scenario (look_at_cup) is loaded, paused. --screenshot grabs the
 // whole window, every view rendered, just before quitting.
 #include <QVTKOpenGLNativeWidget.h>
@@ -66,7 +67,14 @@ int main(int argc, char** argv) {
   const QCommandLineOption plot(
       "plot", QCoreApplication::translate("main", "The plot tab shown: steady or attention."),
       "PLOT", "steady");
-  parser.addOptions({scenario, recording, screenshot, quit_after, language, speed, layer, plot});
+  const QCommandLineOption gaze_source(
+      "gaze-source",
+      QCoreApplication::translate(
+          "main",
+          "Where a scenario's gaze comes from: simulated (the sensor) or vision (the images)."),
+      "SOURCE", "simulated");
+  parser.addOptions(
+      {scenario, recording, screenshot, quit_after, language, speed, layer, plot, gaze_source});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -89,6 +97,9 @@ int main(int argc, char** argv) {
     return fail(QCoreApplication::translate("main", "--layer must be images, skin or motion"));
   if (!plots.contains(parser.value(plot)))
     return fail(QCoreApplication::translate("main", "--plot must be steady or attention"));
+  const QStringList gaze_sources{"simulated", "vision"};
+  if (!gaze_sources.contains(parser.value(gaze_source)))
+    return fail(QCoreApplication::translate("main", "--gaze-source must be simulated or vision"));
 
   QSettings settings;
   ag::LanguageManager languages;
@@ -106,6 +117,7 @@ int main(int argc, char** argv) {
   window.Stereo()->SetLayer(
       static_cast<ag::StereoView::Layer>(layers.indexOf(parser.value(layer))));
   window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
+  window.SetVisionGaze(parser.value(gaze_source) == "vision");
   window.show();
   if (parser.isSet(recording)) {
     window.OpenRecording(parser.value(recording), true);

@@ -17,6 +17,8 @@
 
 #include <cmath>
 
+#include "core/util/logging.h"
+
 namespace ag {
 namespace {
 
@@ -96,6 +98,8 @@ void MainWindow::BuildActions() {
   open_recording_ = new QAction(this);
   open_cameras_ = new QAction(this);
   face_model_ = new QAction(this);
+  vision_gaze_ = new QAction(this);
+  vision_gaze_->setCheckable(true);
   face_model_->setObjectName("face_model_action");
   quit_ = new QAction(this);
   quit_->setShortcut(QKeySequence::Quit);
@@ -115,6 +119,7 @@ void MainWindow::BuildActions() {
   });
   connect(open_cameras_, &QAction::triggered, this, [this] { ChooseCameras(); });
   connect(face_model_, &QAction::triggered, this, [this] { OpenFaceModelDialog(); });
+  connect(vision_gaze_, &QAction::toggled, this, [this](bool on) { SetVisionGaze(on); });
   connect(quit_, &QAction::triggered, this, &QWidget::close);
   connect(reset_view_, &QAction::triggered, this, [this] {
     scene_->ResetView();
@@ -193,6 +198,8 @@ void MainWindow::BuildMenus() {
   file_menu_->addAction(quit_);
   run_menu_ = menuBar()->addMenu(QString());
   run_menu_->addActions({start_, pause_, step_, stop_});
+  run_menu_->addSeparator();
+  run_menu_->addAction(vision_gaze_);
   view_menu_ = menuBar()->addMenu(QString());
   view_menu_->addAction(reset_view_);
   view_menu_->addSeparator();
@@ -306,6 +313,21 @@ void MainWindow::OpenScenario(const QString& path, bool play) {
   const int index = source_->findData(QFileInfo(path).absoluteFilePath());
   if (index >= 0) source_->setCurrentIndex(index);
   controller_.OpenScenario(path);
+}
+
+void MainWindow::SetVisionGaze(bool vision) {
+  if (vision_gaze_->isChecked() != vision) {
+    vision_gaze_->setChecked(vision);  // toggled() comes back here
+    return;
+  }
+  const std::string source = vision ? "vision" : "simulated";
+  if (controller_.GazeSource() == source) return;
+  controller_.SetGazeSource(source);
+  AG_LOG(INFO) << "gaze source: " << source;
+  // Reopen the scenario shown in the source box, if one is loaded.
+  const QString data = source_->currentData().toString();
+  if (controller_.CurrentSession() && data.endsWith(".json") && QFileInfo::exists(data))
+    OpenScenario(data, false);
 }
 
 void MainWindow::OpenRecording(const QString& dir, bool play) {
@@ -441,6 +463,10 @@ void MainWindow::Retranslate() {
   open_recording_->setText(tr("Open recording..."));
   open_cameras_->setText(tr("Cameras..."));
   face_model_->setText(tr("Face model from this frame..."));
+  vision_gaze_->setText(tr("Gaze from the images"));
+  vision_gaze_->setToolTip(
+      tr("Track the face and measure the eye gaze in the images instead of using the simulated "
+         "gaze sensor (reopens the scenario)"));
   quit_->setText(tr("Quit"));
   reset_view_->setText(tr("Reset views"));
   file_menu_->setTitle(tr("&File"));

@@ -40,6 +40,10 @@ class MainWindow : public QMainWindow {
   // Opens a scenario file; with `play` it starts as soon as it is loaded.
   void OpenScenario(const QString& path, bool play);
   void OpenRecording(const QString& dir, bool play);
+  // Gaze from the images (the face tracker) instead of the simulated gaze sensor; reopens the
+  // scenario that is loaded.
+  void SetVisionGaze(bool vision);
+  QAction* VisionGazeAction() { return vision_gaze_; }
   // Polls the engine now and renders every view (before a screenshot).
   void RefreshAll();
 
@@ -90,8 +94,8 @@ class MainWindow : public QMainWindow {
   LogPanel* log_;
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
-  QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_, *face_model_,
-      *quit_, *reset_view_;
+  QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
+      *face_model_, *quit_, *reset_view_, *vision_gaze_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
   QComboBox* source_;

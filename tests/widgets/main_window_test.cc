@@ -1,5 +1,6 @@
 // The whole window on the real engine: look_at_cup runs with the GUI up and the event loop stays
-// responsive; play, pause and step drive the run; the language menu retranslates the window.
+// responsive; play, pause and step drive the run; the gaze-source switch reopens the scenario with
+// gaze from the images; the language menu retranslates the window.
 #include <QAction>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -7,6 +8,7 @@
 #include <QTemporaryDir>
 
 #include "app/gui/main_window.h"
+#include "core/pipeline/sim_session.h"
 #include "tests/widgets/qtest_support.h"
 
 namespace ag {
@@ -82,15 +84,17 @@ class MainWindowTest : public QObject {
     feed.events = [&] { return events; };
     window_->Bridge()->SetFeed(feed);
     for (int i = 0; i < 40; ++i) {
-      auto s = testing::MakeSnapshot(i, i / 30.0, i < 20 ? BehaviourState::kTrackHead
-                                                         : BehaviourState::kSearchLine,
-                                     0.3 + 0.01 * i, 6.0 - 0.1 * i, 2.0, i >= 30);
-      s->search_line = GazeLine::FromPoints(Eigen::Vector3d(0, 0, 1.2), Eigen::Vector3d(0, -0.3, 0.6));
+      auto s = testing::MakeSnapshot(
+          i, i / 30.0, i < 20 ? BehaviourState::kTrackHead : BehaviourState::kSearchLine,
+          0.3 + 0.01 * i, 6.0 - 0.1 * i, 2.0, i >= 30);
+      s->search_line =
+          GazeLine::FromPoints(Eigen::Vector3d(0, 0, 1.2), Eigen::Vector3d(0, -0.3, 0.6));
       s->ncc_curve = {{0.3, 0.2}, {0.5, 0.7}, {0.7, 0.4}};
       s->found_points_m = {Eigen::Vector3d(0, -0.2, 0.7)};
       history.push_back(s);
     }
-    events = {{0.0, "state:TrackHead", ""}, {0.66, "state:SearchLine", ""},
+    events = {{0.0, "state:TrackHead", ""},
+              {0.66, "state:SearchLine", ""},
               {1.2, "object_found", "d = 0.50 m"}};
     window_->RefreshAll();
     QCOMPARE(window_->StateText(), StateDisplayName(BehaviourState::kSearchLine));
@@ -121,6 +125,23 @@ class MainWindowTest : public QObject {
     window_->Controller()->Stop();  // stop the motors: manual control holds the head
     QVERIFY(engine.Manual());
     QTRY_VERIFY(window_->Motors()->JogEnabled());
+  }
+
+  void TheGazeSourceSwitchReopensTheScenario() {
+    // Run > Gaze from the images: the loaded scenario is reopened with gaze from the face tracker
+    // (the report's gaze_source says which), and back.
+    auto source_of_current = [this]() -> std::string {
+      auto* sim = dynamic_cast<SimSession*>(window_->Controller()->CurrentSession());
+      return sim ? sim->Report().gaze_source : std::string();
+    };
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", false);
+    QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("simulated"), 30000);
+    QVERIFY(!window_->VisionGazeAction()->isChecked());
+    window_->VisionGazeAction()->trigger();
+    QCOMPARE(window_->Controller()->GazeSource(), std::string("vision"));
+    QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("vision"), 30000);
+    window_->VisionGazeAction()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("simulated"), 30000);
   }
 
   void TheLanguageMenuRetranslatesTheWindow() {

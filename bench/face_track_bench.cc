@@ -1,8 +1,8 @@
 // The stereo face tracker's per-frame cost at 320x240 (head_pose_sweep, zoom 3, the head fixating
 // the face; frames 1-89: still, then the start of a 30 deg turn): one tracking step (six features
 // searched in the left image, stereo-matched in the right, the pose fitted) with and without the
-// per-patch tilt search, the recovery search (whole-face template at 10 scales, then features
-// along their epipolar lines), and the BGR-to-grey conversion of one stereo pair as the baseline
+// per-patch tilt search, the recovery search (from nothing, and after a loss with the face where
+// it was), and the BGR-to-grey conversion of one stereo pair as the baseline
 // every frame pays anyway; and the eye gaze on the tracked poses, by the eyeball-model fit (the
 // default) and by the older dark-disc method. One OpenCV thread (one core). The issue aims at >=
 // 1000 frames/s for the tracking step; the paper took 30 ms. Compare the rows of one run:
@@ -95,10 +95,28 @@ void TrackStep(benchmark::State& state, double tilt_step_deg) {
 void BM_TrackStep(benchmark::State& state) { TrackStep(state, FaceTrackerOptions().tilt_step_deg); }
 void BM_TrackStepNoTiltSearch(benchmark::State& state) { TrackStep(state, 0.0); }
 
+// The recovery search from nothing (a fresh tracker: the whole-face template at 10 scales, then
+// the features along their epipolar lines), and after a loss with the face still where it was
+// last tracked (tracked again from the last pose first).
 void BM_Recovery(benchmark::State& state) {
   cv::setNumThreads(1);
   const Sequence& seq = Frames();
+  long found = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    FaceTracker tracker(seq.model);
+    state.ResumeTiming();
+    const FaceTrackResult r = tracker.Process(seq.left[10], seq.right[10], seq.cameras[10]);
+    if (r.recovered) ++found;
+  }
+  state.counters["found"] = static_cast<double>(found) / state.iterations();
+}
+
+void BM_RecoveryFromLastPose(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Sequence& seq = Frames();
   FaceTracker tracker(seq.model);
+  tracker.StartAt(seq.poses[10]);
   long found = 0;
   for (auto _ : state) {
     tracker.Lose();
@@ -141,6 +159,7 @@ BENCHMARK(BM_GreyConversionBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStepNoTiltSearch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Recovery)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RecoveryFromLastPose)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EyeGazeModelFit)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EyeGazeDarkDisc)->Unit(benchmark::kMicrosecond);
 

@@ -182,7 +182,16 @@ std::optional<JointState> Behaviour::GazeStep(const StereoFrame& frame,
   now_s_ = t;
   for (const GazeSample& g : gaze) {
     detector_.Add(g);
-    if (g.origin_m.allFinite()) face_m_ = g.origin_m;
+    // The face the head returns to after a search: taken while the head is on the face, not
+    // while it looks away (the face then lies at the edge of the wide view, where gaze from the
+    // images mistakes other things for it). A position without a gaze (confidence 0: guessed by a
+    // template, the face not tracked) only until a tracked face has been seen: a template that
+    // half matches would steer the head off the face, where it cannot be found again.
+    const bool on_face = state_ == BehaviourState::kTrackHead ||
+                         state_ == BehaviourState::kWaitSteadyGaze || AttentionStateNow();
+    if (g.confidence > 0) seen_tracked_face_ = true;
+    if (g.origin_m.allFinite() && on_face && (g.confidence > 0 || !seen_tracked_face_))
+      face_m_ = g.origin_m;
   }
   const bool steady = detector_.Status().steady;
   if (steady != steady_) {

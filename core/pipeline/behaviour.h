@@ -138,6 +138,10 @@ class Behaviour {
   bool Reachable(const Eigen::Vector3d& point) const;
   void StartSearch(double t);
   bool RepeatsLastSearch() const;
+  bool AttentionStateNow() const {
+    return state_ == BehaviourState::kIdle || state_ == BehaviourState::kAttention ||
+           state_ == BehaviourState::kTrackPerson;
+  }
   void FinishSearch(double t, double found_d, double score);
   std::vector<double> LineDistances(double start_m, double end_m) const;
 
@@ -152,7 +156,7 @@ class Behaviour {
   std::optional<JointState> target_joints_;
   std::optional<double> zoom_target_;  // the last zoom asked for
   std::optional<double> last_zdf_;
-  bool armed_ = true, steady_ = false, ik_limited_ = false;
+  bool armed_ = true, steady_ = false, ik_limited_ = false, seen_tracked_face_ = false;
   double show_until_s_ = 0.0;
   double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)

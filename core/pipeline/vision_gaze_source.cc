@@ -23,7 +23,7 @@ double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
 bool VisionGazeOptions::Check() const {
   return acquisition.Check() && tracker.Check() && eyes.Check() && smoothing.Check() &&
          acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0 &&
-         confirm_frames >= 1;
+         confirm_frames >= 1 && redetect_after_s >= 0;
 }
 
 VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -64,6 +64,27 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   return true;
 }
 
+bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCameras& cameras, FaceObservation* obs) {
+  if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
+  FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
+  if (!a.model) return false;
+  const FaceModel& old = tracker_->Model();
+  a.model->right_eyeball_m = old.right_eyeball_m;
+  a.model->left_eyeball_m = old.left_eyeball_m;
+  a.model->iris_angle_rad = old.iris_angle_rad;
+  if (!a.model->Check()) return false;
+  tracker_.emplace(*a.model, options_.tracker);
+  tracker_->StartAt(a.world_from_model);
+  model_eye_px_ = OuterEyePx(cameras, *a.model, a.world_from_model);
+  ++generation_;
+  smoother_.Reset();
+  obs->acquired = true;
+  AG_LOG(INFO) << "face found again by dlib at t = " << obs->t_s << " s (generation " << generation_
+               << ", eyeball calibration kept)";
+  return true;
+}
+
 void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   FaceObservation obs;
   obs.t_s = frame.t_s;
@@ -77,6 +98,13 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       last_attempt_s_ = frame.t_s;
       Acquire(left, right, cameras, &obs);
     }
+  }
+  // Lost for long: find the face again with dlib.
+  if (tracker_ && lost_since_s_ && options_.redetect_after_s > 0 &&
+      frame.t_s - *lost_since_s_ >= options_.redetect_after_s &&
+      frame.t_s - last_attempt_s_ >= options_.acquire_interval_s) {
+    last_attempt_s_ = frame.t_s;
+    if (Redetect(left, right, cameras, &obs)) lost_since_s_.reset();
   }
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
   if (tracker_ && !obs.acquired) {
@@ -99,16 +127,22 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     obs.recovered = r.recovered;
     for (int f = 0; f < kNumFaceFeatures; ++f) obs.left_px[f] = r.features[f].match.left_px;
     streak_ = r.pose_valid ? (r.recovered ? 1 : streak_ + 1) : 0;
+    if (!r.pose_valid && !lost_since_s_) lost_since_s_ = frame.t_s;
+    if (r.pose_valid) lost_since_s_.reset();
     if (r.pose_valid && streak_ < options_.confirm_frames) {
       obs.pose_valid = false;
       obs.confirming = true;
     }
+    if (r.pose_valid && streak_ >= options_.confirm_frames) confirmed_pose_ = r.world_from_model;
+    // Lost: a recovery that was not confirmed must not be where the next one starts from.
+    if (!r.pose_valid && confirmed_pose_) tracker_->HintLastPose(*confirmed_pose_);
   } else if (tracker_) {
     obs.state = FaceTrackState::kTracking;
     obs.pose_valid = true;
   }
   if (obs.acquired) {
     streak_ = options_.confirm_frames;  // a fresh model is its own confirmation
+    confirmed_pose_.reset();
     // The acquisition's own pose: the tracker starts there.
     const FaceTrackResult r = tracker_->Process(left, right, cameras);
     obs.pose_valid = r.pose_valid;

@@ -43,6 +43,10 @@ struct VisionGazeOptions {
   // A track recovered after a loss counts (gaze samples, the face's position) only once it has
   // held this many consecutive frames: a false recovery seldom survives the next frames.
   int confirm_frames = 3;
+  // Lost this long: dlib finds the face again and a new model is acquired from this frame, keeping
+  // the old model's eyeball calibration (the person need not look at the head; both models share
+  // the frame the eye corners define). Tried every acquire_interval_s. 0: never.
+  double redetect_after_s = 1.5;
   bool Check() const;
 };
 
@@ -80,6 +84,8 @@ class VisionGazeSource : public GazeSource {
 
  private:
   // Grey images.
+  bool Redetect(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+                FaceObservation* obs);
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                FaceObservation* obs);
 
@@ -92,6 +98,8 @@ class VisionGazeSource : public GazeSource {
   double last_attempt_s_ = -1e9;
   std::optional<Eigen::Vector3d> last_face_m_;
   int streak_ = 0;  // consecutive tracked frames since the last loss
+  std::optional<double> lost_since_s_;
+  std::optional<Eigen::Isometry3d> confirmed_pose_;  // the last confirmed tracked pose
   int generation_ = 0;
   GazeSmoother smoother_;
   std::vector<GazeSample> pending_;

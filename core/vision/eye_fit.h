@@ -23,7 +23,7 @@ struct EyeFitOptions {
   double eyeball_radius_m = 0.012;  // centre to the corneal surface (adult eyes: ~12 mm)
   // Eye rotation searched, relative to the head's forward axis (human range: about +-45 deg).
   double max_yaw_deg = 50.0, max_pitch_deg = 45.0;
-  double coarse_step_deg = 2.5;
+  double coarse_step_deg = 5.0;
   // Pixels closer than this to the opening's outline are left out (lashes and lid shadows).
   double inset_px = 0.5;
   int min_pixels = 12;      // fewer opening pixels (both cameras): not measured

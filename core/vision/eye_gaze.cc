@@ -146,7 +146,8 @@ cv::Mat DiscMean(const cv::Mat& image, double r) {
 bool EyeGazeOptions::Check() const {
   return eyeball_radius_m > 0.005 && eyeball_radius_m < 0.02 && iris_radius_m > 0.002 &&
          iris_radius_m < eyeball_radius_m && opening_width > 0 && opening_width <= 1.5 &&
-         opening_height > 0 && opening_height <= 1.0 && min_contrast >= 0 && min_eye_width_px >= 2;
+         opening_height > 0 && opening_height <= 1.0 && min_contrast >= 0 &&
+         min_eye_width_px >= 2 && fit.Check();
 }
 
 PupilFix LocatePupil(const cv::Mat& grey, const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -84,6 +84,12 @@ void FaceTracker::StartAt(const Eigen::Isometry3d& world_from_model) {
   state_ = FaceTrackState::kTracking;
 }
 
+void FaceTracker::HintLastPose(const Eigen::Isometry3d& world_from_model) {
+  if (state_ == FaceTrackState::kTracking) return;
+  pose_ = world_from_model;
+  pose_valid_once_ = true;
+}
+
 void FaceTracker::Lose() {
   if (state_ == FaceTrackState::kTracking) state_ = FaceTrackState::kSearching;
 }
@@ -234,6 +240,19 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
                                      const StereoCameras& cameras) {
   FaceTrackResult r;
   r.state = state_;
+  // 0. Where it was last tracked (or hinted): a seated person's face is usually still there when
+  //    the head comes back to it after looking away.
+  if (pose_valid_once_) {
+    const Eigen::Isometry3d last = pose_;
+    state_ = FaceTrackState::kTracking;
+    FaceTrackResult tracked = Track(lg, rg, cameras);
+    if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
+      tracked.recovered = true;
+      return tracked;
+    }
+    pose_ = last;
+    state_ = FaceTrackState::kSearching;
+  }
   // 1. The whole-face template over the left image at several scales.
   double best = -2.0, best_k = 1.0;
   cv::Point best_loc;

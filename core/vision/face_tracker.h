@@ -90,6 +90,10 @@ class FaceTracker {
   void StartAt(const Eigen::Isometry3d& world_from_model);
   // Forgets the pose: the next frame searches.
   void Lose();
+  // While searching: where the face was last known for sure (a caller that confirms recoveries
+  // over several frames hands back its last confirmed pose after a false one). The recovery
+  // takes the head's orientation from it.
+  void HintLastPose(const Eigen::Isometry3d& world_from_model);
   // One stereo frame (BGR or grey 8-bit) with the cameras at its exposure.
   FaceTrackResult Process(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras);
 

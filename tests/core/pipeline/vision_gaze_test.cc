@@ -76,8 +76,8 @@ TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {
   // look_at_cup and three_objects from the images alone: the person looks at the objects 30-45
   // deg below the head. Each steady gaze starts a fast search, which zooms out and turns the head
   // away from the face; back at the face, the track is recovered from the last orientation.
-  // Measured: look_at_cup 1/1 (1.6 cm), three_objects 3/3 (2.7, 5.4, 3.3 cm); eye gaze median
-  // 2.0 and 2.1 deg.
+  // Measured: look_at_cup 1/1 (2.9 cm), three_objects 3/3 (0.9, 3.8, 2.3 cm); eye gaze median
+  // 1.6 and 2.2 deg; back on the face 2.7 s after each search started.
   for (const auto& [name, searches] :
        std::vector<std::pair<std::string, std::size_t>>{{"look_at_cup", 1}, {"three_objects", 3}}) {
     SimRunOptions options;
@@ -93,7 +93,7 @@ TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {
       EXPECT_EQ(s.found_object_id, s.true_object_id) << name;
     }
     EXPECT_EQ(report.success_rate, 1.0) << name;
-    // The issue asks 5 deg for the eye gaze; measured 2.0-2.1.
+    // The issue asks 5 deg for the eye gaze; measured 1.6-2.2.
     EXPECT_LT(report.face.eye_gaze_median_err_deg, 5.0) << name;
   }
 }

@@ -112,7 +112,7 @@ TEST(EyeGazeTest, ModelFitBeatsTheDarkDisc) {
 
 TEST(EyeGazeTest, HeadPoseSweepGaze) {
   // +-30 deg yaw, +-20 deg pitch, the eyes doing a fifth of each shift; no gaze while a hand
-  // covers the face. Measured median 1.2 deg (90th percentile 5.8); the issue asks <= 5 deg.
+  // covers the face. Measured median 1.1 deg (90th percentile 5.6); the issue asks <= 5 deg.
   const GazeStats st = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_GT(st.measured, st.frames * 9 / 10);
   EXPECT_LT(st.median_deg, 3.0);
@@ -120,7 +120,7 @@ TEST(EyeGazeTest, HeadPoseSweepGaze) {
 
 TEST(EyeGazeTest, CalibrationHelps) {
   // Eyeball centres guessed 11 mm behind the corners are ~2 mm off and the iris size is the
-  // default: measured median 10.8 deg uncalibrated, 1.2 deg calibrated.
+  // default: measured median 10.8 deg uncalibrated, 1.1 deg calibrated.
   const GazeStats raw = RunGaze("head_pose_sweep.json", 16.0, false);
   const GazeStats cal = RunGaze("head_pose_sweep.json", 16.0, true);
   EXPECT_LT(cal.median_deg, raw.median_deg);

@@ -115,7 +115,7 @@ TEST(EyeFitTest, RecoversGazeAcrossTheRange) {
     const EyeFit fit = Fit(s, g, iris, s.centre);
     ASSERT_TRUE(fit.valid) << yaw << " " << pitch;
     // About 1 mm per pixel: the iris' rim fixes the direction to a small fraction of a pixel on
-    // the 12 mm sphere; measured 0.02-0.51 deg. 1 deg bound: the soft coverage is approximate.
+    // the 12 mm sphere; measured 0.05-0.52 deg. 1 deg bound: the soft coverage is approximate.
     std::cout << "yaw " << yaw << " pitch " << pitch << ": error " << AngleDeg(fit.direction, g)
               << " deg, score " << fit.score << "\n";
     EXPECT_LT(AngleDeg(fit.direction, g), 1.0) << "yaw " << yaw << " pitch " << pitch;

@@ -188,7 +188,7 @@ std::optional<JointState> Behaviour::GazeStep(const StereoFrame& frame,
     // template, the face not tracked) only until a tracked face has been seen: a template that
     // half matches would steer the head off the face, where it cannot be found again.
     const bool on_face = state_ == BehaviourState::kTrackHead ||
-                         state_ == BehaviourState::kWaitSteadyGaze || AttentionStateNow();
+                         state_ == BehaviourState::kWaitSteadyGaze || InAttentionState();
     if (g.confidence > 0) seen_tracked_face_ = true;
     if (g.origin_m.allFinite() && on_face && (g.confidence > 0 || !seen_tracked_face_))
       face_m_ = g.origin_m;

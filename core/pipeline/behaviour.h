@@ -138,7 +138,7 @@ class Behaviour {
   bool Reachable(const Eigen::Vector3d& point) const;
   void StartSearch(double t);
   bool RepeatsLastSearch() const;
-  bool AttentionStateNow() const {
+  bool InAttentionState() const {
     return state_ == BehaviourState::kIdle || state_ == BehaviourState::kAttention ||
            state_ == BehaviourState::kTrackPerson;
   }

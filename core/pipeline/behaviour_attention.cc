@@ -11,11 +11,6 @@ namespace {
 constexpr double kAtHomeRad = 0.0087;   // 0.5 deg: the head counts as at its default pose
 constexpr double kPresenceGapS = 0.15;  // absences this short do not restart the attention hold
 
-bool AttentionState(BehaviourState s) {
-  return s == BehaviourState::kIdle || s == BehaviourState::kAttention ||
-         s == BehaviourState::kTrackPerson;
-}
-
 }  // namespace
 
 std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
@@ -54,7 +49,7 @@ std::optional<JointTarget> Behaviour::JointStep(const StereoFrame& frame,
     if (g.origin_m.allFinite()) last_gaze_s_ = g.t_s;
   const bool gaze_live = last_gaze_s_ && t - *last_gaze_s_ <= options_.lost_hold_s;
   // Head and gaze measurements take over from motion and skin (Fig. 9 B)...
-  if (AttentionState(state_) && gaze_live) {
+  if (InAttentionState() && gaze_live) {
     if (person_) person_->ResetTracking();
     present_since_s_.reset();
     absent_since_s_.reset();
@@ -67,11 +62,11 @@ std::optional<JointTarget> Behaviour::JointStep(const StereoFrame& frame,
     Enter(BehaviourState::kIdle, t);
   }
   std::optional<JointState> q = GazeStep(frame, gaze);
-  if (AttentionState(state_) && gaze_live && face_m_) {
+  if (InAttentionState() && gaze_live && face_m_) {
     Enter(BehaviourState::kTrackHead, t);
     q = Fixate(*face_m_, t);
   }
-  if (AttentionState(state_)) return AttentionStep(frame);
+  if (InAttentionState()) return AttentionStep(frame);
   if (!q) return std::nullopt;
   JointTarget target;
   target.joints = *q;

@@ -41,6 +41,16 @@ void VisionGazeSource::SetModel(const FaceModel& model) {
   smoother_.Reset();
 }
 
+void VisionGazeSource::StartModel(const FaceModel& model, const Eigen::Isometry3d& world_from_model,
+                                  const StereoCameras& cameras, FaceObservation* obs) {
+  tracker_.emplace(model, options_.tracker);
+  tracker_->StartAt(world_from_model);
+  model_eye_px_ = OuterEyePx(cameras, model, world_from_model);
+  ++generation_;
+  smoother_.Reset();
+  obs->acquired = true;
+}
+
 bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
                                const StereoCameras& cameras, FaceObservation* obs) {
   if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
@@ -53,12 +63,7 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   if (!CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
                          options_.eyes))
     AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
-  tracker_.emplace(*a.model, options_.tracker);
-  tracker_->StartAt(a.world_from_model);
-  model_eye_px_ = OuterEyePx(cameras, *a.model, a.world_from_model);
-  ++generation_;
-  smoother_.Reset();
-  obs->acquired = true;
+  StartModel(*a.model, a.world_from_model, cameras, obs);
   AG_LOG(INFO) << "face model acquired at t = " << obs->t_s << " s (generation " << generation_
                << ", outer eye corners " << model_eye_px_ << " px apart)";
   return true;
@@ -74,12 +79,7 @@ bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
   a.model->left_eyeball_m = old.left_eyeball_m;
   a.model->iris_angle_rad = old.iris_angle_rad;
   if (!a.model->Check()) return false;
-  tracker_.emplace(*a.model, options_.tracker);
-  tracker_->StartAt(a.world_from_model);
-  model_eye_px_ = OuterEyePx(cameras, *a.model, a.world_from_model);
-  ++generation_;
-  smoother_.Reset();
-  obs->acquired = true;
+  StartModel(*a.model, a.world_from_model, cameras, obs);
   AG_LOG(INFO) << "face found again by dlib at t = " << obs->t_s << " s (generation " << generation_
                << ", eyeball calibration kept)";
   return true;

@@ -84,6 +84,9 @@ class VisionGazeSource : public GazeSource {
 
  private:
   // Grey images.
+  // A new model tracked from its acquisition pose (a new generation).
+  void StartModel(const FaceModel& model, const Eigen::Isometry3d& world_from_model,
+                  const StereoCameras& cameras, FaceObservation* obs);
   bool Redetect(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                 FaceObservation* obs);
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,

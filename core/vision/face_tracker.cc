@@ -236,6 +236,22 @@ FaceTrackResult FaceTracker::Track(const cv::Mat& lg, const cv::Mat& rg,
   return r;
 }
 
+std::optional<FaceTrackResult> FaceTracker::TryTrackFrom(const Eigen::Isometry3d& start,
+                                                         const cv::Mat& lg, const cv::Mat& rg,
+                                                         const StereoCameras& cameras) {
+  const Eigen::Isometry3d last = pose_;
+  pose_ = start;
+  state_ = FaceTrackState::kTracking;
+  FaceTrackResult tracked = Track(lg, rg, cameras);
+  if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
+    tracked.recovered = true;
+    return tracked;
+  }
+  pose_ = last;
+  state_ = FaceTrackState::kSearching;
+  return std::nullopt;
+}
+
 FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
                                      const StereoCameras& cameras) {
   FaceTrackResult r;
@@ -243,15 +259,7 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
   // 0. Where it was last tracked (or hinted): a seated person's face is usually still there when
   //    the head comes back to it after looking away.
   if (pose_valid_once_) {
-    const Eigen::Isometry3d last = pose_;
-    state_ = FaceTrackState::kTracking;
-    FaceTrackResult tracked = Track(lg, rg, cameras);
-    if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
-      tracked.recovered = true;
-      return tracked;
-    }
-    pose_ = last;
-    state_ = FaceTrackState::kSearching;
+    if (auto tracked = TryTrackFrom(pose_, lg, rg, cameras)) return *tracked;
   }
   // 1. The whole-face template over the left image at several scales.
   double best = -2.0, best_k = 1.0;
@@ -298,20 +306,13 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
   //     orientation, the face moved to where the template found it at the last range (the
   //     template's scale steps are coarse, and the stereo search is only +-2 px).
   if (r.face_guess_m && pose_valid_once_) {
-    const Eigen::Isometry3d last = pose_;
-    const double range = (last.translation() - cameras_mid).norm();
-    Eigen::Isometry3d resume = last;
+    const double range = (pose_.translation() - cameras_mid).norm();
+    Eigen::Isometry3d resume = pose_;
     resume.translation() = cameras_mid + range * (*r.face_guess_m - cameras_mid).normalized();
-    pose_ = resume;
-    state_ = FaceTrackState::kTracking;
-    FaceTrackResult tracked = Track(lg, rg, cameras);
-    if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
-      tracked.recovered = true;
-      tracked.face_guess_m = r.face_guess_m;
-      return tracked;
+    if (auto tracked = TryTrackFrom(resume, lg, rg, cameras)) {
+      tracked->face_guess_m = r.face_guess_m;
+      return *tracked;
     }
-    pose_ = last;
-    state_ = FaceTrackState::kSearching;
   }
   const int radius = std::max(3, static_cast<int>(std::lround(0.12 * eye_px)));
   FaceAcquisitionOptions stereo;

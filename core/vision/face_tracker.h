@@ -103,6 +103,10 @@ class FaceTracker {
 
  private:
   FaceTrackResult Track(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras);
+  // Tracks this frame from `start`; the result when reliable enough to resume, else nullopt with
+  // the pose and state as they were.
+  std::optional<FaceTrackResult> TryTrackFrom(const Eigen::Isometry3d& start, const cv::Mat& lg,
+                                              const cv::Mat& rg, const StereoCameras& cameras);
   FaceTrackResult Recover(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras);
   // Fits the pose to the features' matches; fills pose, weights, reliability.
   bool Fit(FaceTrackResult* result) const;

@@ -46,6 +46,13 @@ int main(int argc, char** argv) {
        [](PersonTrackerOptions* o) { o->attention.forward_backward_px = 0; }},
       {"no motion-consistent skin",
        [](PersonTrackerOptions* o) { o->attention.motion_consistent_skin = false; }},
+      {"no flow velocity", [](PersonTrackerOptions* o) { o->flow_velocity = false; }},
+      {"no flow v, lead+keep 0.05",
+       [](PersonTrackerOptions* o) {
+         o->flow_velocity = false;
+         o->lead_s = 0.05;
+         o->keep_threshold = 0.05;
+       }},
   };
   ConfigureAllocatorForImages();
   Logger::Instance().SetMinLevel(LogLevel::kError);

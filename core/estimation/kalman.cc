@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Dense>
+
 #include "core/util/check.h"
 
 namespace ag {
@@ -14,25 +16,36 @@ void ConstantVelocityKalman3::Reset(const Eigen::Vector3d& position, const Eigen
                                     double velocity_sigma) {
   THROW_CHECK_MSG(position.allFinite() && sigma.allFinite() && (sigma.array() > 0).all(),
                   "the Kalman filter needs a finite start");
-  for (int i = 0; i < 3; ++i) {
-    axes_[i].x = Eigen::Vector2d(position(i), 0.0);
-    axes_[i].p = Eigen::Vector2d(sigma(i) * sigma(i), velocity_sigma * velocity_sigma).asDiagonal();
-  }
+  x_.setZero();
+  x_.head<3>() = position;
+  p_.setZero();
+  p_.topLeftCorner<3, 3>() = sigma.cwiseAbs2().asDiagonal();
+  p_.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * velocity_sigma * velocity_sigma;
   initialised_ = true;
 }
 
 void ConstantVelocityKalman3::Predict(double dt) {
   THROW_CHECK_MSG(std::isfinite(dt) && dt >= 0, "Kalman predict needs dt >= 0");
   if (!initialised_ || dt == 0) return;
-  Eigen::Matrix2d f;
-  f << 1, dt, 0, 1;
-  Eigen::Matrix2d q;  // eq 13
-  q << dt * dt * dt * dt / 4, dt * dt * dt / 2, dt * dt * dt / 2, dt * dt;
-  q *= options_.sigma_v;
-  for (Axis& a : axes_) {
-    a.x = f * a.x;
-    a.p = f * a.p * f.transpose() + q;
-  }
+  Matrix6 f = Matrix6::Identity();
+  f.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * dt;
+  Matrix6 q;  // eq 13, per axis
+  const Eigen::Matrix3d i3 = Eigen::Matrix3d::Identity();
+  q << i3 * (dt * dt * dt * dt / 4), i3 * (dt * dt * dt / 2), i3 * (dt * dt * dt / 2), i3 * dt * dt;
+  x_ = f * x_;
+  p_ = f * p_ * f.transpose() + q * options_.sigma_v;
+}
+
+template <int M>
+void ConstantVelocityKalman3::UpdateLinear(const Eigen::Matrix<double, M, 6>& h,
+                                           const Eigen::Matrix<double, M, 1>& z,
+                                           const Eigen::Matrix<double, M, 1>& sigma) {
+  using MatrixM = Eigen::Matrix<double, M, M>;
+  const MatrixM s = h * p_ * h.transpose() + MatrixM(sigma.cwiseAbs2().asDiagonal());
+  const Eigen::Matrix<double, 6, M> k = p_ * h.transpose() * s.inverse();
+  x_ += k * (z - h * x_);
+  p_ = (Matrix6::Identity() - k * h) * p_;
+  p_ = 0.5 * (p_ + p_.transpose()).eval();  // keep it symmetric against rounding
 }
 
 bool ConstantVelocityKalman3::Update(const Eigen::Vector3d& m, const Eigen::Vector3d& sigma) {
@@ -41,34 +54,41 @@ bool ConstantVelocityKalman3::Update(const Eigen::Vector3d& m, const Eigen::Vect
     Reset(m, sigma);
     return true;
   }
-  for (int i = 0; i < 3; ++i) {  // eq 14: H = [1 0], R = sigma^2
-    Axis& a = axes_[i];
-    const double s = a.p(0, 0) + sigma(i) * sigma(i);
-    const Eigen::Vector2d k = a.p.col(0) / s;
-    a.x += k * (m(i) - a.x(0));
-    a.p = (Eigen::Matrix2d::Identity() - k * Eigen::RowVector2d(1, 0)) * a.p;
-  }
+  Eigen::Matrix<double, 3, 6> h = Eigen::Matrix<double, 3, 6>::Zero();  // eq 14: H = [I 0]
+  h.leftCols<3>().setIdentity();
+  UpdateLinear<3>(h, m, sigma);
   return true;
 }
 
-Eigen::Vector3d ConstantVelocityKalman3::Position() const {
-  return {axes_[0].x(0), axes_[1].x(0), axes_[2].x(0)};
+bool ConstantVelocityKalman3::UpdateVelocity(const Eigen::Matrix<double, 2, 3>& a,
+                                             const Eigen::Vector2d& z,
+                                             const Eigen::Vector2d& sigma) {
+  if (!initialised_ || !a.allFinite() || !z.allFinite() || !sigma.allFinite() ||
+      !(sigma.array() > 0).all())
+    return false;
+  Eigen::Matrix<double, 2, 6> h = Eigen::Matrix<double, 2, 6>::Zero();
+  h.rightCols<3>() = a;
+  UpdateLinear<2>(h, z, sigma);
+  return true;
 }
+
 void ConstantVelocityKalman3::StopMotion(double velocity_sigma_m_s) {
   THROW_CHECK_MSG(std::isfinite(velocity_sigma_m_s) && velocity_sigma_m_s > 0,
                   "a velocity deviation must be positive");
-  for (auto& a : axes_) {
-    a.x(1) = 0;
-    a.p(0, 1) = a.p(1, 0) = 0;
-    a.p(1, 1) = velocity_sigma_m_s * velocity_sigma_m_s;
-  }
+  x_.tail<3>().setZero();
+  p_.topRightCorner<3, 3>().setZero();
+  p_.bottomLeftCorner<3, 3>().setZero();
+  p_.bottomRightCorner<3, 3>() =
+      Eigen::Matrix3d::Identity() * velocity_sigma_m_s * velocity_sigma_m_s;
 }
 
-Eigen::Vector3d ConstantVelocityKalman3::Velocity() const {
-  return {axes_[0].x(1), axes_[1].x(1), axes_[2].x(1)};
-}
+Eigen::Vector3d ConstantVelocityKalman3::Position() const { return x_.head<3>(); }
+Eigen::Vector3d ConstantVelocityKalman3::Velocity() const { return x_.tail<3>(); }
 Eigen::Vector3d ConstantVelocityKalman3::PositionSigma() const {
-  return {std::sqrt(axes_[0].p(0, 0)), std::sqrt(axes_[1].p(0, 0)), std::sqrt(axes_[2].p(0, 0))};
+  return p_.diagonal().head<3>().cwiseSqrt();
+}
+Eigen::Vector3d ConstantVelocityKalman3::VelocitySigma() const {
+  return p_.diagonal().tail<3>().cwiseSqrt();
 }
 
 Eigen::Vector3d FieldOfViewMeasurementSigmas(double z, int width, int height, double fx, double fy,

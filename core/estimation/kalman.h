@@ -2,10 +2,11 @@
 // independent constant-velocity axes, process covariance Q = sigma_v [dt^4/4, dt^3/2; dt^3/2, dt^2]
 // per axis, and measurement deviations from the stereo field of view (Fig. 8): sigma_mx = w z /
 // (2 fx), sigma_my = h z / (2 fy), sigma_mz = b/4 (tan(gamma + theta) - tan(gamma - theta)) with
-// theta = atan(w / (2 fx)) and gamma = atan(2 z / b). Not thread-safe.
+// theta = atan(w / (2 fx)) and gamma = atan(2 z / b). Beside the paper's position measurements,
+// a linear measurement of the velocity (the person's image motion from the optical flow, which
+// sees only the two components across the line of sight) couples the axes: the state is kept as
+// one 6-vector with a full covariance. Not thread-safe.
 #pragma once
-
-#include <array>
 
 #include <Eigen/Core>
 
@@ -31,6 +32,10 @@ class ConstantVelocityKalman3 {
   void Predict(double dt_s);
   // Per-axis measurement standard deviations (m). A non-finite measurement is ignored (false).
   bool Update(const Eigen::Vector3d& measurement_m, const Eigen::Vector3d& sigma_m);
+  // A measurement z = A v of the velocity (m/s in, z in the rows' units) with independent
+  // deviations per row. Ignored (false) before a start, or when anything is non-finite.
+  bool UpdateVelocity(const Eigen::Matrix<double, 2, 3>& a, const Eigen::Vector2d& z,
+                      const Eigen::Vector2d& sigma);
 
   // Without measurements for a while the person has most likely stopped (a still person gives no
   // motion cue): the velocity is set to zero and its covariance to `velocity_sigma`^2, the
@@ -40,16 +45,19 @@ class ConstantVelocityKalman3 {
   Eigen::Vector3d Position() const;
   Eigen::Vector3d Velocity() const;
   Eigen::Vector3d PositionSigma() const;
+  Eigen::Vector3d VelocitySigma() const;
   // Where the filter expects the person dt ahead, without changing its state.
   Eigen::Vector3d PredictedPosition(double dt_s) const { return Position() + Velocity() * dt_s; }
 
  private:
-  struct Axis {
-    Eigen::Vector2d x = Eigen::Vector2d::Zero();  // position, velocity
-    Eigen::Matrix2d p = Eigen::Matrix2d::Identity();
-  };
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  template <int M>
+  void UpdateLinear(const Eigen::Matrix<double, M, 6>& h, const Eigen::Matrix<double, M, 1>& z,
+                    const Eigen::Matrix<double, M, 1>& sigma);
   KalmanOptions options_;
-  std::array<Axis, 3> axes_;
+  Vector6 x_ = Vector6::Zero();  // position (m), velocity (m/s)
+  Matrix6 p_ = Matrix6::Identity();
   bool initialised_ = false;
 };
 

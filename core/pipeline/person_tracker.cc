@@ -14,7 +14,7 @@ bool PersonTrackerOptions::Check() const {
          keep_threshold > 0 && keep_threshold <= attention.filter.presence_threshold &&
          max_ray_gap_m > 0 && assumed_depth_m > 0 && min_depth_m > 0 && max_depth_m > min_depth_m &&
          gate_m > 0 && regate_frames >= 1 && confirm_updates >= 0 && max_rate_rad_s > 0 &&
-         coast_s > 0;
+         coast_s > 0 && flow_radius_px > 0 && flow_sigma_floor_px > 0;
 }
 
 PersonTracker::PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
@@ -47,6 +47,40 @@ std::optional<Eigen::Vector2d> PersonTracker::Projection(const StereoFrame& fram
   auto px = k.Project(c);
   if (px && (px->x() < 0 || px->y() < 0 || px->x() >= k.width || px->y() >= k.height)) px.reset();
   return px;
+}
+
+// Each camera's target flow, px/frame with the head's rotation removed, is the image motion a
+// still camera would see: for the person at (X, Y, Z) in the camera frame, du/dt = fx (Z Vx - X Vz)
+// / Z^2 and dv/dt = fy (Z Vy - Y Vz) / Z^2, linear in the velocity relative to the camera (its
+// centre moves as the head turns). Measured at the Kalman position, after the position update.
+void PersonTracker::UpdateVelocityFromFlow(const StereoFrame& frame, const CameraIntrinsics& k) {
+  if (!options_.flow_velocity || !previous_ || !kalman_.Initialised()) return;
+  const double dt = frame.t_s - previous_->t_s;
+  if (!(dt > 0)) return;
+  const double scale = k.width / 320.0;
+  for (int e = 0; e < 2; ++e) {
+    const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
+    const AttentionEstimate& estimate = e == 0 ? track_.left : track_.right;
+    const AttentionTracker& tracker = e == 0 ? *left_ : *right_;
+    const auto flow = tracker.FlowAt(estimate.centroid_px, options_.flow_radius_px * scale);
+    if (!flow) continue;
+    const Eigen::Isometry3d world_from_camera = kinematics_.WorldFromCamera(frame.joints, eye);
+    const Eigen::Vector3d p = world_from_camera.inverse() * kalman_.Position();
+    if (!(p.z() > options_.min_depth_m)) continue;
+    Eigen::Matrix<double, 2, 3> image_from_velocity;
+    image_from_velocity << k.fx / p.z(), 0, -k.fx * p.x() / (p.z() * p.z()), 0, k.fy / p.z(),
+        -k.fy * p.y() / (p.z() * p.z());
+    const Eigen::Matrix<double, 2, 3> a =
+        image_from_velocity * world_from_camera.rotation().transpose();
+    const Eigen::Vector3d camera_velocity =
+        (world_from_camera.translation() -
+         kinematics_.WorldFromCamera(previous_->joints, eye).translation()) /
+        dt;
+    const double floor = options_.flow_sigma_floor_px * scale;
+    const Eigen::Vector2d sigma_px(std::sqrt(flow->covariance(0, 0) + floor * floor),
+                                   std::sqrt(flow->covariance(1, 1) + floor * floor));
+    kalman_.UpdateVelocity(a, flow->flow_px / dt + a * camera_velocity, sigma_px / dt);
+  }
 }
 
 void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
@@ -92,15 +126,23 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   track_.right_skin = right_->SkinGrid().clone();
   track_.left_motion = motion_grid(left_->Flow());
   track_.right_motion = motion_grid(right_->Flow());
+  track_.raw_m.reset();
+  if (tracking) Estimate(frame, k);
   StereoFrame header;
   header.t_s = frame.t_s;
   header.joints = frame.joints;
   header.zoom = frame.zoom;
   previous_ = header;
+}
 
-  track_.raw_m.reset();
-  if (!tracking) return;
-  if (track_.left.p_o > options_.keep_threshold && track_.right.p_o > options_.keep_threshold) {
+// The 3-D measurement, the Kalman filter and, before a fix, the bearing.
+void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k) {
+  // Weak evidence (a still person: skin only) counts once the filter is confirmed on someone; a
+  // first fix needs a person in both cameras.
+  const double needed = kalman_.Initialised() && updates_ >= options_.confirm_updates
+                            ? options_.keep_threshold
+                            : options_.attention.filter.presence_threshold;
+  if (track_.left.p_o > needed && track_.right.p_o > needed) {
     const auto p = TriangulateStereo(kinematics_, frame.joints, k, k, track_.left.centroid_px,
                                      track_.right.centroid_px);
     if (p && p->max_ray_distance_m <= options_.max_ray_gap_m) {
@@ -144,6 +186,7 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
         FieldOfViewMeasurementSigmas(depth, k.width, k.height, k.fx, k.fy, baseline);
     kalman_.Update(*track_.raw_m, sigma);
     ++updates_;
+    UpdateVelocityFromFlow(frame, k);
   }
   if (kalman_.Initialised() && frame.t_s - last_measurement_t_s_ > options_.coast_s)
     kalman_.StopMotion();

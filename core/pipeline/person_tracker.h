@@ -2,11 +2,12 @@
 // the attention pipeline in each camera (flow with the head's own motion removed, skin colour,
 // particle filter), the person's 3-D position from the two centroids, the Kalman filter (eq 13-14,
 // in the world frame, where a walking person does move at a constant velocity; the paper's O_t
-// turns with the head), and the controllers of section 3.4: pan and tilt velocity commands
-// proportional to the angle between the head's line of sight and the person (the paper's
-// atan(x/z), atan(y/z)), plus a feed-forward of the person's angular velocity from the Kalman
-// velocity, and the vergence position for the person's depth. Driven by the behaviour, one frame
-// at a time; not thread-safe.
+// turns with the head) with, beside the positions, the person's own image motion from the flow as
+// a measurement of the velocity across each camera's line of sight, and the controllers of
+// section 3.4: pan and tilt velocity commands proportional to the angle between the head's line
+// of sight and the person (the paper's atan(x/z), atan(y/z)), plus a feed-forward of the person's
+// angular velocity from the Kalman velocity, and the vergence position for the person's depth.
+// Driven by the behaviour, one frame at a time; not thread-safe.
 #pragma once
 
 #include <memory>
@@ -26,11 +27,17 @@ struct PersonTrackerOptions {
   KalmanOptions kalman;
   double gain_per_s = 6.0;   // pan/tilt rate = gain * angle error (1/s)
   bool feed_forward = true;  // add the person's angular velocity (Kalman)
-  double lead_s = 0.05;      // aim where the Kalman filter expects the person this far ahead
-  // While tracking, a camera's centroid is used down to this p_o (hysteresis below the presence
-  // threshold): a person who stops walking gives no motion, only skin (eq 10: 0.1 per particle on
-  // skin), and the 3-D gate keeps the measurement on them.
-  double keep_threshold = 0.05;
+  // Aim where the Kalman filter expects the person this far ahead of the frame: the latency from
+  // exposure to the command taking effect. Stepped mode has none (0.05 put the head 6 px ahead of
+  // a 3 km/h walker at 2 m once the flow gave the filter the right velocity); in real time set it
+  // to the measured frame-to-command latency.
+  double lead_s = 0.0;
+  // Once the filter is confirmed on someone, a camera's centroid is used down to this p_o
+  // (hysteresis below the presence threshold): a person who stops walking gives no motion, only
+  // skin (eq 10: 0.1 per particle on skin, at most; measured 0.04-0.05 for a still person at 2 m,
+  // whose face does not hold all the particles), and the 3-D gate keeps the measurement on them.
+  // Before, both cameras need p_o above the presence threshold.
+  double keep_threshold = 0.03;
   double max_ray_gap_m = 0.15;  // left and right centroids must triangulate within this
   double min_depth_m = 0.3, max_depth_m = 8.0;  // plausible distances of a person
   double gate_m = 0.6;          // a 3-D measurement this far from the Kalman prediction is rejected
@@ -40,8 +47,14 @@ struct PersonTrackerOptions {
   double max_rate_rad_s = 1.0;  // pan/tilt rate commands are clamped to this: fast turns leave
                                 // ego-motion residue that looks like a person
   double assumed_depth_m = 2.0;  // one camera sees the person: aim along its ray at this depth
-  double coast_s = 0.3;          // without an accepted measurement this long, the head holds still
-                                 // and the Kalman velocity is zeroed (the person has stopped)
+  // The person's own image motion (the object flow over the skin around each centroid) as a
+  // measurement of the Kalman velocity across the line of sight: a position-only filter learns a
+  // start or a stop from a few frames of noisy positions and overshoots; the flow says it at once.
+  bool flow_velocity = true;
+  double flow_radius_px = 12.0;      // the neighbourhood of the centroid (at 320 px; scaled)
+  double flow_sigma_floor_px = 0.3;  // px/frame (at 320 px): a body is not rigid
+  double coast_s = 0.3;  // without an accepted measurement this long, the head holds still
+                         // and the Kalman velocity is zeroed (the person has stopped)
   bool Check() const;
 };
 
@@ -86,6 +99,8 @@ class PersonTracker {
   std::optional<Eigen::Vector2d> Projection(const StereoFrame& frame, const CameraIntrinsics& k,
                                             Eye eye, const Eigen::Vector3d& world) const;
   ConstantVelocityKalman3 kalman_;
+  void Estimate(const StereoFrame& frame, const CameraIntrinsics& k);
+  void UpdateVelocityFromFlow(const StereoFrame& frame, const CameraIntrinsics& k);
   std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
   double last_kalman_t_s_ = 0.0;
   double last_measurement_t_s_ = -1e9;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
 #include "core/util/check.h"
@@ -27,6 +28,7 @@ AttentionTracker::AttentionTracker(int width, int height, SkinChart chart,
 void AttentionTracker::Reset() {
   previous_.release();
   previous_skin_.release();
+  has_flow_ = false;
   filter_.Reset();
 }
 
@@ -55,6 +57,49 @@ void AttentionTracker::MotionConsistentSkin(const cv::Mat& skin_map) {
     }
 }
 
+std::optional<TargetFlow> AttentionTracker::FlowAt(const Eigen::Vector2d& centre, double radius,
+                                                   double min_support) const {
+  if (!has_flow_ || skin_grid_.rows != flow_.rows || skin_grid_.cols != flow_.cols ||
+      !centre.allFinite() || !(radius > 0))
+    return std::nullopt;
+  const double outlier_px = 1.0 * width_ / 320.0;
+  std::optional<Eigen::Vector2d> first;
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+    double support = 0;
+    const double s = flow_.spacing_px, reach = 3 * radius;
+    const int c0 = std::max(0, static_cast<int>((centre.x() - reach) / s) - 1);
+    const int c1 = std::min(flow_.cols, static_cast<int>((centre.x() + reach) / s) + 2);
+    const int r0 = std::max(0, static_cast<int>((centre.y() - reach) / s) - 1);
+    const int r1 = std::min(flow_.rows, static_cast<int>((centre.y() + reach) / s) + 2);
+    for (int r = r0; r < r1; ++r)
+      for (int c = c0; c < c1; ++c) {
+        const FlowPatch& p = flow_.At(c, r);
+        const double d2 = (p.centre_px - centre).squaredNorm();
+        if (d2 > reach * reach) continue;
+        const double skin = skin_grid_.at<float>(r, c);
+        if (!(skin >= 0.5)) continue;  // more likely skin than not (grey is 0.2 in the chart)
+        const double w = skin * std::exp(-0.5 * d2 / (radius * radius));
+        if (!(w > 0.05) || !p.flow_px.allFinite() || !p.covariance.allFinite()) continue;
+        if (first && (p.flow_px - *first).norm() > outlier_px) continue;
+        const Eigen::Matrix2d cell = w * p.covariance.inverse();
+        if (!cell.allFinite()) continue;
+        information += cell;
+        weighted += cell * p.flow_px;
+        support += w;
+      }
+    if (support < min_support || std::abs(information.determinant()) < 1e-12) return std::nullopt;
+    TargetFlow out;
+    out.covariance = information.inverse();
+    out.flow_px = out.covariance * weighted;
+    out.support = support;
+    if (pass == 1) return out;
+    first = out.flow_px;
+  }
+  return std::nullopt;
+}
+
 AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
                                             const std::optional<CameraMotion>& motion,
                                             const std::optional<Eigen::Vector2d>& focus_px) {
@@ -68,6 +113,7 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
     flow_ = ComputeBayesianFlow(frame, frame, options_.flow);
     for (FlowPatch& p : flow_.patches) p.p_m = 0.0;
     motion_ = flow_;
+    has_flow_ = false;
   } else {
     // The image flow from the previous frame moves the particles (eq 9: where the pixel under a
     // particle goes, the head's own motion included).
@@ -87,6 +133,7 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
       flow_ = motion_;
     }
     if (options_.motion_consistent_skin) MotionConsistentSkin(skin_map);
+    has_flow_ = true;
     if (motion && options_.compensate_ego_motion) {
       CompensateEgoMotion(motion->intrinsics, motion->omega_camera, motion->dt_s, options_.k_v,
                           options_.v_min_px * scale, &flow_);

@@ -43,6 +43,13 @@ struct CameraMotion {
   double dt_s = 1.0 / 30;
 };
 
+// The image motion of a tracked target (the object flow, ego-motion removed) around a point.
+struct TargetFlow {
+  Eigen::Vector2d flow_px = Eigen::Vector2d::Zero();         // px per frame
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // of the mean, px^2
+  double support = 0.0;  // the cells' skin weight that went into it (cells)
+};
+
 class AttentionTracker {
  public:
   AttentionTracker(int width, int height, SkinChart chart, const AttentionOptions& options = {});
@@ -55,6 +62,14 @@ class AttentionTracker {
 
   // The object flow on the new frame's grid (ego-motion removed; p_m is the motion evidence).
   const FlowField& Flow() const { return flow_; }
+  // The target's own image motion on the last frame: the information-weighted mean of the object
+  // flow over the skin cells (p_s >= 0.5) near `centre_px` (Gaussian falloff of sigma
+  // `radius_px`, to 3 sigma), after dropping cells more than 1 px (at 320 px; scaled) off a first
+  // mean. Still skin gives zero flow, which the motion evidence (p_m, gated by v_min) cannot say:
+  // this is how a tracker learns at once that a walker stopped, or how fast one started. nullopt
+  // without a flow yet or with less than `min_support` cells of skin.
+  std::optional<TargetFlow> FlowAt(const Eigen::Vector2d& centre_px, double radius_px,
+                                   double min_support = 3.0) const;
   const cv::Mat& SkinGrid() const { return skin_grid_; }
   const AttentionFilter& Filter() const { return filter_; }
   SkinChart& Chart() { return chart_; }
@@ -70,6 +85,7 @@ class AttentionTracker {
   cv::Mat previous_, previous_skin_;
   FlowField flow_, motion_;
   cv::Mat skin_grid_;
+  bool has_flow_ = false;  // flow_ is a real flow between two frames
 };
 
 }  // namespace ag

@@ -1,5 +1,6 @@
 // The three-axis constant-velocity Kalman filter matches a textbook 6-state Kalman filter written
-// out with full matrices, smooths a noisy straight walk, and follows the paper's Fig. 8 sigmas.
+// out with full matrices (position and velocity measurements), smooths a noisy straight walk, and
+// follows the paper's Fig. 8 sigmas.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -107,6 +108,66 @@ TEST(KalmanTest, StopMotionHoldsThePosition) {
   kf.Predict(1.0);
   EXPECT_LT((kf.Position() - at).norm(), 1e-12);
   EXPECT_THROW(kf.StopMotion(0.0), CheckError);
+}
+
+// A velocity measurement z = A v (the flow across a camera's line of sight) against the textbook
+// update with full matrices, from a state with cross-axis covariance; and its use: with a wide
+// position deviation (Fig. 8: half the field of view) the walk's velocity comes from the flow
+// at once, where positions alone take many frames.
+TEST(KalmanTest, VelocityMeasurementMatchesAFullMatrixReference) {
+  ConstantVelocityKalman3 kf(KalmanOptions{2.0});
+  kf.Reset(Eigen::Vector3d(0.2, 1.5, 2.0), Eigen::Vector3d(0.5, 0.4, 0.3), 1.0);
+  // Reference state in the same order: [x y z vx vy vz].
+  Eigen::Matrix<double, 6, 1> x;
+  x << 0.2, 1.5, 2.0, 0, 0, 0;
+  Eigen::Matrix<double, 6, 6> p = Eigen::Matrix<double, 6, 6>::Zero();
+  p.diagonal() << 0.25, 0.16, 0.09, 1, 1, 1;
+  const double pan = 0.5;  // a camera turned 0.5 rad: its x axis mixes world x and z
+  Eigen::Matrix<double, 2, 3> a;
+  a << 140 * std::cos(pan), 0, -140 * std::sin(pan), 0, 140, 0;  // px/s per m/s
+  const Eigen::Vector3d truth(0.83, 0.0, 0.1);
+  for (int step = 0; step < 20; ++step) {
+    const double dt = 1.0 / 30;
+    Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Identity(), q;
+    f.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * dt;
+    const Eigen::Matrix3d i3 = Eigen::Matrix3d::Identity();
+    q << i3 * std::pow(dt, 4) / 4, i3 * std::pow(dt, 3) / 2, i3 * std::pow(dt, 3) / 2, i3 * dt * dt;
+    x = f * x;
+    p = f * p * f.transpose() + 2.0 * q;
+    kf.Predict(dt);
+    // A position measurement first (cross terms appear), then the velocity.
+    const Eigen::Vector3d m(0.2 + 0.83 * dt * step, 1.5, 2.0 + 0.1 * dt * step), sm(0.5, 0.4, 0.3);
+    Eigen::Matrix<double, 3, 6> hp = Eigen::Matrix<double, 3, 6>::Zero();
+    hp.leftCols<3>().setIdentity();
+    Eigen::Matrix3d rp = sm.cwiseAbs2().asDiagonal();
+    Eigen::Matrix<double, 6, 3> kp = p * hp.transpose() * (hp * p * hp.transpose() + rp).inverse();
+    x += kp * (m - hp * x);
+    p = (Eigen::Matrix<double, 6, 6>::Identity() - kp * hp) * p;
+    ASSERT_TRUE(kf.Update(m, sm));
+    const Eigen::Vector2d z = a * truth, sz(9.0, 9.0);
+    Eigen::Matrix<double, 2, 6> hv = Eigen::Matrix<double, 2, 6>::Zero();
+    hv.rightCols<3>() = a;
+    Eigen::Matrix2d rv = sz.cwiseAbs2().asDiagonal();
+    Eigen::Matrix<double, 6, 2> kv = p * hv.transpose() * (hv * p * hv.transpose() + rv).inverse();
+    x += kv * (z - hv * x);
+    p = (Eigen::Matrix<double, 6, 6>::Identity() - kv * hv) * p;
+    ASSERT_TRUE(kf.UpdateVelocity(a, z, sz));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(kf.Position()(i), x(i), 1e-9);
+      EXPECT_NEAR(kf.Velocity()(i), x(3 + i), 1e-9);
+      EXPECT_NEAR(kf.VelocitySigma()(i), std::sqrt(p(3 + i, 3 + i)), 1e-9);
+    }
+    if (step == 0) {
+      // One frame: the velocity across this camera's line of sight is known to 9/140 m/s, along
+      // it only from the (wide) positions.
+      const Eigen::Vector3d across(std::cos(pan), 0, -std::sin(pan));
+      EXPECT_NEAR(kf.Velocity().dot(across), truth.dot(across), 0.1);
+    }
+  }
+  EXPECT_FALSE(kf.UpdateVelocity(a, Eigen::Vector2d(std::nan(""), 0), Eigen::Vector2d(1, 1)));
+  EXPECT_FALSE(kf.UpdateVelocity(a, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1)));
+  ConstantVelocityKalman3 fresh;
+  EXPECT_FALSE(fresh.UpdateVelocity(a, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));
 }
 
 TEST(KalmanTest, FieldOfViewSigmasFollowFig8) {

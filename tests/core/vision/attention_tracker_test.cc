@@ -80,5 +80,34 @@ TEST(AttentionTrackerTest, AMovingSkinObjectIsAPerson) {
   EXPECT_GT(full, 0.1);
 }
 
+// The target's own image motion around a point (what the person tracker gives its Kalman filter
+// as a velocity measurement): a skin disc moving 5 px per frame, the same disc standing still
+// (zero, where the motion evidence p_m only says "nothing"), and no skin at all.
+TEST(AttentionTrackerTest, FlowAtGivesTheTargetsImageMotion) {
+  const SkinChart chart = SkinChart::Load(std::string(AG_RESOURCE_DIR) + "/skin/skin_chart.yml");
+  const cv::Mat wall = Texture(320, 240, kGreyBgr, 0.3, 3);
+  const cv::Mat hand = Texture(320, 240, kSkinBgr, 0.15, 4);
+  AttentionTracker moving(320, 240, chart), still(320, 240, chart);
+  EXPECT_FALSE(moving.FlowAt(Eigen::Vector2d(90, 120), 12).has_value());  // no flow yet
+  for (int i = 0; i < 6; ++i) {
+    moving.Process(Frame(wall, hand, i));
+    still.Process(Frame(wall, hand, 0));
+  }
+  const auto m = moving.FlowAt(Eigen::Vector2d(90 + 5 * 5, 120), 12);
+  const auto s = still.FlowAt(Eigen::Vector2d(90, 120), 12);
+  ASSERT_TRUE(m.has_value());
+  ASSERT_TRUE(s.has_value());
+  std::printf("moving (%.3f, %.3f) px/frame, support %.1f; still (%.3f, %.3f)\n", m->flow_px.x(),
+              m->flow_px.y(), m->support, s->flow_px.x(), s->flow_px.y());
+  // Sub-pixel: the Bayesian flow's prior pulls a 5 px move in a little; 0.3 px is 6%.
+  EXPECT_NEAR(m->flow_px.x(), 5.0, 0.3);
+  EXPECT_NEAR(m->flow_px.y(), 0.0, 0.3);
+  EXPECT_LT(s->flow_px.norm(), 0.1);
+  EXPECT_GT(m->support, 3.0);
+  EXPECT_TRUE((m->covariance.diagonal().array() > 0).all());
+  // The grey wall, away from the disc: no skin, no measurement.
+  EXPECT_FALSE(moving.FlowAt(Eigen::Vector2d(260, 40), 12).has_value());
+}
+
 }  // namespace
 }  // namespace ag

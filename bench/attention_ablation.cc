@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
       {"no motion-consistent skin",
        [](PersonTrackerOptions* o) { o->attention.motion_consistent_skin = false; }},
       {"no flow velocity", [](PersonTrackerOptions* o) { o->flow_velocity = false; }},
+      {"no still-skin background",
+       [](PersonTrackerOptions* o) { o->attention.background_skin_frames = 0; }},
       {"no flow v, lead+keep 0.05",
        [](PersonTrackerOptions* o) {
          o->flow_velocity = false;

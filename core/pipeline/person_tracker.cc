@@ -109,6 +109,12 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
     focus[0] = Projection(frame, k, Eye::kLeft, expected);
     focus[1] = Projection(frame, k, Eye::kRight, expected);
   }
+  // Nothing tracked and the head still since the last frame: the still skin is background.
+  const bool still =
+      !tracking && previous_ &&
+      (frame.joints.AsVector() - previous_->joints.AsVector()).cwiseAbs().maxCoeff() < 1e-5;
+  left_->SetStillBackground(still);
+  right_->SetStillBackground(still);
   track_.left = left_->Process(frame.left, motion[0], focus[0]);
   track_.right = right_->Process(frame.right, motion[1], focus[1]);
   track_.left_particles.clear();

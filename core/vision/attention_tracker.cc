@@ -12,7 +12,8 @@ namespace ag {
 
 bool AttentionOptions::Check() const {
   return flow.Check() && filter.Check() && std::isfinite(k_v) && v_min_px >= 0 &&
-         std::isfinite(forward_backward_px) && forward_backward_px >= 0;
+         std::isfinite(forward_backward_px) && forward_backward_px >= 0 &&
+         std::isfinite(background_skin_frames) && background_skin_frames >= 0;
 }
 
 AttentionTracker::AttentionTracker(int width, int height, SkinChart chart,
@@ -29,6 +30,8 @@ void AttentionTracker::Reset() {
   previous_.release();
   previous_skin_.release();
   has_flow_ = false;
+  background_skin_.release();
+  background_frames_.release();
   filter_.Reset();
 }
 
@@ -54,6 +57,37 @@ void AttentionTracker::MotionConsistentSkin(const cv::Mat& skin_map) {
           ++n;
         }
       skin_grid_.at<float>(r, c) = n > 0 ? static_cast<float>(sum / n) : 0.0f;
+    }
+}
+
+void AttentionTracker::SetStillBackground(bool still) {
+  if (!still) {
+    background_skin_.release();
+    background_frames_.release();
+  }
+  still_background_ = still;
+}
+
+// Each cell with no motion evidence on a real flow adds its skin to the cell's running mean (1/n
+// for the first frames, then 1/background_skin_frames); every cell's skin is what exceeds that
+// mean. A moving object's cells keep the background they had before it came; a cell not yet seen
+// still (under something that moved from the first frame on) has no skin to give.
+void AttentionTracker::SubtractStillSkin() {
+  if (background_skin_.size() != skin_grid_.size()) {
+    background_skin_ = cv::Mat::zeros(skin_grid_.size(), CV_32F);
+    background_frames_ = cv::Mat::zeros(skin_grid_.size(), CV_32F);
+  }
+  const float window = static_cast<float>(options_.background_skin_frames);
+  for (int r = 0; r < skin_grid_.rows; ++r)
+    for (int c = 0; c < skin_grid_.cols; ++c) {
+      float& b = background_skin_.at<float>(r, c);
+      float& n = background_frames_.at<float>(r, c);
+      const float s = skin_grid_.at<float>(r, c);
+      if (has_flow_ && !(flow_.At(c, r).p_m > 0)) {
+        n += 1.0f;
+        b += (s - b) / std::min(n, window);
+      }
+      skin_grid_.at<float>(r, c) = n > 0 ? std::max(0.0f, s - b) : 0.0f;
     }
 }
 
@@ -145,6 +179,7 @@ AttentionEstimate AttentionTracker::Process(const cv::Mat& frame,
   if (!options_.motion_consistent_skin || previous_skin_.empty()) {
     cv::resize(skin_map, skin_grid_, cv::Size(flow_.cols, flow_.rows), 0, 0, cv::INTER_AREA);
   }
+  if (still_background_ && options_.background_skin_frames > 0) SubtractStillSkin();
   previous_ = frame.clone();
   // Where the pixels came from, with 2 px of slack for the flow's error (a max filter).
   cv::dilate(skin_map, previous_skin_, cv::Mat::ones(5, 5, CV_8U));

@@ -33,6 +33,12 @@ struct AttentionOptions {
   // Skin evidence from the pixels that moved with each cell's flow (skin now and where they came
   // from), not from whatever lies in the cell: see AttentionTracker::MotionConsistentSkin.
   bool motion_consistent_skin = true;
+  // While the camera is still and nothing is tracked (AttentionTracker::SetStillBackground), the
+  // skin that stands still is learnt per cell (a running mean over about this many still frames;
+  // 0 turns it off) and subtracted: a skin-coloured table is background, the hand waved in front
+  // of it is not. With a moving head the grid does not hold the scene still, so the model is
+  // dropped.
+  double background_skin_frames = 60.0;
   bool Check() const;
 };
 
@@ -73,6 +79,9 @@ class AttentionTracker {
   const cv::Mat& SkinGrid() const { return skin_grid_; }
   const AttentionFilter& Filter() const { return filter_; }
   SkinChart& Chart() { return chart_; }
+  // Whether the camera stands still with nothing tracked, from the next frame on: the still-skin
+  // background is learnt and subtracted (AttentionOptions::background_skin_frames); false drops it.
+  void SetStillBackground(bool still);
   void Reset();
 
  private:
@@ -81,11 +90,14 @@ class AttentionTracker {
   AttentionOptions options_;
   AttentionFilter filter_;
   void MotionConsistentSkin(const cv::Mat& skin_map);
+  void SubtractStillSkin();
 
   cv::Mat previous_, previous_skin_;
   FlowField flow_, motion_;
   cv::Mat skin_grid_;
   bool has_flow_ = false;  // flow_ is a real flow between two frames
+  bool still_background_ = false;
+  cv::Mat background_skin_, background_frames_;  // per cell (CV_32F): still skin, frames seen
 };
 
 }  // namespace ag

@@ -1,6 +1,7 @@
 // Gaining attention and tracking a person through the whole engine on the simulator (issue 6):
 // the walking person is kept at the image centre (the flow's velocity measurement in the Kalman
-// filter), the Kalman depth beats the raw triangulation, and a wave gains attention within 1 s.
+// filter), the Kalman depth beats the raw triangulation, a wave gains attention within 1 s, and
+// moving or skin-coloured things that are not people gain none.
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -32,8 +33,8 @@ TEST(AttentionScenariosTest, AWalkingPersonIsKeptAtTheImageCentre) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("walk_3kmh", a);
-  // Measured 2026-12-13: 0.4 +- 4.9 / 0.5 +- 4.9 px (the issue asks |mean| <= 3 and std <= 8 px;
-  // the paper -15.5 +- 52.4 / 22.5 +- 56.2); depth 0.067 m against 0.092 m raw; attention 1.3 s
+  // Measured 2026-12-13: 0.1 +- 5.5 / 0.3 +- 5.6 px (the issue asks |mean| <= 3 and std <= 8 px;
+  // the paper -15.5 +- 52.4 / 22.5 +- 56.2); depth 0.075 m against 0.095 m raw; attention 1.37 s
   // after the walk starts; tracked on 89% of the frames with a person (from the attention on).
   for (const MeanStd* e : {&a.tracking_err_left_px, &a.tracking_err_right_px}) {
     EXPECT_GT(e->n, 250);
@@ -52,11 +53,22 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("wave_and_walk", a);
-  // Measured 0.9 s from the first wave (the issue asks 1.0 s); tracked on 79% of the frames.
+  // Measured 0.8 s from the first wave (the issue asks 1.0 s); tracked on 80% of the frames.
   EXPECT_GE(a.t_attention_s, 0.0);
   EXPECT_LE(a.t_attention_s, 1.0);
   EXPECT_GT(a.tracking_fraction, 0.7);
   EXPECT_EQ(a.false_attention, 0);
+}
+
+TEST(AttentionScenariosTest, ASwingingBallAndASkinPosterGainNoAttention) {
+  const RunReport report = RunScenario("distractors_only.json");
+  const AttentionReport& a = report.attention;
+  ASSERT_TRUE(a.evaluated);
+  // The ball's outline over the wooden table carried the table's skin (p_o 0.15-0.25, one false
+  // attention) until the still skin became background while the head is still; measured max
+  // p_o 0.08 in either camera since (motion alone gives 0.1 per particle, eq 10).
+  EXPECT_EQ(a.false_attention, 0);
+  for (const EngineEvent& e : report.events) EXPECT_NE(e.name, "attention") << e.t_s;
 }
 
 }  // namespace

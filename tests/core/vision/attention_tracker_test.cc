@@ -1,6 +1,7 @@
 // The attention tracker on synthetic frames: a blue textured disc moving across a static,
 // skin-coloured textured surface (the surface around its outline should not borrow the disc's
-// motion), and a skin-coloured textured disc moving over a grey surface (a person). Both with the
+// motion), and a skin-coloured textured disc moving over a grey surface (a person), both also with
+// the still-skin background of a still camera; and the image motion FlowAt measures. All with the
 // shipped skin chart.
 #include <gtest/gtest.h>
 
@@ -42,9 +43,11 @@ cv::Mat Frame(const cv::Mat& background, const cv::Mat& disc, int i) {
   return f;
 }
 
-double MaxPo(const cv::Mat& background, const cv::Mat& disc, const AttentionOptions& options) {
+double MaxPo(const cv::Mat& background, const cv::Mat& disc, const AttentionOptions& options,
+             bool still_background = false) {
   const SkinChart chart = SkinChart::Load(std::string(AG_RESOURCE_DIR) + "/skin/skin_chart.yml");
   AttentionTracker tracker(320, 240, chart, options);
+  tracker.SetStillBackground(still_background);
   double best = 0;
   for (int i = 0; i < 24; ++i) {
     const AttentionEstimate e = tracker.Process(Frame(background, disc, i));
@@ -67,9 +70,30 @@ TEST(AttentionTrackerTest, AMovingNonSkinObjectOnASkinColouredSurfaceIsNoPerson)
   // Measured 0.191 with the checks, 0.378 without. The forward-backward check and the
   // motion-consistent skin halve the evidence the outline gets, but do not remove it: the table
   // the disc uncovers matches itself shifted (smooth texture), so its pixels look as if they moved
-  // with the disc and are skin in both frames. (distractors_only's false attention, issue 6.)
+  // with the disc and are skin in both frames. (distractors_only's false attention, issue 6; the
+  // still-skin background below removes it while the camera is still.)
   EXPECT_LT(full, 0.6 * without);
   EXPECT_LT(full, 0.25);
+}
+
+// With the camera still and nothing tracked, the skin that stands still is background: the table
+// gives the disc's outline no skin, and the skin disc on the grey wall is still a person.
+TEST(AttentionTrackerTest, StillSkinIsBackgroundWhileTheCameraIsStill) {
+  const cv::Mat table = Texture(320, 240, kSkinBgr, 0.08, 1);
+  const cv::Mat ball = Texture(320, 240, kBlueBgr, 0.4, 2);
+  const cv::Mat wall = Texture(320, 240, kGreyBgr, 0.3, 3);
+  const cv::Mat hand = Texture(320, 240, kSkinBgr, 0.15, 4);
+  const double ball_po = MaxPo(table, ball, AttentionOptions(), true);
+  const double hand_po = MaxPo(wall, hand, AttentionOptions(), true);
+  std::printf("max p_o with the still-skin background: ball %.3f, hand %.3f\n", ball_po, hand_po);
+  // Measured 0.077 and 0.539 (without it 0.191 and 0.658: the disc's first cells have no
+  // background yet). Motion alone gives each particle
+  // 0.1 (eq 10), the presence threshold: the ball stays just under it.
+  EXPECT_LT(ball_po, 0.1);
+  EXPECT_GT(hand_po, 0.3);
+  AttentionOptions off;
+  off.background_skin_frames = 0;
+  EXPECT_GT(MaxPo(table, ball, off, true), 0.15);  // the option turns it off
 }
 
 TEST(AttentionTrackerTest, AMovingSkinObjectIsAPerson) {

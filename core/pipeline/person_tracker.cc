@@ -38,6 +38,7 @@ void PersonTracker::ResetTracking() {
   track_.raw_m.reset();
   track_.filtered_m.reset();
   track_.bearing_m.reset();
+  bearing_t_s_ = -1e9;
 }
 
 std::optional<Eigen::Vector2d> PersonTracker::Projection(const StereoFrame& frame,
@@ -196,8 +197,10 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
   }
   if (kalman_.Initialised() && frame.t_s - last_measurement_t_s_ > options_.coast_s)
     kalman_.StopMotion();
-  // Before the first 3-D fix, one camera alone gives a bearing to turn along.
-  track_.bearing_m.reset();
+  // Before the first 3-D fix, one camera alone gives a bearing to turn along; a waved hand's p_o
+  // dips under the threshold between swings, and the last bearing holds for coast_s meanwhile.
+  if (kalman_.Initialised() || frame.t_s - bearing_t_s_ > options_.coast_s)
+    track_.bearing_m.reset();
   if (!kalman_.Initialised() && SeenByEither()) {
     const bool left =
         track_.left.present && (!track_.right.present || track_.left.p_o >= track_.right.p_o);
@@ -206,6 +209,7 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
     if (ray) {
       const Eigen::Isometry3d world_from_camera = kinematics_.WorldFromCamera(frame.joints, eye);
       track_.bearing_m = world_from_camera * (*ray * options_.assumed_depth_m);
+      bearing_t_s_ = frame.t_s;
     }
   }
   if (kalman_.Initialised()) track_.filtered_m = kalman_.Position();

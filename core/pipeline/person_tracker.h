@@ -104,6 +104,7 @@ class PersonTracker {
   std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
   double last_kalman_t_s_ = 0.0;
   double last_measurement_t_s_ = -1e9;
+  double bearing_t_s_ = -1e9;  // when track_.bearing_m was seen
   int rejected_in_a_row_ = 0;
   int updates_ = 0;  // measurements the current filter has taken
   PersonTrack track_;

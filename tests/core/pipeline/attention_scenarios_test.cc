@@ -53,7 +53,8 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("wave_and_walk", a);
-  // Measured 0.8 s from the first wave (the issue asks 1.0 s); tracked on 80% of the frames.
+  // Measured 0.8 s from the first wave (the issue asks 1.0 s); tracked on 80% of the frames
+  // (tracking error -5.7 +- 28.7 / -3.2 +- 19.7 px: the turn to the hand; not asserted).
   EXPECT_GE(a.t_attention_s, 0.0);
   EXPECT_LE(a.t_attention_s, 1.0);
   EXPECT_GT(a.tracking_fraction, 0.7);

@@ -13,7 +13,8 @@ namespace ag {
 bool AttentionOptions::Check() const {
   return flow.Check() && filter.Check() && std::isfinite(k_v) && v_min_px >= 0 &&
          std::isfinite(forward_backward_px) && forward_backward_px >= 0 &&
-         std::isfinite(background_skin_frames) && background_skin_frames >= 0;
+         std::isfinite(background_skin_frames) && background_skin_frames >= 0 &&
+         background_skin_min >= 0 && background_skin_min <= 1;
 }
 
 AttentionTracker::AttentionTracker(int width, int height, SkinChart chart,
@@ -69,15 +70,17 @@ void AttentionTracker::SetStillBackground(bool still) {
 }
 
 // Each cell with no motion evidence on a real flow adds its skin to the cell's running mean (1/n
-// for the first frames, then 1/background_skin_frames); every cell's skin is what exceeds that
-// mean. A moving object's cells keep the background they had before it came; a cell not yet seen
-// still (under something that moved from the first frame on) has no skin to give.
+// for the first frames, then 1/background_skin_frames); where that mean is clearly skin
+// (background_skin_min and above), the cell's skin is what exceeds it. A moving object's cells keep
+// the background they had before it came; a cell not yet seen still (under something that moved
+// from the first frame on) has no skin to give.
 void AttentionTracker::SubtractStillSkin() {
   if (background_skin_.size() != skin_grid_.size()) {
     background_skin_ = cv::Mat::zeros(skin_grid_.size(), CV_32F);
     background_frames_ = cv::Mat::zeros(skin_grid_.size(), CV_32F);
   }
   const float window = static_cast<float>(options_.background_skin_frames);
+  const float strong = static_cast<float>(options_.background_skin_min);
   for (int r = 0; r < skin_grid_.rows; ++r)
     for (int c = 0; c < skin_grid_.cols; ++c) {
       float& b = background_skin_.at<float>(r, c);
@@ -87,7 +90,7 @@ void AttentionTracker::SubtractStillSkin() {
         n += 1.0f;
         b += (s - b) / std::min(n, window);
       }
-      skin_grid_.at<float>(r, c) = n > 0 ? std::max(0.0f, s - b) : 0.0f;
+      skin_grid_.at<float>(r, c) = n > 0 ? (b >= strong ? std::max(0.0f, s - b) : s) : 0.0f;
     }
 }
 

@@ -39,6 +39,10 @@ struct AttentionOptions {
   // of it is not. With a moving head the grid does not hold the scene still, so the model is
   // dropped.
   double background_skin_frames = 60.0;
+  // Only a background that is clearly skin (mean p_s at least this: a wooden table, a poster) is
+  // subtracted; a weaker one (a beige floor) stays, or it takes the people's skin with it (vtest:
+  // presence 43.9% subtracting all, 78.5% at 0.7, 82.9% without).
+  double background_skin_min = 0.7;
   bool Check() const;
 };
 

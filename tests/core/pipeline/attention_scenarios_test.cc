@@ -33,8 +33,8 @@ TEST(AttentionScenariosTest, AWalkingPersonIsKeptAtTheImageCentre) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("walk_3kmh", a);
-  // Measured 2026-12-13: 0.1 +- 5.5 / 0.3 +- 5.6 px (the issue asks |mean| <= 3 and std <= 8 px;
-  // the paper -15.5 +- 52.4 / 22.5 +- 56.2); depth 0.075 m against 0.095 m raw; attention 1.37 s
+  // Measured 2026-12-13: 0.2 +- 5.5 / 0.4 +- 5.5 px (the issue asks |mean| <= 3 and std <= 8 px;
+  // the paper -15.5 +- 52.4 / 22.5 +- 56.2); depth 0.071 m against 0.092 m raw; attention 1.37 s
   // after the walk starts; tracked on 89% of the frames with a person (from the attention on).
   for (const MeanStd* e : {&a.tracking_err_left_px, &a.tracking_err_right_px}) {
     EXPECT_GT(e->n, 250);
@@ -53,8 +53,8 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("wave_and_walk", a);
-  // Measured 0.8 s from the first wave (the issue asks 1.0 s); tracked on 80% of the frames
-  // (tracking error -5.7 +- 28.7 / -3.2 +- 19.7 px: the turn to the hand; not asserted).
+  // Measured 0.67 s from the first wave (the issue asks 1.0 s); tracked on 76% of the frames
+  // (tracking error -6.0 +- 23.9 / -3.7 +- 21.4 px: the turn to the hand; not asserted).
   EXPECT_GE(a.t_attention_s, 0.0);
   EXPECT_LE(a.t_attention_s, 1.0);
   EXPECT_GT(a.tracking_fraction, 0.7);
@@ -67,7 +67,8 @@ TEST(AttentionScenariosTest, ASwingingBallAndASkinPosterGainNoAttention) {
   ASSERT_TRUE(a.evaluated);
   // The ball's outline over the wooden table carried the table's skin (p_o 0.15-0.25, one false
   // attention) until the still skin became background while the head is still; measured max
-  // p_o 0.08 in either camera since (motion alone gives 0.1 per particle, eq 10).
+  // p_o 0.091 in either camera since (seeds 1-3: 0.082-0.090; motion alone gives 0.1 per
+  // particle, eq 10).
   EXPECT_EQ(a.false_attention, 0);
   for (const EngineEvent& e : report.events) EXPECT_NE(e.name, "attention") << e.t_s;
 }

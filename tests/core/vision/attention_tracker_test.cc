@@ -86,9 +86,8 @@ TEST(AttentionTrackerTest, StillSkinIsBackgroundWhileTheCameraIsStill) {
   const double ball_po = MaxPo(table, ball, AttentionOptions(), true);
   const double hand_po = MaxPo(wall, hand, AttentionOptions(), true);
   std::printf("max p_o with the still-skin background: ball %.3f, hand %.3f\n", ball_po, hand_po);
-  // Measured 0.077 and 0.539 (without it 0.191 and 0.658: the disc's first cells have no
-  // background yet). Motion alone gives each particle
-  // 0.1 (eq 10), the presence threshold: the ball stays just under it.
+  // Measured 0.076 and 0.664 (without it 0.191 and 0.658). Motion alone gives each particle 0.1
+  // (eq 10), the presence threshold: the ball stays under it.
   EXPECT_LT(ball_po, 0.1);
   EXPECT_GT(hand_po, 0.3);
   AttentionOptions off;

@@ -29,8 +29,9 @@ struct PersonTrackerOptions {
   bool feed_forward = true;  // add the person's angular velocity (Kalman)
   // Aim where the Kalman filter expects the person this far ahead of the frame: the latency from
   // exposure to the command taking effect. Stepped mode has none (0.05 put the head 6 px ahead of
-  // a 3 km/h walker at 2 m once the flow gave the filter the right velocity); in real time set it
-  // to the measured frame-to-command latency.
+  // a 3 km/h walker at 2 m once the flow gave the filter the right velocity); real time on the
+  // simulator is best at 0 too (walk_3kmh: std 6.1 px against 8.0 at 0.05). A slower vision
+  // pipeline would want its frame-to-command latency.
   double lead_s = 0.0;
   // Once the filter is confirmed on someone, a camera's centroid is used down to this p_o
   // (hysteresis below the presence threshold): a person who stops walking gives no motion, only

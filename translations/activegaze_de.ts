@@ -115,6 +115,10 @@
         <source>Same fixation within</source>
         <translation>Gleiche Fixation innerhalb</translation>
     </message>
+    <message>
+        <source>Still skin is background from p_s</source>
+        <translation>Stillstehende Haut ist Hintergrund ab p_s</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

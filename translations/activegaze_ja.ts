@@ -115,6 +115,10 @@
         <source>Same fixation within</source>
         <translation>同じ注視とみなす範囲</translation>
     </message>
+    <message>
+        <source>Still skin is background from p_s</source>
+        <translation>静止した肌を背景とみなす p_s の下限</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

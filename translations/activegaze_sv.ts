@@ -115,6 +115,10 @@
         <source>Same fixation within</source>
         <translation>Samma fixering inom</translation>
     </message>
+    <message>
+        <source>Still skin is background from p_s</source>
+        <translation>Stilla hud är bakgrund från p_s</translation>
+    </message>
 </context>
 <context>
     <name>ag::AttentionPlot</name>

@@ -63,6 +63,11 @@ const std::vector<ParameterDescriptor>& EngineParameters() {
       {"behaviour.person.keep_threshold", AG_TR_NOOP("Parameters", "Attention"),
        AG_TR_NOOP("Parameters", "Keep tracking down to p_o"), "", 0.01, 0.99, 3,
        [](EngineOptions& o) -> double& { return o.behaviour.person.keep_threshold; }},
+      {"behaviour.person.attention.background_skin_min", AG_TR_NOOP("Parameters", "Attention"),
+       AG_TR_NOOP("Parameters", "Still skin is background from p_s"), "", 0.0, 1.0, 2,
+       [](EngineOptions& o) -> double& {
+         return o.behaviour.person.attention.background_skin_min;
+       }},
       {"behaviour.person.attention.k_v", AG_TR_NOOP("Parameters", "Attention"),
        AG_TR_NOOP("Parameters", "Ego-motion gain k_v"), "", 0.0, 2.0, 2,
        [](EngineOptions& o) -> double& { return o.behaviour.person.attention.k_v; }},

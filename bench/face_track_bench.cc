@@ -68,11 +68,12 @@ const Sequence& Frames() {
   return seq;
 }
 
-void TrackStep(benchmark::State& state, double tilt_step_deg) {
+void TrackStep(benchmark::State& state, double tilt_step_deg, bool refine_on_pixels = true) {
   cv::setNumThreads(1);
   const Sequence& seq = Frames();
   FaceTrackerOptions options;
   options.tilt_step_deg = tilt_step_deg;
+  options.refine_on_pixels = refine_on_pixels;
   FaceTracker tracker(seq.model, options);
   tracker.StartAt(seq.start);
   std::size_t i = 1;
@@ -94,6 +95,10 @@ void TrackStep(benchmark::State& state, double tilt_step_deg) {
 
 void BM_TrackStep(benchmark::State& state) { TrackStep(state, FaceTrackerOptions().tilt_step_deg); }
 void BM_TrackStepNoTiltSearch(benchmark::State& state) { TrackStep(state, 0.0); }
+// The spring fit alone: what the pose refinement on the pixels costs.
+void BM_TrackStepSpringFitOnly(benchmark::State& state) {
+  TrackStep(state, FaceTrackerOptions().tilt_step_deg, false);
+}
 
 // The recovery search from nothing (a fresh tracker: the whole-face template at 10 scales, then
 // the features along their epipolar lines), and after a loss with the face still where it was
@@ -158,6 +163,7 @@ void BM_GreyConversionBaseline(benchmark::State& state) {
 BENCHMARK(BM_GreyConversionBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStepNoTiltSearch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TrackStepSpringFitOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Recovery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RecoveryFromLastPose)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EyeGazeModelFit)->Unit(benchmark::kMicrosecond);

@@ -1,3 +1,3 @@
 ag_add_core_library(estimation
-  SOURCES gaze_smoother.cc kalman.cc pose_fit.cc steady_gaze.cc
+  SOURCES gaze_smoother.cc kalman.cc pose_fit.cc steady_gaze.cc stereo_pose_refine.cc
   DEPS ag_core_geometry ag_core_util)

@@ -69,6 +69,17 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   return true;
 }
 
+void VisionGazeSource::TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
+                                             const StereoCameras& cameras, FaceObservation* obs) {
+  streak_ = options_.confirm_frames;  // a fresh model is its own confirmation
+  confirmed_pose_.reset();
+  const FaceTrackResult r = tracker_->Process(left, right, cameras);
+  obs->pose_valid = r.pose_valid;
+  obs->world_from_model = r.world_from_model;
+  obs->reliability = r.reliability;
+  obs->state = r.state;
+}
+
 bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
                                 const StereoCameras& cameras, FaceObservation* obs) {
   if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
@@ -108,7 +119,16 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   }
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
   if (tracker_ && !obs.acquired) {
-    const FaceTrackResult r = tracker_->Process(left, right, cameras);
+    FaceTrackResult r = tracker_->Process(left, right, cameras);
+    // A recovery far from where the face was last tracked is another face-like place (after a
+    // search the head looks at the table and objects); a person who really moved is found again
+    // by dlib (redetect_after_s).
+    if (r.pose_valid && r.recovered && last_face_m_ &&
+        (r.world_from_model.translation() - *last_face_m_).norm() > options_.face_guess_radius_m) {
+      r.pose_valid = false;
+      r.state = FaceTrackState::kSearching;
+      tracker_->Lose();
+    }
     // A whole-face template match counts only near where the face was last tracked (a hand in
     // front of the face matches it too).
     // The template's scale steps are coarse, so its depth is too: compare directions, and keep
@@ -140,16 +160,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     obs.state = FaceTrackState::kTracking;
     obs.pose_valid = true;
   }
-  if (obs.acquired) {
-    streak_ = options_.confirm_frames;  // a fresh model is its own confirmation
-    confirmed_pose_.reset();
-    // The acquisition's own pose: the tracker starts there.
-    const FaceTrackResult r = tracker_->Process(left, right, cameras);
-    obs.pose_valid = r.pose_valid;
-    obs.world_from_model = r.world_from_model;
-    obs.reliability = r.reliability;
-    obs.state = r.state;
-  }
+  if (obs.acquired) TrackAcquisitionFrame(left, right, cameras, &obs);
   obs.model_generation = generation_;
   if (obs.pose_valid) {
     last_face_m_ = obs.world_from_model.translation();
@@ -176,6 +187,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
         if (Acquire(left, right, cameras, &again)) {
           obs.acquired = true;
           obs.model_generation = generation_;
+          TrackAcquisitionFrame(left, right, cameras, &obs);
         }
       }
     }

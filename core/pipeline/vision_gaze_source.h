@@ -87,6 +87,10 @@ class VisionGazeSource : public GazeSource {
   // A new model tracked from its acquisition pose (a new generation).
   void StartModel(const FaceModel& model, const Eigen::Isometry3d& world_from_model,
                   const StereoCameras& cameras, FaceObservation* obs);
+  // Tracks the frame a model was just acquired on from the acquisition's pose: the observation
+  // gets the new model's own pose (its frame differs from the last model's).
+  void TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
+                             const StereoCameras& cameras, FaceObservation* obs);
   bool Redetect(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                 FaceObservation* obs);
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,

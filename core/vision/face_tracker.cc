@@ -54,10 +54,10 @@ const char* FaceTrackStateName(FaceTrackState state) {
 bool FaceTrackerOptions::Check() const {
   return search_eye_fraction > 0 && search_eye_fraction < 1 && stereo_radius_px >= 1 &&
          min_feature_ncc > -1 && min_feature_ncc < 1 && lost_reliability >= 0 &&
-         lost_reliability < 1 && max_ray_gap_m > 0 && robust.Check() && recovery_min_eye_px > 4 &&
-         recovery_max_eye_px > recovery_min_eye_px && recovery_scales >= 1 &&
-         recovery_min_ncc > -1 && recovery_min_ncc < 1 &&
-         recovery_reliability >= lost_reliability && recovery_reliability < 1;
+         lost_reliability < 1 && max_ray_gap_m > 0 && max_turn_deg > 0 && robust.Check() &&
+         recovery_min_eye_px > 4 && recovery_max_eye_px > recovery_min_eye_px &&
+         recovery_scales >= 1 && recovery_min_ncc > -1 && recovery_min_ncc < 1 &&
+         recovery_reliability >= lost_reliability && recovery_reliability < 1 && refine.Check();
 }
 
 FaceTracker::FaceTracker(FaceModel model, FaceTrackerOptions options)
@@ -110,7 +110,7 @@ FaceTrackResult FaceTracker::Process(const cv::Mat& left, const cv::Mat& right,
   return Recover(lg, rg, cameras);
 }
 
-bool FaceTracker::Fit(FaceTrackResult* r) const {
+bool FaceTracker::Fit(const StereoCameras& cameras, FaceTrackResult* r) const {
   std::vector<Eigen::Vector3d> measured(kNumFaceFeatures, Eigen::Vector3d::Zero());
   std::vector<double> weights(kNumFaceFeatures, 0.0);
   for (int f = 0; f < kNumFaceFeatures; ++f) {
@@ -132,6 +132,16 @@ bool FaceTracker::Fit(FaceTrackResult* r) const {
   }
   r->world_from_model = fit->fit.target_from_model;
   r->fit_rms_m = fit->fit.weighted_rms_m;
+  if (options_.refine_on_pixels) {
+    std::vector<StereoPoseObservation> obs;
+    for (int f = 0; f < kNumFaceFeatures; ++f) {
+      if (!fit->inlier[f] || !(r->features[f].weight > 0)) continue;
+      const StereoFeature& m = r->features[f].match;
+      obs.push_back({model_points_[f], m.left_px, m.right_px, r->features[f].weight});
+    }
+    if (const auto refined = RefinePoseStereo(cameras, obs, r->world_from_model, options_.refine))
+      r->world_from_model = refined->world_from_model;
+  }
   return true;
 }
 
@@ -217,7 +227,10 @@ FaceTrackResult FaceTracker::Track(const cv::Mat& lg, const cv::Mat& rg,
     out.match.ray_gap_m = tri->max_ray_distance_m;
     out.match.valid = true;
   }
-  if (Fit(&r) && r.reliability >= options_.lost_reliability) {
+  const bool fitted = Fit(cameras, &r);
+  const double turned_deg =
+      Eigen::AngleAxisd(rot.transpose() * r.world_from_model.linear()).angle() * 180.0 / M_PI;
+  if (fitted && r.reliability >= options_.lost_reliability && turned_deg <= options_.max_turn_deg) {
     r.pose_valid = true;
     pose_ = r.world_from_model;
     pose_valid_once_ = true;
@@ -342,7 +355,7 @@ FaceTrackResult FaceTracker::Recover(const cv::Mat& lg, const cv::Mat& rg,
     out.match = m;
     out.right_predicted_px = m.right_px;
   }
-  if (!Fit(&r) || r.reliability < options_.recovery_reliability) return r;
+  if (!Fit(cameras, &r) || r.reliability < options_.recovery_reliability) return r;
   // 3. Resume, and track this same frame from the recovered pose for the warped matches.
   pose_ = r.world_from_model;
   state_ = FaceTrackState::kTracking;

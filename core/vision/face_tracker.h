@@ -23,6 +23,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/estimation/pose_fit.h"
+#include "core/estimation/stereo_pose_refine.h"
 #include "core/geometry/stereo_cameras.h"
 #include "core/vision/face_acquisition.h"
 #include "core/vision/face_model.h"
@@ -40,7 +41,14 @@ struct FaceTrackerOptions {
   double min_feature_ncc = 0.5;   // c1 or c2 below this: the feature gets no weight
   double lost_reliability = 0.3;  // mean c1 c2 over the six below this: lost
   double max_ray_gap_m = 0.005;   // rays farther apart than this: not one point
+  // A fitted pose turned farther than this from the frame's start pose is a false fit (a head
+  // turns at most ~300 deg/s, 10 deg a frame at 30 Hz): the frame counts as lost.
+  double max_turn_deg = 25.0;
   RobustPoseOptions robust;
+  // After the spring fit, refine the pose on the inliers' pixels in both images (the
+  // maximum-likelihood pose; stereo_pose_refine.h). Off: the spring fit alone.
+  bool refine_on_pixels = true;
+  StereoPoseRefineOptions refine;
   // Each patch lies on a local plane. Its tilt cannot be known from the acquisition view, and a
   // wrong tilt mis-warps the patch once the head turns (a 20 deg error shifts the match ~2 px at
   // 60 px between the eyes). Each frame also tries the plane tilted by this angle about the model's
@@ -109,7 +117,7 @@ class FaceTracker {
                                               const cv::Mat& rg, const StereoCameras& cameras);
   FaceTrackResult Recover(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras);
   // Fits the pose to the features' matches; fills pose, weights, reliability.
-  bool Fit(FaceTrackResult* result) const;
+  bool Fit(const StereoCameras& cameras, FaceTrackResult* result) const;
 
   FaceModel model_;
   FaceTrackerOptions options_;

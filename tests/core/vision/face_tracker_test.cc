@@ -35,7 +35,8 @@ struct TrackStats {
   double translation_rmse_m = 0, rotation_rmse_deg = 0, max_rotation_deg = 0;
 };
 
-TrackStats RunTracker(const std::string& scenario, double seconds) {
+TrackStats RunTracker(const std::string& scenario, double seconds,
+                      const FaceTrackerOptions& options = {}) {
   testing::SimFaceScene scene(scenario, 3.0);
   const testing::SimFaceScene::Frame first = scene.At(0);
   const FaceAcquisition a =
@@ -45,7 +46,7 @@ TrackStats RunTracker(const std::string& scenario, double seconds) {
     ADD_FAILURE() << "acquisition: " << a.error;
     return st;
   }
-  FaceTracker tracker(*a.model);
+  FaceTracker tracker(*a.model, options);
   tracker.StartAt(a.world_from_model);
   const Eigen::Isometry3d head_from_model =
       first.state.person.world_from_head.inverse() * a.world_from_model;
@@ -96,18 +97,16 @@ TEST(FaceTrackerTest, FollowsAGazeShiftToTheCup) {
   // and the eyes turning further (the eye-corner patches leave the eye opening out).
   const TrackStats st = RunTracker("look_at_cup.json", 6.0);
   EXPECT_EQ(st.tracked, st.frames);
-  // Measured 0.25 mm and 0.90 deg; the issue asks 2 mm and 1 deg. 1.5 deg leaves room for the
-  // rendering noise, which changes with the seed.
+  // Measured 0.20 mm and 0.62 deg (the spring fit alone: 0.24 mm, 0.88 deg); the issue asks 2 mm
+  // and 1 deg.
   EXPECT_LT(st.translation_rmse_m, 0.002);
-  EXPECT_LT(st.rotation_rmse_deg, 1.5);
+  EXPECT_LT(st.rotation_rmse_deg, 1.0);
 }
 
 TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
   // head_pose_sweep: +-30 deg yaw, +-20 deg pitch, a hand over the face from 8.5 to 9.3 s.
-  // Measured 0.95 mm and 1.85 deg RMSE over the tracked frames (max 10.5 deg while a turned-away
-  // eye corner is dropped): translation meets the issue's 2 mm, rotation does not meet its 1 deg.
-  // The bound guards what there is. Tracking resumes on the frame the hand has left the face
-  // (the issue: within 0.5 s).
+  // Measured 0.50 mm and 0.75 deg RMSE over the tracked frames (max 1.85 deg): the issue's 2 mm
+  // and 1 deg. Tracking resumes on the frame the hand has left the face (the issue: within 0.5 s).
   const TrackStats st = RunTracker("head_pose_sweep.json", 16.0);
   std::cout << "tracked " << st.tracked_uncovered << "/" << st.uncovered
             << " frames without the hand; recovered " << st.recover_s << " s after it left\n";
@@ -115,7 +114,13 @@ TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
   EXPECT_GE(st.recover_s, 0.0);
   EXPECT_LE(st.recover_s, 0.5);
   EXPECT_LT(st.translation_rmse_m, 0.002);
-  EXPECT_LT(st.rotation_rmse_deg, 2.5);
+  EXPECT_LT(st.rotation_rmse_deg, 1.0);
+  // The spring fit alone (no refinement on the pixels) measured 0.95 mm and 1.85 deg (max 10.5
+  // deg while a turned-away eye corner is dropped): the refinement is what meets the issue.
+  FaceTrackerOptions spring_only;
+  spring_only.refine_on_pixels = false;
+  const TrackStats spring = RunTracker("head_pose_sweep.json", 16.0, spring_only);
+  EXPECT_GT(spring.rotation_rmse_deg, 1.5 * st.rotation_rmse_deg);
 }
 
 TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {

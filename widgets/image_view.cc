@@ -136,6 +136,20 @@ void ImageView::DrawOverlay(QPainter* painter) const {
     const QPointF c = at(*overlay_.face_px);
     painter->drawRect(QRectF(c - QPointF(8, 8), QSizeF(16, 16)));
   }
+  // The face tracker's features: crosses coloured by weight (green used by the fit with high
+  // correlations, through yellow, to red unused), dashed while the track is not yet confirmed;
+  // the pupils as small cyan circles.
+  for (const auto& [px, weight] : overlay_.face_features_px) {
+    const double w = std::clamp(weight, 0.0, 1.0);
+    const QColor colour = w <= 0 ? QColor(255, 40, 40) : QColor::fromHsvF(w / 3.0, 1.0, 1.0);
+    painter->setPen(QPen(colour, 1.5, overlay_.face_tracked ? Qt::SolidLine : Qt::DashLine));
+    const QPointF c = at(px);
+    painter->drawLine(c - QPointF(4, 4), c + QPointF(4, 4));
+    painter->drawLine(c - QPointF(4, -4), c + QPointF(4, -4));
+  }
+  painter->setPen(QPen(QColor(0, 220, 255), 1.2));
+  painter->setBrush(Qt::NoBrush);
+  for (const auto& p : overlay_.pupils_px) painter->drawEllipse(at(p), 3.0, 3.0);
   for (const auto& p : overlay_.found_px) {
     painter->setPen(QPen(QColor(0, 255, 0), 2.5));
     painter->setBrush(Qt::NoBrush);

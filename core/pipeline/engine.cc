@@ -136,6 +136,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     gaze_->OnFrame(frame);
+    snap->face = gaze_->Face();
     const std::vector<GazeSample> gaze = gaze_->SamplesUntil(frame.t_s);
     const auto behaviour_start = std::chrono::steady_clock::now();
     if (manual) {

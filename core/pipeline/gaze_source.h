@@ -3,10 +3,12 @@
 // it).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/estimation/steady_gaze.h"
+#include "core/pipeline/face_view.h"
 #include "core/sensors/camera_source.h"
 #include "core/sim/gaze_sensor.h"
 
@@ -21,6 +23,8 @@ class GazeSource {
   // All samples taken after the previous call, up to and including time t.
   virtual std::vector<GazeSample> SamplesUntil(double t_s) = 0;
   virtual std::string Name() const = 0;
+  // The face tracker's view of the last frame OnFrame saw (sources that track a face).
+  virtual std::optional<FaceView> Face() const { return std::nullopt; }
 };
 
 // Adapts sim::SimulatedGazeSensor (60 Hz).

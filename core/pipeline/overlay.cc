@@ -46,6 +46,14 @@ ImageOverlay OverlayFor(Eye eye, const Snapshot& s, const HeadKinematics& kin,
     o.p_o = e.p_o;
     o.person_present = e.present;
   }
+  if (s.face) {
+    o.face_tracked = s.face->pose_valid;
+    for (const FaceView::Feature& f : s.face->features)
+      if (f.matched)
+        o.face_features_px.emplace_back(eye == Eye::kLeft ? f.left_px : f.right_px, f.weight);
+    for (const auto& eye_pupils : s.face->pupils_px)
+      if (const auto& px = eye_pupils[eye == Eye::kLeft ? 0 : 1]) o.pupils_px.push_back(*px);
+  }
   return o;
 }
 

@@ -1,7 +1,8 @@
 // What the stereo view draws over each image, in that image's pixels: the fovea circle, the
-// fixation target, the gaze line's projection, the candidate points coloured by their score, and
-// the found objects. Computed from a snapshot and the head's geometry (the joints and zoom the
-// frame was taken with), so the drawing matches what the cameras saw. Pure function; no Qt.
+// fixation target, the gaze line's projection, the candidate points coloured by their score, the
+// found objects, the attention filter, and the face tracker's features and pupils. Computed from
+// a snapshot and the head's geometry (the joints and zoom the frame was taken with), so the
+// drawing matches what the cameras saw. Pure function; no Qt.
 #pragma once
 
 #include <optional>
@@ -27,6 +28,12 @@ struct ImageOverlay {
   std::optional<Eigen::Vector2d> attention_px;  // attention: the centroid
   double p_o = 0.0;
   bool person_present = false;
+  // Gaze from the images: the face tracker's feature matches in this image with their weights
+  // (c1 c2; 0 when the pose fit did not use the feature), the pupils found, and whether the pose
+  // is tracked (else the features are a recovery's or a confirmation's).
+  std::vector<std::pair<Eigen::Vector2d, double>> face_features_px;
+  std::vector<Eigen::Vector2d> pupils_px;
+  bool face_tracked = false;
 };
 
 struct StereoOverlay {

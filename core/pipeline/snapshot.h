@@ -13,6 +13,7 @@
 
 #include "core/estimation/steady_gaze.h"
 #include "core/pipeline/behaviour.h"
+#include "core/pipeline/face_view.h"
 
 namespace ag {
 
@@ -38,6 +39,7 @@ struct Snapshot {
   double vision_ms = 0.0;
   Eigen::Vector3d face_m = Eigen::Vector3d::Constant(std::nan(""));  // last face position seen
   std::optional<PersonTrack> person;  // attention: p_o, centroids, particles, 3-D (with a chart)
+  std::optional<FaceView> face;       // gaze from the images: the tracked features and pupils
 };
 
 }  // namespace ag

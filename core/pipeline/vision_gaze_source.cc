@@ -9,6 +9,16 @@ namespace ag {
 
 namespace {
 
+// The tracker's matches as the stereo view draws them.
+void ShowFeatures(const FaceTrackResult& r, FaceView* view) {
+  view->reliability = r.reliability;
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const FaceTrackFeature& tf = r.features[f];
+    view->features[f] = {tf.match.valid, tf.match.left_px, tf.match.right_px,
+                         tf.inlier ? tf.weight : 0.0};
+  }
+}
+
 double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
                   const Eigen::Isometry3d& world_from_model) {
   const auto a =
@@ -69,8 +79,9 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   return true;
 }
 
-void VisionGazeSource::TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
-                                             const StereoCameras& cameras, FaceObservation* obs) {
+FaceTrackResult VisionGazeSource::TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
+                                                        const StereoCameras& cameras,
+                                                        FaceObservation* obs) {
   streak_ = options_.confirm_frames;  // a fresh model is its own confirmation
   confirmed_pose_.reset();
   const FaceTrackResult r = tracker_->Process(left, right, cameras);
@@ -78,6 +89,7 @@ void VisionGazeSource::TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat&
   obs->world_from_model = r.world_from_model;
   obs->reliability = r.reliability;
   obs->state = r.state;
+  return r;
 }
 
 bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
@@ -117,6 +129,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     last_attempt_s_ = frame.t_s;
     if (Redetect(left, right, cameras, &obs)) lost_since_s_.reset();
   }
+  FaceView view;
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
   if (tracker_ && !obs.acquired) {
     FaceTrackResult r = tracker_->Process(left, right, cameras);
@@ -146,6 +159,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     obs.reliability = r.reliability;
     obs.recovered = r.recovered;
     for (int f = 0; f < kNumFaceFeatures; ++f) obs.left_px[f] = r.features[f].match.left_px;
+    ShowFeatures(r, &view);
     streak_ = r.pose_valid ? (r.recovered ? 1 : streak_ + 1) : 0;
     if (!r.pose_valid && !lost_since_s_) lost_since_s_ = frame.t_s;
     if (r.pose_valid) lost_since_s_.reset();
@@ -160,7 +174,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     obs.state = FaceTrackState::kTracking;
     obs.pose_valid = true;
   }
-  if (obs.acquired) TrackAcquisitionFrame(left, right, cameras, &obs);
+  if (obs.acquired) ShowFeatures(TrackAcquisitionFrame(left, right, cameras, &obs), &view);
   obs.model_generation = generation_;
   if (obs.pose_valid) {
     last_face_m_ = obs.world_from_model.translation();
@@ -187,7 +201,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
         if (Acquire(left, right, cameras, &again)) {
           obs.acquired = true;
           obs.model_generation = generation_;
-          TrackAcquisitionFrame(left, right, cameras, &obs);
+          ShowFeatures(TrackAcquisitionFrame(left, right, cameras, &obs), &view);
         }
       }
     }
@@ -204,6 +218,16 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     s.direction = (cameras.Midpoint() - *face_only).normalized();
     s.confidence = 0.0;
     pending_.push_back(s);
+  }
+  if (tracker_) {
+    view.state = obs.state;
+    view.pose_valid = obs.pose_valid;
+    if (obs.gaze)
+      for (int e = 0; e < 2; ++e)
+        for (int i = 0; i < 2; ++i)
+          if (obs.gaze->eyes[e].pupils[i].found)
+            view.pupils_px[e][i] = obs.gaze->eyes[e].pupils[i].px;
+    view_ = view;
   }
   if (observer_) observer_(obs);
 }

@@ -74,6 +74,7 @@ class VisionGazeSource : public GazeSource {
   void OnFrame(const StereoFrame& frame) override;
   std::vector<GazeSample> SamplesUntil(double t_s) override;
   std::string Name() const override { return "vision"; }
+  std::optional<FaceView> Face() const override { return view_; }
 
   void SetObserver(std::function<void(const FaceObservation&)> observer) {
     observer_ = std::move(observer);
@@ -89,8 +90,8 @@ class VisionGazeSource : public GazeSource {
                   const StereoCameras& cameras, FaceObservation* obs);
   // Tracks the frame a model was just acquired on from the acquisition's pose: the observation
   // gets the new model's own pose (its frame differs from the last model's).
-  void TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
-                             const StereoCameras& cameras, FaceObservation* obs);
+  FaceTrackResult TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
+                                        const StereoCameras& cameras, FaceObservation* obs);
   bool Redetect(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                 FaceObservation* obs);
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
@@ -101,7 +102,8 @@ class VisionGazeSource : public GazeSource {
   VisionGazeOptions options_;
   std::unique_ptr<FaceLandmarkDetector> detector_;  // loaded on first use (about a second)
   std::optional<FaceTracker> tracker_;
-  double model_eye_px_ = 0.0;  // outer-eye distance in the image the model was cut from
+  std::optional<FaceView> view_;  // of the last frame, once a model exists
+  double model_eye_px_ = 0.0;     // outer-eye distance in the image the model was cut from
   double last_attempt_s_ = -1e9;
   std::optional<Eigen::Vector3d> last_face_m_;
   int streak_ = 0;  // consecutive tracked frames since the last loss

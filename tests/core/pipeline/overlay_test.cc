@@ -50,6 +50,32 @@ TEST(OverlayTest, PointsBehindTheCamerasAreLeftOut) {
   EXPECT_FALSE(o.left.face_px.has_value());  // no face seen yet (NaN)
 }
 
+TEST(OverlayTest, EachImageShowsItsOwnFaceMatchesAndPupils) {
+  const HeadKinematics kin(HeadGeometry::Default());
+  Snapshot s;
+  FaceView face;
+  face.pose_valid = true;
+  face.features[kLeftEyeOuter] = {true, {100, 110}, {90, 111}, 0.8};
+  face.features[kMouthLeft] = {true, {120, 150}, {108, 151}, 0.0};            // not used by the fit
+  face.pupils_px[1] = {Eigen::Vector2d(104, 110), Eigen::Vector2d(94, 110)};  // the left eye's
+  s.face = face;
+  const StereoOverlay o = ComputeOverlay(s, kin, DefaultZoomCamera(), ZdfOptions());
+  ASSERT_EQ(o.left.face_features_px.size(), 2u);  // unmatched features are not drawn
+  ASSERT_EQ(o.right.face_features_px.size(), 2u);
+  EXPECT_EQ(o.left.face_features_px[0].first, Eigen::Vector2d(100, 110));
+  EXPECT_EQ(o.right.face_features_px[0].first, Eigen::Vector2d(90, 111));
+  EXPECT_DOUBLE_EQ(o.left.face_features_px[0].second, 0.8);
+  EXPECT_DOUBLE_EQ(o.right.face_features_px[1].second, 0.0);
+  ASSERT_EQ(o.left.pupils_px.size(), 1u);
+  EXPECT_EQ(o.left.pupils_px[0], Eigen::Vector2d(104, 110));
+  EXPECT_EQ(o.right.pupils_px[0], Eigen::Vector2d(94, 110));
+  EXPECT_TRUE(o.left.face_tracked);
+  // Without gaze from the images: nothing of the face tracker.
+  const StereoOverlay none = ComputeOverlay(Snapshot(), kin, DefaultZoomCamera(), ZdfOptions());
+  EXPECT_TRUE(none.left.face_features_px.empty());
+  EXPECT_TRUE(none.left.pupils_px.empty());
+}
+
 TEST(EngineParametersTest, KeysAreUniqueAndDefaultsLieInTheirRanges) {
   const EngineOptions defaults;
   std::set<std::string> keys;

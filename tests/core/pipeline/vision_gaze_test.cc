@@ -1,6 +1,7 @@
 // The engine with gaze from the images (--gaze-source vision) on the simulator: the face model is
 // acquired while the person looks at the head, the face zoom comes in, the face is tracked, and
 // the report carries the face-tracking keys. Also: a bad gaze-source name is a clear error.
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,9 +27,27 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   SimSession session(LookAtCup(), kFace, options);
   double max_zoom = 0;
   bool tracked_head = false;
+  // What the stereo view draws: the tracked features in both images, on the face's features.
+  int shown = 0;
+  double worst_feature_px = 0;
   session.SetFrameCallback([&](const StereoFrame& frame, const Snapshot& s) {
     max_zoom = std::max(max_zoom, frame.zoom);
     tracked_head |= s.state == BehaviourState::kTrackHead;
+    if (!s.face || !s.face->pose_valid) return;
+    const CameraIntrinsics k = session.Camera().AtZoom(frame.zoom);
+    const StereoCameras cameras = StereoCameras::FromHead(session.Kinematics(), frame.joints, k, k);
+    const sim::WorldState state = session.World().StateAt(frame.t_s);
+    for (int f = 0; f < kNumFaceFeatures; ++f) {
+      const FaceView::Feature& v = s.face->features[f];
+      if (!v.matched || v.weight <= 0) continue;
+      const Eigen::Vector3d truth =
+          state.person.world_from_head * session.World().Person().Features()[f];
+      const auto l = cameras.Project(Eye::kLeft, truth), r = cameras.Project(Eye::kRight, truth);
+      ASSERT_TRUE(l && r);
+      worst_feature_px =
+          std::max({worst_feature_px, (v.left_px - *l).norm(), (v.right_px - *r).norm()});
+    }
+    ++shown;
   });
   const RunReport report = session.Run();
   EXPECT_EQ(report.gaze_source, "vision");
@@ -40,14 +59,21 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
             << " deg, gaze median " << f.eye_gaze_median_err_deg << " deg, max zoom " << max_zoom
             << "\n";
   // Measured: the first (zoom 1) model at 0.5 s, replaced at 34 and 52 px between the eyes as
-  // the zoom comes in (3 models); tracked on every frame after; 1.9 mm and 2.6 deg RMSE.
+  // the zoom comes in (3 models); tracked on every frame after; 0.63 mm and 1.17 deg RMSE (before
+  // the pose refinement on the pixels: 1.9 mm and 2.6 deg).
   EXPECT_GE(f.models_acquired, 2);  // the zoom-1 model is replaced at high resolution
   EXPECT_LE(f.t_first_model_s, 1.0);
   EXPECT_GT(f.tracked_fraction, 0.9);
-  EXPECT_LT(f.head_translation_rmse_m, 0.004);
-  EXPECT_LT(f.head_rotation_rmse_deg, 5.0);
+  EXPECT_LT(f.head_translation_rmse_m, 0.002);  // the 2 mm
+  EXPECT_LT(f.head_rotation_rmse_deg, 2.0);     // not the 1 deg (docs/face_tracking.md)
   EXPECT_GT(f.eye_gaze_median_err_deg, 0.0);
   EXPECT_TRUE(tracked_head);
+  // Every tracked frame shows its features; they lie within dlib's 2-D error of the true
+  // features (2-4 mm, 1.4-2.7 px at zoom 2.7 and 1.15 m; measured: 105 frames, worst 2.8 px
+  // over both images).
+  EXPECT_GT(shown, 0.9 * 4.0 * 30 - 30);
+  EXPECT_LT(worst_feature_px, 4.0);
+  std::cout << shown << " frames show the features; worst " << worst_feature_px << " px\n";
   // face_zoom_eye_px = 60 at 1.15 m: zoom ~2.7.
   EXPECT_GT(max_zoom, 2.3);
   EXPECT_LT(max_zoom, 3.2);

@@ -87,8 +87,9 @@ std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
   const bool tracking = state_ != BehaviourState::kIdle;
   person_->Observe(frame, tracking);
   // A person in either camera; while tracking, a measurement the 3-D gate accepted (down to the
-  // keep threshold) counts too.
-  const bool present = person_->SeenByEither() || (tracking && person_->Measured());
+  // keep threshold) counts too, and so does weak evidence near the filter before it is confirmed.
+  const bool present =
+      person_->SeenByEither() || (tracking && (person_->Measured() || person_->WeaklySeen()));
   if (present) {
     if (!present_since_s_) present_since_s_ = t;
     last_present_s_ = t;

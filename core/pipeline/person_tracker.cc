@@ -36,6 +36,7 @@ void PersonTracker::ResetTracking() {
   updates_ = 0;
   last_measurement_t_s_ = -1e9;
   track_.raw_m.reset();
+  weakly_seen_ = false;
   track_.filtered_m.reset();
   track_.bearing_m.reset();
   bearing_t_s_ = -1e9;
@@ -142,6 +143,17 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   previous_ = header;
 }
 
+std::optional<Eigen::Vector3d> PersonTracker::Triangulate(const StereoFrame& frame,
+                                                          const CameraIntrinsics& k) const {
+  const auto p = TriangulateStereo(kinematics_, frame.joints, k, k, track_.left.centroid_px,
+                                   track_.right.centroid_px);
+  if (!p || p->max_ray_distance_m > options_.max_ray_gap_m) return std::nullopt;
+  const Eigen::Vector3d head = kinematics_.WorldFromTilt(frame.joints).translation();
+  const double depth = (p->point - head).norm();
+  if (depth < options_.min_depth_m || depth > options_.max_depth_m) return std::nullopt;
+  return p->point;
+}
+
 // The 3-D measurement, the Kalman filter and, before a fix, the bearing.
 void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k) {
   // Weak evidence (a still person: skin only) counts once the filter is confirmed on someone; a
@@ -149,14 +161,13 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
   const double needed = kalman_.Initialised() && updates_ >= options_.confirm_updates
                             ? options_.keep_threshold
                             : options_.attention.filter.presence_threshold;
+  const double weak = options_.keep_threshold;
+  weakly_seen_ = false;
   if (track_.left.p_o > needed && track_.right.p_o > needed) {
-    const auto p = TriangulateStereo(kinematics_, frame.joints, k, k, track_.left.centroid_px,
-                                     track_.right.centroid_px);
-    if (p && p->max_ray_distance_m <= options_.max_ray_gap_m) {
-      const Eigen::Vector3d head = kinematics_.WorldFromTilt(frame.joints).translation();
-      const double depth = (p->point - head).norm();
-      if (depth >= options_.min_depth_m && depth <= options_.max_depth_m) track_.raw_m = p->point;
-    }
+    track_.raw_m = Triangulate(frame, k);
+  } else if (kalman_.Initialised() && track_.left.p_o > weak && track_.right.p_o > weak) {
+    const auto p = Triangulate(frame, k);
+    weakly_seen_ = p && (*p - kalman_.Position()).norm() <= options_.gate_m;
   }
   if (kalman_.Initialised()) kalman_.Predict(std::max(0.0, frame.t_s - last_kalman_t_s_));
   last_kalman_t_s_ = frame.t_s;

@@ -87,6 +87,12 @@ class PersonTracker {
   bool SeenByEither() const { return track_.left.present || track_.right.present; }
   // While tracking: a 3-D measurement was accepted on the last frame.
   bool Measured() const { return track_.raw_m.has_value(); }
+  // While tracking, before the filter is confirmed: both cameras still see weak evidence (p_o
+  // above the keep threshold) that triangulates within the gate of the filter's position. A
+  // still person's p_o (0.04-0.05) stays below the presence threshold; such a measurement is
+  // too unreliable to update the filter with (the two centroids may lie on different things),
+  // but it says the person is still there.
+  bool WeaklySeen() const { return weakly_seen_; }
   // The joint command for the frame while tracking (nullopt before a 3-D estimate exists).
   std::optional<JointTarget> Command(const StereoFrame& frame) const;
   void ResetTracking();
@@ -108,6 +114,11 @@ class PersonTracker {
   double bearing_t_s_ = -1e9;  // when track_.bearing_m was seen
   int rejected_in_a_row_ = 0;
   int updates_ = 0;  // measurements the current filter has taken
+  bool weakly_seen_ = false;
+  // The 3-D point the two centroids triangulate to, when they meet within max_ray_gap_m at a
+  // plausible depth.
+  std::optional<Eigen::Vector3d> Triangulate(const StereoFrame& frame,
+                                             const CameraIntrinsics& k) const;
   PersonTrack track_;
 };
 

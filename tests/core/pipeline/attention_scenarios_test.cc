@@ -53,12 +53,17 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   const AttentionReport& a = report.attention;
   ASSERT_TRUE(a.evaluated);
   Print("wave_and_walk", a);
-  // Measured 0.67 s from the first wave (the issue asks 1.0 s); tracked on 76% of the frames
-  // (tracking error -6.0 +- 23.9 / -3.7 +- 21.4 px: the turn to the hand; not asserted).
+  // Measured 0.67 s from the first wave (the issue asks 1.0 s); tracked on 82% of the frames
+  // (tracking error -3.7 +- 27.1 / -3.0 +- 20.3 px: the turn to the hand; not asserted).
   EXPECT_GE(a.t_attention_s, 0.0);
   EXPECT_LE(a.t_attention_s, 1.0);
-  EXPECT_GT(a.tracking_fraction, 0.7);
+  EXPECT_GT(a.tracking_fraction, 0.78);
   EXPECT_EQ(a.false_attention, 0);
+  // The person never leaves. Between the wave and the walk they stand still (p_o 0.04-0.05, below
+  // the presence threshold) and the filter had one 3-D fix, too few to be confirmed: the head
+  // went home at 3.5 s and gained attention again at 4.0 s until weak evidence near the filter
+  // counted as the person still there.
+  for (const EngineEvent& e : report.events) EXPECT_NE(e.name, "person_lost") << e.t_s;
 }
 
 TEST(AttentionScenariosTest, ASwingingBallAndASkinPosterGainNoAttention) {

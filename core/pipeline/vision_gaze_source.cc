@@ -65,8 +65,15 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
                                const StereoCameras& cameras, FaceObservation* obs) {
   if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
   FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
+  acquisition_face_m_.reset();
   if (!a.model) {
     AG_LOG(INFO) << "face acquisition: " << a.error;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int f : {kRightEyeOuter, kRightEyeInner, kLeftEyeInner, kLeftEyeOuter})
+      if (a.features[f].valid && a.features[f].point_m.allFinite())
+        sum += a.features[f].point_m, ++n;
+    if (n >= 2) acquisition_face_m_ = sum / n;
     return false;
   }
   // The person looks at the head while being acquired: calibrate the eyeballs on it.
@@ -131,6 +138,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   }
   FaceView view;
   std::optional<Eigen::Vector3d> face_only;  // a face position without a gaze
+  if (!tracker_) face_only = acquisition_face_m_;
   if (tracker_ && !obs.acquired) {
     FaceTrackResult r = tracker_->Process(left, right, cameras);
     // A recovery far from where the face was last tracked is another face-like place (after a

@@ -2,7 +2,9 @@
 // GazeSource interface, so the behaviour runs from the images alone.
 //  - No model yet: automatic acquisition (dlib) every acquire_interval_s; the person is taken to
 //    look at the head meanwhile (the usual "look at the camera" start), which calibrates the
-//    eyeball centres on the cameras' midpoint.
+//    eyeball centres on the cameras' midpoint. An attempt that found the face but could not match
+//    all six features (a small face at zoom 1) passes the face's position on, so the head zooms
+//    in before the next attempt.
 //  - Tracking: one FaceTracker step and one gaze measurement per frame, turned into a GazeSample
 //    at the frame's time (origin: midway between the eyeball centres).
 //  - Re-acquisition at high resolution: a model cut from a small face (zoom 1) is acquired again
@@ -105,6 +107,9 @@ class VisionGazeSource : public GazeSource {
   std::optional<FaceView> view_;  // of the last frame, once a model exists
   double model_eye_px_ = 0.0;     // outer-eye distance in the image the model was cut from
   double last_attempt_s_ = -1e9;
+  // The last failed acquisition's face (its matched eye corners): passed on without a gaze, so
+  // the behaviour keeps the face in view and zooms in for the next attempt.
+  std::optional<Eigen::Vector3d> acquisition_face_m_;
   std::optional<Eigen::Vector3d> last_face_m_;
   int streak_ = 0;  // consecutive tracked frames since the last loss
   std::optional<double> lost_since_s_;

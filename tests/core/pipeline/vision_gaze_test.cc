@@ -30,6 +30,7 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   // What the stereo view draws: the tracked features in both images, on the face's features.
   int shown = 0;
   double worst_feature_px = 0;
+  double last_eye_px = 0;  // the outer eye corners' distance, the last tracked frame
   session.SetFrameCallback([&](const StereoFrame& frame, const Snapshot& s) {
     max_zoom = std::max(max_zoom, frame.zoom);
     tracked_head |= s.state == BehaviourState::kTrackHead;
@@ -48,6 +49,8 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
           std::max({worst_feature_px, (v.left_px - *l).norm(), (v.right_px - *r).norm()});
     }
     ++shown;
+    last_eye_px =
+        (s.face->features[kLeftEyeOuter].left_px - s.face->features[kRightEyeOuter].left_px).norm();
   });
   const RunReport report = session.Run();
   EXPECT_EQ(report.gaze_source, "vision");
@@ -58,22 +61,25 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
             << f.head_translation_rmse_m * 1000 << " mm, rotation RMSE " << f.head_rotation_rmse_deg
             << " deg, gaze median " << f.eye_gaze_median_err_deg << " deg, max zoom " << max_zoom
             << "\n";
-  // Measured: the first (zoom 1) model at 0.5 s, replaced at 34 and 52 px between the eyes as
-  // the zoom comes in (3 models); tracked on every frame after; 0.63 mm and 1.17 deg RMSE (before
-  // the pose refinement on the pixels: 1.9 mm and 2.6 deg).
-  EXPECT_GE(f.models_acquired, 2);  // the zoom-1 model is replaced at high resolution
+  // Measured: the attempt at 0 s (zoom 1, 23 px between the eyes) matches the eye corners but not
+  // all six features; its face position brings the zoom in, and the model is acquired at 0.5 s
+  // at 51 px (before, a zoom-1 model was acquired and replaced at 34 and 52 px); tracked on every
+  // frame after; 0.36 mm and 1.21 deg RMSE over these 4 s.
+  EXPECT_GE(f.models_acquired, 1);
   EXPECT_LE(f.t_first_model_s, 1.0);
+  EXPECT_GT(last_eye_px, 45.0);  // tracked at high resolution (the zoom's aim: 60 px)
   EXPECT_GT(f.tracked_fraction, 0.9);
   EXPECT_LT(f.head_translation_rmse_m, 0.002);  // the 2 mm
   EXPECT_LT(f.head_rotation_rmse_deg, 2.0);     // not the 1 deg (docs/face_tracking.md)
   EXPECT_GT(f.eye_gaze_median_err_deg, 0.0);
   EXPECT_TRUE(tracked_head);
   // Every tracked frame shows its features; they lie within dlib's 2-D error of the true
-  // features (2-4 mm, 1.4-2.7 px at zoom 2.7 and 1.15 m; measured: 105 frames, worst 2.8 px
+  // features (2-4 mm, 1.4-2.7 px at zoom 2.7 and 1.15 m; measured: 105 frames, worst 2.9 px
   // over both images).
   EXPECT_GT(shown, 0.9 * 4.0 * 30 - 30);
   EXPECT_LT(worst_feature_px, 4.0);
-  std::cout << shown << " frames show the features; worst " << worst_feature_px << " px\n";
+  std::cout << shown << " frames show the features; worst " << worst_feature_px << " px; eyes "
+            << last_eye_px << " px apart at the end\n";
   // face_zoom_eye_px = 60 at 1.15 m: zoom ~2.7.
   EXPECT_GT(max_zoom, 2.3);
   EXPECT_LT(max_zoom, 3.2);

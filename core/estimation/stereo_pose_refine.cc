@@ -26,24 +26,27 @@ struct Residual {
   Eigen::Matrix<double, 2, 6> j_left, j_stereo;
 };
 
-// One feature's residuals at `pose`, with their Jacobians for the perturbation about c:
-// p' = exp(w)(p - c) + c + v, parameters (w, v).
+// One feature's residuals at `pose`, and (with_jacobians) their Jacobians for the perturbation
+// about c: p' = exp(w)(p - c) + c + v, parameters (w, v). A trial step needs the residuals only.
 std::optional<Residual> FeatureResidual(const StereoCameras& cameras,
                                         const StereoPoseObservation& o,
                                         const Eigen::Isometry3d& pose, const Eigen::Vector3d& c,
-                                        const StereoPoseRefineOptions& options) {
+                                        const StereoPoseRefineOptions& options,
+                                        bool with_jacobians) {
   const Eigen::Vector3d p = pose * o.model_m;
   const auto pl = cameras.Project(Eye::kLeft, p), pr = cameras.Project(Eye::kRight, p);
-  const auto jl = cameras.ProjectionJacobian(Eye::kLeft, p);
-  const auto jr = cameras.ProjectionJacobian(Eye::kRight, p);
-  if (!pl || !pr || !jl || !jr) return std::nullopt;
-  Eigen::Matrix<double, 3, 6> dp;
-  dp.leftCols<3>() = -Skew(p - c);
-  dp.rightCols<3>().setIdentity();
+  if (!pl || !pr) return std::nullopt;
   Residual r;
   const Eigen::Vector2d rl = *pl - o.left_px;
   r.left = rl / options.lateral_sigma_px;
   r.stereo = ((*pr - o.right_px) - rl) / options.stereo_sigma_px;
+  if (!with_jacobians) return r;
+  const auto jl = cameras.ProjectionJacobian(Eye::kLeft, p);
+  const auto jr = cameras.ProjectionJacobian(Eye::kRight, p);
+  if (!jl || !jr) return std::nullopt;
+  Eigen::Matrix<double, 3, 6> dp;
+  dp.leftCols<3>() = -Skew(p - c);
+  dp.rightCols<3>().setIdentity();
   r.j_left = *jl * dp / options.lateral_sigma_px;
   r.j_stereo = (*jr - *jl) * dp / options.stereo_sigma_px;
   return r;
@@ -69,7 +72,7 @@ std::optional<double> Cost(const StereoCameras& cameras,
   if (g) g->setZero();
   for (const auto& o : observations) {
     if (o.weight == 0) continue;
-    const auto r = FeatureResidual(cameras, o, pose, c, options);
+    const auto r = FeatureResidual(cameras, o, pose, c, options, h && g);
     if (!r) return std::nullopt;
     const double nl = r->left.norm(), ns = r->stereo.norm();
     cost += o.weight * (HuberCost(nl, options.huber) + HuberCost(ns, options.huber));

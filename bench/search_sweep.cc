@@ -4,8 +4,12 @@
 //   [--first SEED]
 //   ./build/bench/search_sweep --base      (the three shipped search scenes as they are)
 // Prints one line per variant and the success rate of each search. Knobs for experiments:
-// AG_FOVEA_PX, AG_WEIGHT_SIGMA, AG_PEAK_MARGIN override the engine's defaults; AG_SHOW_PEAKS=1
-// lists the best interior peaks of the candidate curve for each miss.
+// AG_FOVEA_PX, AG_WEIGHT_SIGMA (the line scoring), AG_HYP_MARGIN, AG_HYP_MAX, AG_HYP_SEPARATION
+// (the hypotheses), AG_CONFIRM_ZOOM, AG_CONFIRM_FOVEA, AG_CONFIRM_WINDOW, AG_CONFIRM_FAR,
+// AG_CONFIRM_CONTRAST, AG_CONFIRM_MIN_CONTRAST, AG_CONFIRM_GRADIENT, AG_SPARE (the zoomed
+// confirmation) override the engine's defaults. AG_SHOW_PEAKS=1 lists, for each miss, the
+// hypotheses with their line and confirmed scores and the true chord (AG_SHOW_CURVES=1: the
+// confirmation curve too); AG_SHOW_EVENTS=1 the last events of each run.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,12 +24,23 @@
 using namespace ag;
 
 namespace {
-// Experiment knobs: AG_FOVEA_PX, AG_WEIGHT_SIGMA, AG_PEAK_MARGIN override the engine's defaults.
+// Experiment knobs (names in the header comment) override the engine's defaults.
 void ApplyExperimentKnobs(SimRunOptions* options) {
   BehaviourOptions& b = options->engine.behaviour;
   if (const char* r = std::getenv("AG_FOVEA_PX")) b.zdf.fovea_radius_px = std::atof(r);
   if (const char* w = std::getenv("AG_WEIGHT_SIGMA")) b.zdf.weight_sigma = std::atof(w);
-  if (const char* m = std::getenv("AG_PEAK_MARGIN")) b.first_peak_margin = std::atof(m);
+  if (const char* m = std::getenv("AG_HYP_MARGIN")) b.hypotheses.margin = std::atof(m);
+  if (const char* n = std::getenv("AG_HYP_MAX")) b.hypotheses.max_count = std::atoi(n);
+  if (const char* s = std::getenv("AG_HYP_SEPARATION")) b.hypotheses.separation_m = std::atof(s);
+  if (const char* z = std::getenv("AG_CONFIRM_ZOOM")) b.confirm_zoom = std::atof(z);
+  if (const char* f = std::getenv("AG_CONFIRM_FOVEA")) b.confirm_zdf.fovea_radius_px = std::atof(f);
+  if (const char* w = std::getenv("AG_CONFIRM_WINDOW")) b.confirm_window_m = std::atof(w);
+  if (const char* w = std::getenv("AG_CONFIRM_FAR")) b.confirm_window_far_m = std::atof(w);
+  if (const char* n = std::getenv("AG_SPARE")) b.spare_hypotheses = std::atoi(n);
+  if (const char* c = std::getenv("AG_CONFIRM_CONTRAST"))
+    b.confirm_zdf.contrast_shift_px = std::atof(c);
+  if (const char* c = std::getenv("AG_CONFIRM_MIN_CONTRAST")) b.confirm_min_contrast = std::atof(c);
+  if (const char* g = std::getenv("AG_CONFIRM_GRADIENT")) b.confirm_zdf.gradient = std::atoi(g) != 0;
 }
 }  // namespace
 
@@ -54,6 +69,28 @@ int main(int argc, char** argv) {
           std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
       const RunReport r = session.Run();
       std::printf("%s: success %.2f worst error %.3f m\n", name, r.success_rate, r.object_error_m);
+      for (const SearchEvaluation& e : r.searches) {
+        std::printf("  true '%s' found '%s' d=%.3f error %.3f m t %.2f s; hypotheses:",
+                    e.true_object_id.c_str(), e.found_object_id.c_str(), e.record.found_d_m,
+                    e.object_error_m, e.t_search_s);
+        for (const auto& h : e.record.hypotheses)
+          std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
+                      h.confirmed.d_m, h.confirmed.score, h.contrast);
+        const sim::WorldState st = session.World().StateAt(e.record.t_steady_s);
+        const auto span = session.World().IntersectObject(st, e.true_object_id,
+                                                          st.person.HeadOrigin(),
+                                                          st.person.GazeDirection());
+        if (span) std::printf("; true chord d=%.3f..%.3f", span->first, span->second);
+        const sim::WorldState at_found = session.World().StateAt(e.record.t_found_s);
+        std::printf("; found point %.3f m from the object's surface\n",
+                    session.World().DistanceToObject(at_found, e.true_object_id,
+                                                     e.record.found_point_m));
+        if (std::getenv("AG_SHOW_CURVES")) {
+          std::printf("    confirm:");
+          for (const auto& [d, sc] : e.record.confirm_curve) std::printf(" %.3f:%.3f", d, sc);
+          std::printf("\n");
+        }
+      }
     }
     return 0;
   }
@@ -77,9 +114,10 @@ int main(int argc, char** argv) {
         continue;
       }
       const SearchEvaluation& e = r.searches[0];
-      if (!e.record.completed) {
-        for (std::size_t k = r.events.size() > 6 ? r.events.size() - 6 : 0; k < r.events.size();
-             ++k)
+      if (!e.record.completed || std::getenv("AG_SHOW_EVENTS")) {
+        const std::size_t shown = std::getenv("AG_SHOW_EVENTS") ? 14 : 6;
+        for (std::size_t k = r.events.size() > shown ? r.events.size() - shown : 0;
+             k < r.events.size(); ++k)
           std::printf("    %.2f %s %s\n", r.events[k].t_s, r.events[k].name.c_str(),
                       r.events[k].detail.c_str());
       }
@@ -91,16 +129,20 @@ int main(int argc, char** argv) {
           centre_d = (o.centre_m - st.person.HeadOrigin()).dot(st.person.GazeDirection());
       const bool ok = e.found && e.object_error_m <= 0.03;
       if (!ok && std::getenv("AG_SHOW_PEAKS")) {
-        const auto& c = e.record.ncc_curve;
-        std::vector<std::pair<double, double>> peaks;
-        for (std::size_t k = 1; k + 1 < c.size(); ++k)
-          if (c[k].second >= c[k - 1].second && c[k].second >= c[k + 1].second)
-            peaks.push_back({c[k].second, c[k].first});
-        std::sort(peaks.rbegin(), peaks.rend());
-        std::printf("    peaks:");
-        for (std::size_t k = 0; k < peaks.size() && k < 5; ++k)
-          std::printf(" d=%.3f(%.3f)", peaks[k].second, peaks[k].first);
+        std::printf("    hypotheses:");
+        for (const auto& h : e.record.hypotheses)
+          std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
+                      h.confirmed.d_m, h.confirmed.score, h.contrast);
+        const auto span = session.World().IntersectObject(st, e.true_object_id,
+                                                          st.person.HeadOrigin(),
+                                                          st.person.GazeDirection());
+        if (span) std::printf("; true chord d=%.3f..%.3f", span->first, span->second);
         std::printf("\n");
+        if (std::getenv("AG_SHOW_CURVES")) {
+          std::printf("    confirm:");
+          for (const auto& [d, sc] : e.record.confirm_curve) std::printf(" %.3f:%.3f", d, sc);
+          std::printf("\n");
+        }
       }
       found += ok;
       if (e.t_search_s > worst_t) worst_t = e.t_search_s;

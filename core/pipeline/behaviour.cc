@@ -41,7 +41,9 @@ bool BehaviourOptions::Check() const {
   return steady.Check() && zdf.Check() && line_start_m > 0 && line_end_m > line_start_m &&
          line_step_m > 0 && (line_end_m - line_start_m) / line_step_m < 10000 &&
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
-         fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && confirm_steps >= 0 &&
+         fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && hypotheses.Check() &&
+         confirm_zoom >= 0 && confirm_window_m >= 0 && confirm_window_far_m >= 0 &&
+         confirm_zdf.Check() && spare_hypotheses >= 0 &&
          repeat_search_deg >= 0 && repeat_search_deg < 90 && joint_margin_rad >= 0 &&
          settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 && lost_hold_s > 0 &&
          face_zoom_eye_px >= 0 && face_zoom_eye_px < 320 && zoom_settle_tol > 0;
@@ -143,6 +145,7 @@ void Behaviour::StartSearch(double t) {
   searches_.push_back(r);
   armed_ = false;
   confirming_ = false;
+  final_d_.reset();
   std::ostringstream detail;
   detail << SearchMethodName(options_.search) << " from (" << line->origin_in_world.transpose()
          << ")";
@@ -248,60 +251,21 @@ std::optional<JointState> Behaviour::GazeStep(const StereoFrame& frame,
       if (options_.search == SearchMethod::kStepping) {
         step_distances_ = LineDistances(options_.line_start_m, options_.line_end_m);
       } else {
-        // Score every candidate from this pair, then confirm the best few with the true ZDF.
-        const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
-        const auto scores = ScoreGazeLine(
-            left, right, kinematics_, frame.joints, k, k, r.line,
-            LineDistances(options_.fast_line_start_m, options_.fast_line_end_m), options_.zdf);
-        SearchRecord& rec = searches_.back();
-        // The person sees the first surface along the gaze line; anything beyond it is hidden from
-        // them. So of the peaks that come close to the best score, take the nearest to the person.
-        double best = -2;
-        for (const auto& c : scores) {
-          if (!c.ncc || !Reachable(c.point_m)) continue;  // only candidates the head can fixate
-          rec.ncc_curve.emplace_back(c.d_m, *c.ncc);
-          best = std::max(best, *c.ncc);
-        }
-        double best_d = options_.fast_view_d_m;
-        const auto& curve = rec.ncc_curve;
-        // Interior peaks only: a maximum at the end of the segment is the start of something that
-        // goes on outside it (near the start: the person's own face and chest).
-        for (std::size_t i = 1; i + 1 < curve.size(); ++i) {
-          const bool peak =
-              curve[i].second >= curve[i - 1].second && curve[i].second >= curve[i + 1].second;
-          if (peak && curve[i].second >= best - options_.first_peak_margin) {
-            best_d = curve[i].first;
-            break;
-          }
-        }
-        if (best_d ==
-            options_.fast_view_d_m) {  // no interior peak close to the best: take the best
-          for (const auto& [d, score] : curve)
-            if (score == best) best_d = d;
-        }
-        step_distances_.clear();
-        for (int k2 = -options_.confirm_steps; k2 <= options_.confirm_steps; ++k2) {
-          const double d = best_d + k2 * options_.line_step_m;
-          if (d >= options_.fast_line_start_m - 1e-9 && d <= options_.fast_line_end_m + 1e-9)
-            step_distances_.push_back(d);
-        }
-        confirming_ = true;
+        StartConfirmation(frame, left, right);
       }
       return Fixate(r.line.PointAt(step_distances_.front()), t);
     }
     case BehaviourState::kSearchLine: {
       SearchRecord& r = searches_.back();
       if (!Settled(frame)) return target_joints_;
+      if (confirming_) return ConfirmStep(frame, left, right);
       // Settled at step_distances_.front(): measure the ZDF there.
       const double d = step_distances_.front();
-      auto& curve = confirming_ ? r.confirm_curve : r.ncc_curve;
-      if (last_zdf_) curve.emplace_back(d, *last_zdf_);
+      if (last_zdf_) r.ncc_curve.emplace_back(d, *last_zdf_);
       step_distances_.erase(step_distances_.begin());
       if (!step_distances_.empty()) return Fixate(r.line.PointAt(step_distances_.front()), t);
-      double best = -2, best_d = d;
-      for (const auto& [cd, s] : curve)
-        if (s > best) best = s, best_d = cd;
-      FinishSearch(t, best_d, best);
+      const LinePeak best = BestOnCurve(r.ncc_curve);
+      FinishSearch(t, r.ncc_curve.empty() ? d : best.d_m, best.score);
       return Fixate(r.found_point_m, t);
     }
     case BehaviourState::kShowObject:

@@ -18,6 +18,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/geometry/head_ik.h"
 #include "core/pipeline/person_tracker.h"
+#include "core/pipeline/search_hypotheses.h"
 #include "core/sensors/camera_source.h"
 #include "core/vision/zdf.h"
 
@@ -37,6 +38,15 @@ enum class BehaviourState {
 const char* BehaviourStateName(BehaviourState state);
 
 enum class SearchMethod { kStepping, kFast };
+
+// The fast search's confirmation ZDF (zoomed in): a 30 px fovea, scored as the disparity contrast
+// at +-6 px, so that smooth surfaces that correlate at any disparity (the person's shirt) do not.
+inline ZdfOptions ConfirmZdf() {
+  ZdfOptions o;
+  o.fovea_radius_px = 30.0;
+  o.contrast_shift_px = 6.0;
+  return o;
+}
 const char* SearchMethodName(SearchMethod method);
 
 struct BehaviourOptions {
@@ -55,10 +65,23 @@ struct BehaviourOptions {
   double fast_line_end_m = 0.90;     // fast search: the segment runs on to 90 cm (arm's reach), at
                                      // no cost, since every candidate comes from the same pair
   double fast_view_d_m = 0.50;       // fast search: fixate P(0.50 m) to see the whole segment
-  int confirm_steps = 2;             // fast search: confirm at the best candidate +-2 steps
+  // Fast search, confirmation: the separated peaks of the line scoring (the hypotheses) are each
+  // fixated zoomed in, and the candidates within confirm_window_m of each are scored from that
+  // pair with the small confirm_zdf fovea; the best wins, and its true ZDF is measured fixating
+  // it (docs/report.md).
+  HypothesisOptions hypotheses;
+  double confirm_zoom = 3.0;        // zoom while confirming and showing (0: leave the zoom alone)
+  // The candidates around each hypothesis: from confirm_window_m nearer the person to
+  // confirm_window_far_m beyond. The head sees the side of an object that faces it, where the
+  // gaze line leaves the object: up to an object's size beyond the line scoring's peak.
+  double confirm_window_m = 0.10;
+  double confirm_window_far_m = 0.12;
+  double confirm_min_contrast = 0.06; // a hypothesis counts when its disparity contrast is this
+  double first_peak_margin = 0.01;    // none counts: the nearest line peak within this of the best
+  int spare_hypotheses = 2;  // when none counts, this many more peaks are visited
+  ZdfOptions confirm_zdf = ConfirmZdf();
   double joint_margin_rad = 0.0087;  // targets stay this far inside the joint limits (the safety
                                      // layer's margin), so the head can always settle on them
-  double first_peak_margin = 0.01;   // fast search: the nearest peak within this of the best score
   // A steady gaze whose mean line is within this angle of the last searched line (origins within
   // 5 cm) is the same fixation, already searched: it is not searched again (0: always search).
   // Gaze from the images drops out while the head looks away for a search, which ends the steady
@@ -82,6 +105,7 @@ struct BehaviourOptions {
 struct EngineEvent {
   double t_s = 0.0;
   std::string name;  // state:NAME, steady_gaze_on, steady_gaze_off, motion_onset, motion_done,
+                     // hypotheses_confirmed (fast search),
                      // search_started, search_skipped, object_found, ik_limit,
                      // watchdog_hold, error
   std::string detail;
@@ -95,10 +119,18 @@ struct SearchRecord {
   GazeLine line;  // the mean gaze line of the steady window
   double found_d_m = 0.0;
   Eigen::Vector3d found_point_m = Eigen::Vector3d::Zero();
-  double ncc_max = 0.0;
+  double ncc_max = 0.0;  // stepping: the best ZDF; fast: the true ZDF fixating the found point
+                         // (zoomed, the confirmation fovea; -2: not measurable)
   std::vector<std::pair<double, double>> ncc_curve;  // (d, score) of the line scoring
   std::vector<std::pair<double, double>>
-      confirm_curve;  // fast search: (d, true ZDF) while confirming
+      confirm_curve;  // fast search: (d, zoomed-in NCC + disparity contrast) around each hypothesis
+  struct Hypothesis {
+    LinePeak peak;       // on the line scoring
+    LinePeak confirmed;  // the best candidate around it, scored zoomed in (score -2: not seen)
+    double contrast = -2.0;  // the disparity contrast there (-2: not measured)
+  };
+  std::vector<Hypothesis> hypotheses;  // fast search
+  double confirm_zoom = 0.0;           // fast search: the zoom of the confirmation
 };
 
 class Behaviour {
@@ -143,6 +175,10 @@ class Behaviour {
            state_ == BehaviourState::kTrackPerson;
   }
   void FinishSearch(double t, double found_d, double score);
+  void StartConfirmation(const StereoFrame& frame, const cv::Mat& left, const cv::Mat& right);
+  std::optional<JointState> ConfirmStep(const StereoFrame& frame, const cv::Mat& left,
+                                        const cv::Mat& right);
+  bool ZoomedConfirmation() const;
   std::vector<double> LineDistances(double start_m, double end_m) const;
 
   HeadKinematics kinematics_;
@@ -160,7 +196,10 @@ class Behaviour {
   double show_until_s_ = 0.0;
   double move_started_s_ = 0.0, now_s_ = 0.0;
   std::vector<double> step_distances_;  // the distances still to visit (stepping or confirming)
-  bool confirming_ = false;
+  bool confirming_ = false;             // fast search: visiting the hypotheses
+  std::optional<double> final_d_;       // fast search: the winner, being fixated for the true ZDF
+  std::vector<LinePeak> spare_hypotheses_;  // fast search: visited when none of the first is
+  std::optional<double> zoom_restore_;  // the zoom before a zoomed confirmation (face zoom off)
   std::unique_ptr<PersonTracker> person_;   // attention; null without a skin chart
   std::optional<JointState> default_pose_;  // the head's pose on the first frame
   std::optional<double> last_gaze_s_, present_since_s_, last_present_s_, absent_since_s_;

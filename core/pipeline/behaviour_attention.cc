@@ -16,7 +16,15 @@ constexpr double kPresenceGapS = 0.15;  // absences this short do not restart th
 std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
                                               const std::vector<GazeSample>& gaze) {
   std::optional<JointTarget> target = JointStep(frame, gaze);
+  // A zoomed confirmation with the face zoom off: afterwards the zoom goes back to where it was.
+  if (options_.face_zoom_eye_px <= 0 && state_ == BehaviourState::kToLineStart &&
+      ZoomedConfirmation() && !zoom_restore_)
+    zoom_restore_ = frame.zoom;
   zoom_target_ = ZoomTarget(frame);
+  if (zoom_restore_ && !confirming_ && state_ != BehaviourState::kShowObject &&
+      state_ != BehaviourState::kToLineStart && state_ != BehaviourState::kSearchLine &&
+      std::abs(frame.zoom - *zoom_restore_) <= options_.zoom_settle_tol)
+    zoom_restore_.reset();
   if (zoom_target_) {
     if (!target) {
       // Hold the joints where they are going, but still move the zoom.
@@ -29,7 +37,11 @@ std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
 }
 
 std::optional<double> Behaviour::ZoomTarget(const StereoFrame& frame) const {
-  if (options_.face_zoom_eye_px <= 0) return std::nullopt;
+  // The fast search confirms and shows the object zoomed in.
+  if (ZoomedConfirmation() && ((state_ == BehaviourState::kSearchLine && confirming_) ||
+                               state_ == BehaviourState::kShowObject))
+    return searches_.back().confirm_zoom;
+  if (options_.face_zoom_eye_px <= 0) return zoom_restore_;
   const bool on_face =
       state_ == BehaviourState::kTrackHead || state_ == BehaviourState::kWaitSteadyGaze;
   if (!on_face || !face_m_) return camera_.zoom_min;

@@ -1,4 +1,4 @@
-foreach(name behaviour search_scenarios randomised_search engine_modes session overlay vision_gaze
+foreach(name behaviour search_hypotheses search_scenarios randomised_search engine_modes session overlay vision_gaze
              attention_scenarios)
   ag_add_gtest(core/pipeline/${name}_test SOURCES ${name}_test.cc DEPS ag_core_pipeline)
 endforeach()

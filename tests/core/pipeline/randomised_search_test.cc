@@ -1,8 +1,7 @@
 // 50 randomised variants of look_at_cup (person and cup positions, gaze-sensor noise, seed; the
-// same as `./build/bench/search_sweep --variants 50`). The issue asks for 95%; the fast search
-// reaches 39 of 50 (78%) today, so this test guards that level against regressions (at least 38)
-// until the search is improved: the misses are ZDF peaks on the person's own chest near the start
-// of the segment and on the table around the cup (docs/report.md).
+// same as `./build/bench/search_sweep --variants 50 --search fast`). The issue asks for 95% of
+// them within 3 cm of the cup with the fast search; it finds all 50 (measured 2026-12-13; before
+// the zoomed confirmation of several hypotheses, 39: docs/report.md).
 #include <gtest/gtest.h>
 
 #include "core/pipeline/sim_session.h"
@@ -33,7 +32,7 @@ TEST(RandomisedSearchTest, FastSearchFindsTheCupInMostVariants) {
   }
   std::printf("fast search: %d of %d variants found the cup within 3 cm\n", found, kVariants);
   RecordProperty("found", found);
-  EXPECT_GE(found, 38);  // measured 39; the issue's target is 48 (95%)
+  EXPECT_GE(found, 48);  // the issue's 95%; measured 50
 }
 
 }  // namespace

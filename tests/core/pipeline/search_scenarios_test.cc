@@ -24,7 +24,8 @@ void ExpectEverySearchFinds(const RunReport& r, std::size_t searches) {
                          << s.found_object_id << "'";
     // 3 cm: the tolerance; measured 0.2-1.4 cm (docs/report.md).
     EXPECT_LE(s.object_error_m, 0.03) << r.scenario << " " << s.true_object_id;
-    // 1.5 s from steady gaze to object found; measured 0.60-0.78 s.
+    // 1.5 s from steady gaze to object found; measured 0.73-1.47 s (the zoomed confirmation of
+    // up to four hypotheses; docs/report.md).
     EXPECT_LE(s.t_search_s, 1.5) << r.scenario << " " << s.true_object_id;
     EXPECT_GT(s.t_search_s, 0.0);
   }

@@ -6,11 +6,13 @@
 // Prints one line per variant and the success rate of each search. Knobs for experiments:
 // AG_FOVEA_PX, AG_WEIGHT_SIGMA (the line scoring), AG_HYP_MARGIN, AG_HYP_MAX, AG_HYP_SEPARATION
 // (the hypotheses), AG_CONFIRM_ZOOM, AG_CONFIRM_FOVEA, AG_CONFIRM_WINDOW, AG_CONFIRM_FAR,
-// AG_CONFIRM_CONTRAST, AG_CONFIRM_MIN_CONTRAST, AG_CONFIRM_GRADIENT, AG_SPARE (the zoomed
+// AG_CONFIRM_CONTRAST, AG_CONFIRM_MIN_CONTRAST, AG_CONFIRM_MIN_SCORE, AG_CONFIRM_GRADIENT,
+// AG_SPARE (the zoomed
 // confirmation) override the engine's defaults. AG_SHOW_PEAKS=1 lists, for each miss, the
 // hypotheses with their line and confirmed scores and the true chord (AG_SHOW_CURVES=1: the
 // confirmation curve too); AG_SHOW_EVENTS=1 the last events of each run.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,6 +42,7 @@ void ApplyExperimentKnobs(SimRunOptions* options) {
   if (const char* c = std::getenv("AG_CONFIRM_CONTRAST"))
     b.confirm_zdf.contrast_shift_px = std::atof(c);
   if (const char* c = std::getenv("AG_CONFIRM_MIN_CONTRAST")) b.confirm_min_contrast = std::atof(c);
+  if (const char* c = std::getenv("AG_CONFIRM_MIN_SCORE")) b.confirm_min_score = std::atof(c);
   if (const char* g = std::getenv("AG_CONFIRM_GRADIENT")) b.confirm_zdf.gradient = std::atoi(g) != 0;
 }
 }  // namespace
@@ -146,6 +149,11 @@ int main(int argc, char** argv) {
       }
       found += ok;
       if (e.t_search_s > worst_t) worst_t = e.t_search_s;
+      double won = -2, won_c = -2;
+      for (const auto& h : e.record.hypotheses)
+        if (std::abs(h.confirmed.d_m - e.record.found_d_m) < 1e-9) won = h.confirmed.score, won_c = h.contrast;
+      if (std::getenv("AG_SHOW_WINNER"))
+        std::printf("    winner: confirmed score %.3f contrast %.3f\n", won, won_c);
       std::printf(
           "%s variant %u: %s found '%s' d=%.3f (object centre at %.3f) score %.3f error %.3f m t "
           "%.2f s\n",

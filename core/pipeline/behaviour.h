@@ -76,7 +76,10 @@ struct BehaviourOptions {
   // gaze line leaves the object: up to an object's size beyond the line scoring's peak.
   double confirm_window_m = 0.10;
   double confirm_window_far_m = 0.12;
-  double confirm_min_contrast = 0.06; // a hypothesis counts when its disparity contrast is this
+  // A hypothesis counts when at its best candidate the disparity contrast is at least
+  // confirm_min_contrast and the score (NCC + contrast, three-neighbour mean) confirm_min_score.
+  double confirm_min_contrast = 0.06;
+  double confirm_min_score = 0.45;
   double first_peak_margin = 0.01;    // none counts: the nearest line peak within this of the best
   int spare_hypotheses = 2;  // when none counts, this many more peaks are visited
   ZdfOptions confirm_zdf = ConfirmZdf();

@@ -10,6 +10,9 @@
 #include "core/pipeline/behaviour.h"
 
 namespace ag {
+namespace {
+constexpr std::size_t kHalf = 2;  // the confirm score is averaged over 2 kHalf + 1 candidates
+}  // namespace
 
 bool Behaviour::ZoomedConfirmation() const {
   return options_.confirm_zoom > 0 && !searches_.empty() &&
@@ -96,26 +99,30 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
     if (ncc[i].ncc && contrast[i].ncc && Reachable(ncc[i].point_m))
       seen.push_back({ncc[i].d_m, *ncc[i].ncc, *contrast[i].ncc});
   for (const auto& c : seen) rec.confirm_curve.emplace_back(c.d, c.ncc + c.contrast);
-  // The best of the score averaged over three neighbours (a surface at zero disparity holds its
-  // score over a step or two, a chance match of the small fovea does not), of the candidates
-  // whose contrast confirms them if there are any.
+  // The best of the score averaged over the 2 kHalf + 1 candidates around each (a surface at zero
+  // disparity holds its score over a few steps, a chance match of the small fovea does not), of
+  // those with a confirming contrast among them if there are any.
   if (it != rec.hypotheses.end()) {
     bool best_confirmed = false;
     for (std::size_t i = 0; i < seen.size(); ++i) {
-      const std::size_t a = i > 0 ? i - 1 : i, b = std::min(seen.size() - 1, i + 1);
-      double sum = 0;
-      for (std::size_t j = a; j <= b; ++j) sum += seen[j].ncc + seen[j].contrast;
+      const std::size_t a = i >= kHalf ? i - kHalf : 0, b = std::min(seen.size() - 1, i + kHalf);
+      double sum = 0, peak_contrast = -2.0;
+      for (std::size_t j = a; j <= b; ++j) {
+        sum += seen[j].ncc + seen[j].contrast;
+        peak_contrast = std::max(peak_contrast, seen[j].contrast);
+      }
       const double mean = sum / static_cast<double>(b - a + 1);
-      const bool ok = seen[i].contrast >= options_.confirm_min_contrast;
+      const bool ok = peak_contrast >= options_.confirm_min_contrast;
       if ((ok && !best_confirmed) || (ok == best_confirmed && mean > it->confirmed.score)) {
         it->confirmed = {seen[i].d, mean};
-        it->contrast = seen[i].contrast;
+        it->contrast = peak_contrast;
         best_confirmed = ok;
       }
     }
   }
   const auto confirmed = [&](const SearchRecord::Hypothesis& h) {
-    return h.contrast >= options_.confirm_min_contrast;
+    return h.contrast >= options_.confirm_min_contrast &&
+           h.confirmed.score >= options_.confirm_min_score;
   };
   if (step_distances_.empty() && !spare_hypotheses_.empty() &&
       std::none_of(rec.hypotheses.begin(), rec.hypotheses.end(), confirmed)) {

@@ -43,7 +43,8 @@ void ApplyExperimentKnobs(SimRunOptions* options) {
     b.confirm_zdf.contrast_shift_px = std::atof(c);
   if (const char* c = std::getenv("AG_CONFIRM_MIN_CONTRAST")) b.confirm_min_contrast = std::atof(c);
   if (const char* c = std::getenv("AG_CONFIRM_MIN_SCORE")) b.confirm_min_score = std::atof(c);
-  if (const char* g = std::getenv("AG_CONFIRM_GRADIENT")) b.confirm_zdf.gradient = std::atoi(g) != 0;
+  if (const char* g = std::getenv("AG_CONFIRM_GRADIENT"))
+    b.confirm_zdf.gradient = std::atoi(g) != 0;
 }
 }  // namespace
 
@@ -80,14 +81,13 @@ int main(int argc, char** argv) {
           std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
                       h.confirmed.d_m, h.confirmed.score, h.contrast);
         const sim::WorldState st = session.World().StateAt(e.record.t_steady_s);
-        const auto span = session.World().IntersectObject(st, e.true_object_id,
-                                                          st.person.HeadOrigin(),
-                                                          st.person.GazeDirection());
+        const auto span = session.World().IntersectObject(
+            st, e.true_object_id, st.person.HeadOrigin(), st.person.GazeDirection());
         if (span) std::printf("; true chord d=%.3f..%.3f", span->first, span->second);
         const sim::WorldState at_found = session.World().StateAt(e.record.t_found_s);
-        std::printf("; found point %.3f m from the object's surface\n",
-                    session.World().DistanceToObject(at_found, e.true_object_id,
-                                                     e.record.found_point_m));
+        std::printf(
+            "; found point %.3f m from the object's surface\n",
+            session.World().DistanceToObject(at_found, e.true_object_id, e.record.found_point_m));
         if (std::getenv("AG_SHOW_CURVES")) {
           std::printf("    confirm:");
           for (const auto& [d, sc] : e.record.confirm_curve) std::printf(" %.3f:%.3f", d, sc);
@@ -136,9 +136,8 @@ int main(int argc, char** argv) {
         for (const auto& h : e.record.hypotheses)
           std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
                       h.confirmed.d_m, h.confirmed.score, h.contrast);
-        const auto span = session.World().IntersectObject(st, e.true_object_id,
-                                                          st.person.HeadOrigin(),
-                                                          st.person.GazeDirection());
+        const auto span = session.World().IntersectObject(
+            st, e.true_object_id, st.person.HeadOrigin(), st.person.GazeDirection());
         if (span) std::printf("; true chord d=%.3f..%.3f", span->first, span->second);
         std::printf("\n");
         if (std::getenv("AG_SHOW_CURVES")) {
@@ -151,7 +150,8 @@ int main(int argc, char** argv) {
       if (e.t_search_s > worst_t) worst_t = e.t_search_s;
       double won = -2, won_c = -2;
       for (const auto& h : e.record.hypotheses)
-        if (std::abs(h.confirmed.d_m - e.record.found_d_m) < 1e-9) won = h.confirmed.score, won_c = h.contrast;
+        if (std::abs(h.confirmed.d_m - e.record.found_d_m) < 1e-9)
+          won = h.confirmed.score, won_c = h.contrast;
       if (std::getenv("AG_SHOW_WINNER"))
         std::printf("    winner: confirmed score %.3f contrast %.3f\n", won, won_c);
       std::printf(

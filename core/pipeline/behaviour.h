@@ -57,20 +57,20 @@ struct BehaviourOptions {
   ZdfOptions zdf;
   double line_start_m = 0.15;  // the search segment along the gaze line (paper: 15-65 cm)
   double line_end_m = 0.65;
-  double line_step_m = 0.0075;       // paper: 7.5 mm
-  double settle_tol_rad = 0.0017;    // a frame counts as settled when every joint is within 0.1 deg
-  double show_s = 2.0;               // ShowObject fixates the found point this long
-  double fast_line_start_m = 0.25;   // fast search: from 25 cm, past the person's own chest, whose
-                                     // smooth texture peaks the ZDF at 15-22 cm (docs/report.md)
-  double fast_line_end_m = 0.90;     // fast search: the segment runs on to 90 cm (arm's reach), at
-                                     // no cost, since every candidate comes from the same pair
-  double fast_view_d_m = 0.50;       // fast search: fixate P(0.50 m) to see the whole segment
+  double line_step_m = 0.0075;      // paper: 7.5 mm
+  double settle_tol_rad = 0.0017;   // a frame counts as settled when every joint is within 0.1 deg
+  double show_s = 2.0;              // ShowObject fixates the found point this long
+  double fast_line_start_m = 0.25;  // fast search: from 25 cm, past the person's own chest, whose
+                                    // smooth texture peaks the ZDF at 15-22 cm (docs/report.md)
+  double fast_line_end_m = 0.90;    // fast search: the segment runs on to 90 cm (arm's reach), at
+                                    // no cost, since every candidate comes from the same pair
+  double fast_view_d_m = 0.50;      // fast search: fixate P(0.50 m) to see the whole segment
   // Fast search, confirmation: the separated peaks of the line scoring (the hypotheses) are each
   // fixated zoomed in, and the candidates within confirm_window_m of each are scored from that
   // pair with the small confirm_zdf fovea; the best wins, and its true ZDF is measured fixating
   // it (docs/report.md).
   HypothesisOptions hypotheses;
-  double confirm_zoom = 3.0;        // zoom while confirming and showing (0: leave the zoom alone)
+  double confirm_zoom = 3.0;  // zoom while confirming and showing (0: leave the zoom alone)
   // The candidates around each hypothesis: from confirm_window_m nearer the person to
   // confirm_window_far_m beyond. The head sees the side of an object that faces it, where the
   // gaze line leaves the object: up to an object's size beyond the line scoring's peak.
@@ -80,8 +80,8 @@ struct BehaviourOptions {
   // confirm_min_contrast and the score (NCC + contrast, three-neighbour mean) confirm_min_score.
   double confirm_min_contrast = 0.06;
   double confirm_min_score = 0.45;
-  double first_peak_margin = 0.01;    // none counts: the nearest line peak within this of the best
-  int spare_hypotheses = 2;  // when none counts, this many more peaks are visited
+  double first_peak_margin = 0.01;  // none counts: the nearest line peak within this of the best
+  int spare_hypotheses = 2;         // when none counts, this many more peaks are visited
   ZdfOptions confirm_zdf = ConfirmZdf();
   double joint_margin_rad = 0.0087;  // targets stay this far inside the joint limits (the safety
                                      // layer's margin), so the head can always settle on them
@@ -128,8 +128,8 @@ struct SearchRecord {
   std::vector<std::pair<double, double>>
       confirm_curve;  // fast search: (d, zoomed-in NCC + disparity contrast) around each hypothesis
   struct Hypothesis {
-    LinePeak peak;       // on the line scoring
-    LinePeak confirmed;  // the best candidate around it, scored zoomed in (score -2: not seen)
+    LinePeak peak;           // on the line scoring
+    LinePeak confirmed;      // the best candidate around it, scored zoomed in (score -2: not seen)
     double contrast = -2.0;  // the disparity contrast there (-2: not measured)
   };
   std::vector<Hypothesis> hypotheses;  // fast search
@@ -202,7 +202,7 @@ class Behaviour {
   bool confirming_ = false;             // fast search: visiting the hypotheses
   std::optional<double> final_d_;       // fast search: the winner, being fixated for the true ZDF
   std::vector<LinePeak> spare_hypotheses_;  // fast search: visited when none of the first is
-  std::optional<double> zoom_restore_;  // the zoom before a zoomed confirmation (face zoom off)
+  std::optional<double> zoom_restore_;      // the zoom before a zoomed confirmation (face zoom off)
   std::unique_ptr<PersonTracker> person_;   // attention; null without a skin chart
   std::optional<JointState> default_pose_;  // the head's pose on the first frame
   std::optional<double> last_gaze_s_, present_since_s_, last_present_s_, absent_since_s_;

@@ -23,10 +23,9 @@ void Behaviour::StartConfirmation(const StereoFrame& frame, const cv::Mat& left,
                                   const cv::Mat& right) {
   SearchRecord& rec = searches_.back();
   const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
-  const auto scores =
-      ScoreGazeLine(left, right, kinematics_, frame.joints, k, k, rec.line,
-                    LineDistances(options_.fast_line_start_m, options_.fast_line_end_m),
-                    options_.zdf);
+  const auto scores = ScoreGazeLine(
+      left, right, kinematics_, frame.joints, k, k, rec.line,
+      LineDistances(options_.fast_line_start_m, options_.fast_line_end_m), options_.zdf);
   for (const auto& c : scores)
     if (c.ncc && Reachable(c.point_m)) rec.ncc_curve.emplace_back(c.d_m, *c.ncc);
   std::vector<LinePeak> peaks = SearchHypotheses(rec.ncc_curve, options_.hypotheses);

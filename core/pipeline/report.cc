@@ -77,12 +77,12 @@ std::string ReportToJson(const RunReport& r) {
     for (const auto& [d, s] : e.record.confirm_curve) confirm.push_back({d, s});
     json hypotheses = json::array();
     for (const auto& h : e.record.hypotheses)
-      hypotheses.push_back({{"d_m", h.peak.d_m},
-                            {"score", h.peak.score},
-                            {"confirmed_d_m", h.confirmed.d_m},
-                            {"confirmed_score", h.confirmed.score > -2 ? json(h.confirmed.score)
-                                                                       : json(nullptr)},
-                            {"contrast", h.contrast > -2 ? json(h.contrast) : json(nullptr)}});
+      hypotheses.push_back(
+          {{"d_m", h.peak.d_m},
+           {"score", h.peak.score},
+           {"confirmed_d_m", h.confirmed.d_m},
+           {"confirmed_score", h.confirmed.score > -2 ? json(h.confirmed.score) : json(nullptr)},
+           {"contrast", h.contrast > -2 ? json(h.contrast) : json(nullptr)}});
     const Eigen::Vector3d& p = e.record.found_point_m;
     searches.push_back(
         {{"found", e.found},
@@ -99,8 +99,8 @@ std::string ReportToJson(const RunReport& r) {
          {"ncc_curve", curve},
          {"confirm_curve", confirm},
          {"hypotheses", hypotheses},
-         {"confirm_zoom", e.record.method == SearchMethod::kFast ? json(e.record.confirm_zoom)
-                                                                 : json(nullptr)}});
+         {"confirm_zoom",
+          e.record.method == SearchMethod::kFast ? json(e.record.confirm_zoom) : json(nullptr)}});
   }
   j["searches"] = searches;
   j["success_rate"] = r.success_rate;

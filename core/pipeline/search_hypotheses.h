@@ -17,9 +17,9 @@ struct LinePeak {
 };
 
 struct HypothesisOptions {
-  int max_count = 4;             // at most this many hypotheses
-  double margin = 0.05;          // peaks scoring within this of the best
-  double separation_m = 0.08;    // a peak closer than this to a better one is looked at with it
+  int max_count = 4;           // at most this many hypotheses
+  double margin = 0.05;        // peaks scoring within this of the best
+  double separation_m = 0.08;  // a peak closer than this to a better one is looked at with it
   bool Check() const { return max_count >= 1 && margin >= 0 && separation_m >= 0; }
 };
 

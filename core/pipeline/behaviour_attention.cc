@@ -21,7 +21,7 @@ std::optional<JointTarget> Behaviour::OnFrame(const StereoFrame& frame,
       ZoomedConfirmation() && !zoom_restore_)
     zoom_restore_ = frame.zoom;
   zoom_target_ = ZoomTarget(frame);
-  if (zoom_restore_ && !confirming_ && state_ != BehaviourState::kShowObject &&
+  if (zoom_restore_ && state_ != BehaviourState::kShowObject &&
       state_ != BehaviourState::kToLineStart && state_ != BehaviourState::kSearchLine &&
       std::abs(frame.zoom - *zoom_restore_) <= options_.zoom_settle_tol)
     zoom_restore_.reset();

@@ -12,6 +12,13 @@
 namespace ag {
 namespace {
 constexpr std::size_t kHalf = 2;  // the confirm score is averaged over 2 kHalf + 1 candidates
+
+// The confirmation's fovea scoring plain NCC (its disparity contrast off).
+ZdfOptions PlainNcc(ZdfOptions o) {
+  o.contrast_shift_px = 0.0;
+  return o;
+}
+
 }  // namespace
 
 bool Behaviour::ZoomedConfirmation() const {
@@ -67,9 +74,7 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
   const cv::Mat cr = same_images ? right : PrepareZdfImage(frame.right, options_.confirm_zdf);
   if (final_d_) {
     // Fixating the winner: its true ZDF.
-    ZdfOptions plain = options_.confirm_zdf;
-    plain.contrast_shift_px = 0.0;
-    const auto zdf = CentreZdf(cl, cr, plain);
+    const auto zdf = CentreZdf(cl, cr, PlainNcc(options_.confirm_zdf));
     confirming_ = false;
     FinishSearch(t, *final_d_, zdf.value_or(-2.0));
     return Fixate(rec.found_point_m, t);
@@ -82,10 +87,9 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
   const double lo = std::max(options_.fast_line_start_m, d0 - options_.confirm_window_m);
   const double hi = std::min(options_.fast_line_end_m, d0 + options_.confirm_window_far_m);
   const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
-  ZdfOptions plain = options_.confirm_zdf;
-  plain.contrast_shift_px = 0.0;
   const std::vector<double> ds = LineDistances(lo, hi);
-  const auto ncc = ScoreGazeLine(cl, cr, kinematics_, frame.joints, k, k, rec.line, ds, plain);
+  const auto ncc = ScoreGazeLine(cl, cr, kinematics_, frame.joints, k, k, rec.line, ds,
+                                 PlainNcc(options_.confirm_zdf));
   const auto contrast =
       ScoreGazeLine(cl, cr, kinematics_, frame.joints, k, k, rec.line, ds, options_.confirm_zdf);
   // Per candidate: how well the foveas correlate, plus how much better at zero disparity than
@@ -145,11 +149,9 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
     // line, so of the interior peaks within first_peak_margin of the best, the nearest.
     const LinePeak top = BestOnCurve(rec.ncc_curve);
     final_d_ = top.score > -2 ? top.d_m : options_.fast_view_d_m;
-    const auto& c = rec.ncc_curve;
-    for (std::size_t i = 1; i + 1 < c.size(); ++i)
-      if (c[i].second >= c[i - 1].second && c[i].second >= c[i + 1].second &&
-          c[i].second >= top.score - options_.first_peak_margin) {
-        final_d_ = c[i].first;
+    for (const LinePeak& p : InteriorPeaks(rec.ncc_curve))
+      if (p.score >= top.score - options_.first_peak_margin) {
+        final_d_ = p.d_m;
         break;
       }
   }

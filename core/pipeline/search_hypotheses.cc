@@ -14,15 +14,20 @@ LinePeak BestOnCurve(const std::vector<std::pair<double, double>>& curve) {
   return best;
 }
 
-std::vector<LinePeak> SearchHypotheses(const std::vector<std::pair<double, double>>& curve,
-                                       const HypothesisOptions& options) {
-  THROW_CHECK_MSG(options.Check(), "invalid search hypothesis options");
+std::vector<LinePeak> InteriorPeaks(const std::vector<std::pair<double, double>>& curve) {
   std::vector<LinePeak> peaks;
   for (std::size_t i = 1; i + 1 < curve.size(); ++i) {
     const double s = curve[i].second;
     if (std::isfinite(s) && s >= curve[i - 1].second && s >= curve[i + 1].second)
       peaks.push_back({curve[i].first, s});
   }
+  return peaks;
+}
+
+std::vector<LinePeak> SearchHypotheses(const std::vector<std::pair<double, double>>& curve,
+                                       const HypothesisOptions& options) {
+  THROW_CHECK_MSG(options.Check(), "invalid search hypothesis options");
+  std::vector<LinePeak> peaks = InteriorPeaks(curve);
   if (peaks.empty()) {
     if (curve.empty()) return {};
     return {BestOnCurve(curve)};

@@ -23,6 +23,10 @@ struct HypothesisOptions {
   bool Check() const { return max_count >= 1 && margin >= 0 && separation_m >= 0; }
 };
 
+// The interior local maxima of a (d, score) curve sorted by d (a point at least as high as both
+// neighbours, finite), in the curve's order.
+std::vector<LinePeak> InteriorPeaks(const std::vector<std::pair<double, double>>& curve);
+
 // The interior local maxima of a (d, score) curve sorted by d, best first, within options.margin
 // of the best interior peak, each at least options.separation_m from every better one kept, at
 // most options.max_count. A maximum at either end of the curve is not a peak (it is the start of

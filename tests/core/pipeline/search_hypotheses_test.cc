@@ -68,6 +68,15 @@ TEST(SearchHypothesesTest, NonFiniteScoresAreNotPeaksAndBadOptionsThrow) {
   EXPECT_THROW(SearchHypotheses(Sampled({0.1, 0.2, 0.1}), bad), CheckError);
 }
 
+TEST(SearchHypothesesTest, InteriorPeaksAreInTheCurvesOrder) {
+  const auto p = InteriorPeaks(Sampled({0.9, 0.2, 0.4, 0.3, 0.5, 0.5, 0.1}));
+  ASSERT_EQ(p.size(), 3u);  // 0.4, and both points of the 0.5 plateau; the end's 0.9 is not
+  EXPECT_DOUBLE_EQ(p[0].d_m, 0.27);
+  EXPECT_DOUBLE_EQ(p[1].d_m, 0.29);
+  EXPECT_DOUBLE_EQ(p[2].d_m, 0.30);
+  EXPECT_TRUE(InteriorPeaks(Sampled({0.1, 0.2})).empty());
+}
+
 TEST(SearchHypothesesTest, BestOnCurveTakesTheFirstOfEqualScores) {
   const LinePeak b = BestOnCurve(Sampled({0.2, 0.5, 0.5, 0.1}));
   EXPECT_DOUBLE_EQ(b.d_m, 0.26);

@@ -269,6 +269,14 @@
         <source>gaze measurements lost</source>
         <translation>Blickmessung verloren</translation>
     </message>
+    <message>
+        <source>search skipped</source>
+        <translation>Suche übersprungen</translation>
+    </message>
+    <message>
+        <source>candidates checked</source>
+        <translation>Kandidaten geprüft</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>

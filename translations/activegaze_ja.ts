@@ -269,6 +269,14 @@
         <source>gaze measurements lost</source>
         <translation>視線計測が途絶えました</translation>
     </message>
+    <message>
+        <source>search skipped</source>
+        <translation>探索を省略</translation>
+    </message>
+    <message>
+        <source>candidates checked</source>
+        <translation>候補を確認</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>

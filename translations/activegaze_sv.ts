@@ -269,6 +269,14 @@
         <source>gaze measurements lost</source>
         <translation>blickmätningen förlorad</translation>
     </message>
+    <message>
+        <source>search skipped</source>
+        <translation>sökning överhoppad</translation>
+    </message>
+    <message>
+        <source>candidates checked</source>
+        <translation>kandidater kontrollerade</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>

@@ -35,6 +35,8 @@ QString EventDisplayName(const std::string& name) {
   if (name == "motion_onset") return BehaviourPanel::tr("motion onset");
   if (name == "motion_done") return BehaviourPanel::tr("motion done");
   if (name == "search_started") return BehaviourPanel::tr("search started");
+  if (name == "search_skipped") return BehaviourPanel::tr("search skipped");
+  if (name == "hypotheses_confirmed") return BehaviourPanel::tr("candidates checked");
   if (name == "object_found") return BehaviourPanel::tr("object found");
   if (name == "ik_limit") return BehaviourPanel::tr("joint limit");
   if (name == "watchdog_hold") return BehaviourPanel::tr("watchdog: holding");

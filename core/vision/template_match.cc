@@ -94,59 +94,137 @@ cv::Mat CorrelationMap(const cv::Mat& image, const cv::Mat& templ, const cv::Mat
   return response;
 }
 
+namespace {
+
+// Sub-pixel offset of a correlation peak: the Newton step of the quadratic through the 3 x 3
+// neighbourhood (central differences, with the cross term, so a peak elongated along a diagonal
+// is located too), within half a pixel; on the response's border, or when the neighbourhood is not
+// a maximum, the 1-D parabolas.
+Eigen::Vector2d PeakOffset(const cv::Mat& r, const cv::Point& p) {
+  const auto at = [&](int dx, int dy) {
+    return static_cast<double>(r.at<float>(p.y + dy, p.x + dx));
+  };
+  const bool x_in = p.x > 0 && p.x<r.cols - 1, y_in = p.y> 0 && p.y < r.rows - 1;
+  Eigen::Vector2d d(x_in ? ParabolaPeak(at(-1, 0), at(0, 0), at(1, 0)) : 0.0,
+                    y_in ? ParabolaPeak(at(0, -1), at(0, 0), at(0, 1)) : 0.0);
+  if (!x_in || !y_in) return d;
+  Eigen::Matrix2d h;
+  h(0, 0) = at(1, 0) - 2 * at(0, 0) + at(-1, 0);
+  h(1, 1) = at(0, 1) - 2 * at(0, 0) + at(0, -1);
+  h(0, 1) = h(1, 0) = 0.25 * (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1));
+  const Eigen::Vector2d g(0.5 * (at(1, 0) - at(-1, 0)), 0.5 * (at(0, 1) - at(0, -1)));
+  const double det = h.determinant();
+  if (!(h(0, 0) < 0) || !(det > 0)) return d;
+  const Eigen::Vector2d newton = -h.inverse() * g;
+  if (!(newton.cwiseAbs().maxCoeff() <= 0.75)) return d;
+  return newton.cwiseMax(-0.5).cwiseMin(0.5);
+}
+
+// The best template centre among the integer centres in `centres` (a rectangle of centres, in
+// image px), refined by a parabola. The correlation is computed one px beyond the rectangle on
+// every side, so a peak on its edge is refined as well as one inside (the vertex then lies at
+// most half a pixel beyond the rectangle). nullopt when nothing could be correlated.
+std::optional<TemplateMatch> BestInCentres(const cv::Mat& image, const cv::Mat& templ,
+                                           const cv::Mat& mask, const cv::Rect& centres) {
+  const int hx = templ.cols / 2, hy = templ.rows / 2;
+  // Centres centres.x - 1 .. centres.x + width need image columns from centres.x - 1 - hx.
+  cv::Rect roi(centres.x - 1 - hx, centres.y - 1 - hy, centres.width + 2 + 2 * hx,
+               centres.height + 2 + 2 * hy);
+  roi &= cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.width < templ.cols + 2 || roi.height < templ.rows + 2) return std::nullopt;
+  const cv::Mat response = CorrelationMap(image(roi), templ, mask);
+  // Response (i, j) is the template centred at (roi.x + i + hx, roi.y + j + hy).
+  const int x0 = std::max(0, centres.x - hx - roi.x);
+  const int x1 = std::min(response.cols - 1, centres.x + centres.width - 1 - hx - roi.x);
+  const int y0 = std::max(0, centres.y - hy - roi.y);
+  const int y1 = std::min(response.rows - 1, centres.y + centres.height - 1 - hy - roi.y);
+  if (x0 > x1 || y0 > y1) return std::nullopt;
+  double max_v = -3.0;
+  cv::Point max_p;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double v = response.at<float>(y, x);
+      if (v > max_v) {
+        max_v = v;
+        max_p = cv::Point(x, y);
+      }
+    }
+  if (!(max_v > -1.5) || !std::isfinite(max_v)) return std::nullopt;
+  const Eigen::Vector2d d = PeakOffset(response, max_p);
+  const double dx = d.x(), dy = d.y();
+  TemplateMatch m;
+  m.centre_px = Eigen::Vector2d(roi.x + max_p.x + hx + dx, roi.y + max_p.y + hy + dy);
+  m.ncc = std::min(1.0, max_v);
+  return m;
+}
+
+cv::Rect CentresAround(const cv::Point& c, int radius) {
+  return cv::Rect(c.x - radius, c.y - radius, 2 * radius + 1, 2 * radius + 1);
+}
+
+cv::Point Rounded(const Eigen::Vector2d& p) {
+  return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+}
+
+}  // namespace
+
 std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& templ,
                                        const Eigen::Vector2d& predicted_px, int radius_px,
                                        const cv::Mat& mask) {
   if (image.empty() || templ.empty() || templ.cols % 2 == 0 || templ.rows % 2 == 0 ||
       radius_px < 1 || !predicted_px.allFinite())
     return std::nullopt;
+  const cv::Rect window = CentresAround(Rounded(predicted_px), radius_px);
+  if (radius_px <= kCoarseAbove || templ.cols < 11 || image.type() != CV_8UC1)
+    return BestInCentres(image, templ, mask, window);
+  // Coarse to fine: the window at half resolution, then +-2 px at full resolution around the
+  // winner. A quarter of the pixels at a quarter of the positions. The template is cut to an
+  // even size first, so that both halve exactly (its centre column hx then lies at the boundary
+  // between the coarse pixels hx / 2 - 1 and hx / 2 when hx is even, and so on).
   const int hx = templ.cols / 2, hy = templ.rows / 2;
-  const int cx = static_cast<int>(std::lround(predicted_px.x()));
-  const int cy = static_cast<int>(std::lround(predicted_px.y()));
-  // Template centres cx-r..cx+r need image columns cx-r-hx..cx+r+hx.
-  cv::Rect roi(cx - radius_px - hx, cy - radius_px - hy, 2 * (radius_px + hx) + 1,
-               2 * (radius_px + hy) + 1);
+  cv::Rect roi(window.x - hx, window.y - hy, window.width + 2 * hx, window.height + 2 * hy);
   roi &= cv::Rect(0, 0, image.cols, image.rows);
-  if (roi.width < templ.cols + 2 || roi.height < templ.rows + 2) return std::nullopt;
-  if (radius_px > kCoarseAbove && templ.cols >= 11 && image.type() == CV_8UC1) {
-    // Coarse to fine: the window at half resolution, then +-2 px at full resolution around the
-    // winner. A quarter of the pixels at a quarter of the positions.
-    cv::Mat small_image, small_templ, small_mask;
+  const cv::Rect even(0, 0, 2 * hx, 2 * hy);
+  cv::Mat small_image, small_templ, small_mask;
+  if (roi.width >= 2 * hx + 4 && roi.height >= 2 * hy + 4) {
     cv::resize(image(roi), small_image, cv::Size(roi.width / 2, roi.height / 2), 0, 0,
                cv::INTER_AREA);
-    cv::resize(templ, small_templ, cv::Size(templ.cols / 2, templ.rows / 2), 0, 0, cv::INTER_AREA);
-    if (!mask.empty()) cv::resize(mask, small_mask, small_templ.size(), 0, 0, cv::INTER_NEAREST);
-    if (small_image.cols > small_templ.cols && small_image.rows > small_templ.rows &&
-        (small_mask.empty() || cv::countNonZero(small_mask) >= 4)) {
-      const cv::Mat coarse = CorrelationMap(small_image, small_templ, small_mask);
-      double v = 0;
-      cv::Point p;
-      cv::minMaxLoc(coarse, nullptr, &v, nullptr, &p);
-      if (v > -1.5) {
-        // Coarse pixel (x, y) covers full-resolution x 2x .. 2x+1; its template centre lies
-        // (templ.cols - 1) / 2 beyond the window's corner.
-        const Eigen::Vector2d centre(roi.x + 2 * p.x + 0.5 + (templ.cols - 1) / 2.0,
-                                     roi.y + 2 * p.y + 0.5 + (templ.rows - 1) / 2.0);
-        return MatchNear(image, templ, centre, 2, mask);
-      }
-    }
+    cv::resize(templ(even), small_templ, cv::Size(hx, hy), 0, 0, cv::INTER_AREA);
+    if (!mask.empty())
+      cv::resize(mask(even), small_mask, small_templ.size(), 0, 0, cv::INTER_NEAREST);
   }
-  const cv::Mat response = CorrelationMap(image(roi), templ, mask);
-  double max_v = 0;
-  cv::Point max_p;
-  cv::minMaxLoc(response, nullptr, &max_v, nullptr, &max_p);
-  if (!(max_v > -1.5) || !std::isfinite(max_v)) return std::nullopt;
-  double dx = 0, dy = 0;
-  if (max_p.x > 0 && max_p.x < response.cols - 1)
-    dx = ParabolaPeak(response.at<float>(max_p.y, max_p.x - 1), max_v,
-                      response.at<float>(max_p.y, max_p.x + 1));
-  if (max_p.y > 0 && max_p.y < response.rows - 1)
-    dy = ParabolaPeak(response.at<float>(max_p.y - 1, max_p.x), max_v,
-                      response.at<float>(max_p.y + 1, max_p.x));
-  TemplateMatch m;
-  m.centre_px = Eigen::Vector2d(roi.x + max_p.x + hx + dx, roi.y + max_p.y + hy + dy);
-  m.ncc = std::min(1.0, max_v);
-  return m;
+  if (small_image.empty() || small_image.cols <= small_templ.cols ||
+      small_image.rows <= small_templ.rows ||
+      (!small_mask.empty() && cv::countNonZero(small_mask) < 4))
+    return BestInCentres(image, templ, mask, window);
+  const cv::Mat coarse = CorrelationMap(small_image, small_templ, small_mask);
+  double v = 0;
+  cv::Point p;
+  cv::minMaxLoc(coarse, nullptr, &v, nullptr, &p);
+  if (!(v > -1.5)) return BestInCentres(image, templ, mask, window);
+  const Eigen::Vector2d d = PeakOffset(coarse, p);
+  // Coarse pixel q covers roi px 2q and 2q + 1; template px u (of the even cut) then lies on roi
+  // px u + 2 p, so the template's centre column hx lands on roi.x + 2 p.x + hx.
+  Eigen::Vector2d centre(roi.x + 2 * (p.x + d.x()) + hx, roi.y + 2 * (p.y + d.y()) + hy);
+  // The fine search: +-2 px around the coarse peak, within the window; a peak on the edge of the
+  // fine window (not the window's) moves the fine window there, at most twice.
+  std::optional<TemplateMatch> best;
+  for (int step = 0; step < 3; ++step) {
+    const cv::Rect fine = CentresAround(Rounded(centre), 2) & window;
+    if (fine.empty()) break;
+    const auto m = BestInCentres(image, templ, mask, fine);
+    if (!m) break;
+    if (!best || m->ncc > best->ncc) best = m;
+    const cv::Point at = Rounded(m->centre_px);
+    const bool on_edge =
+        (at.x <= fine.x && fine.x > window.x) ||
+        (at.x >= fine.x + fine.width - 1 && fine.x + fine.width < window.x + window.width) ||
+        (at.y <= fine.y && fine.y > window.y) ||
+        (at.y >= fine.y + fine.height - 1 && fine.y + fine.height < window.y + window.height);
+    if (!on_edge || m->ncc < best->ncc) break;
+    centre = m->centre_px;
+  }
+  return best ? best : BestInCentres(image, templ, mask, window);
 }
 
 cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre_px,

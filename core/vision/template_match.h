@@ -17,10 +17,13 @@ struct TemplateMatch {
 };
 
 // Best match of `templ` (odd-sided, CV_8U or CV_32F like `image`) whose centre lies within
-// `radius_px` (Chebyshev) of `predicted_px`; the peak is refined by a parabola through its
-// neighbours in x and y. `mask` (CV_8U, like templ, non-zero = used; empty = all) leaves pixels out
-// of the correlation, e.g. the eyeball inside an eye-corner patch. nullopt when the window leaves
-// too little of the image or the template or image is flat.
+// `radius_px` (Chebyshev) of `predicted_px` (rounded to a pixel), refined to sub-pixel by the
+// quadratic through the peak's 3 x 3 neighbourhood (with its cross term; a peak on the window's
+// edge is refined too, so the result may lie up to half a pixel beyond the window). Windows wider
+// than 4 px are searched coarse to fine (half resolution, then +-2 px, moved along if the peak is
+// on its edge). `mask` (CV_8U, like templ, non-zero = used; empty = all) leaves pixels out of the
+// correlation, e.g. the eyeball inside an eye-corner patch. nullopt when the window leaves too
+// little of the image or the template or image is flat. tests/core/vision/template_match_test.
 std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& templ,
                                        const Eigen::Vector2d& predicted_px, int radius_px,
                                        const cv::Mat& mask = cv::Mat());

@@ -5,6 +5,7 @@ endforeach()
 ag_add_gtest(core/vision/attention_tracker_test SOURCES attention_tracker_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/attention_video_test SOURCES attention_video_test.cc
              DEPS ag_core_vision opencv_video opencv_videoio)
+ag_add_gtest(core/vision/template_match_test SOURCES template_match_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/face_model_test SOURCES face_model_test.cc DEPS ag_core_vision)
 ag_add_gtest(core/vision/face_acquisition_test SOURCES face_acquisition_test.cc
              DEPS ag_core_vision ag_core_sim)

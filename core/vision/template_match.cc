@@ -104,7 +104,8 @@ Eigen::Vector2d PeakOffset(const cv::Mat& r, const cv::Point& p) {
   const auto at = [&](int dx, int dy) {
     return static_cast<double>(r.at<float>(p.y + dy, p.x + dx));
   };
-  const bool x_in = p.x > 0 && p.x<r.cols - 1, y_in = p.y> 0 && p.y < r.rows - 1;
+  const bool x_in = (p.x > 0) && (p.x < r.cols - 1);
+  const bool y_in = (p.y > 0) && (p.y < r.rows - 1);
   Eigen::Vector2d d(x_in ? ParabolaPeak(at(-1, 0), at(0, 0), at(1, 0)) : 0.0,
                     y_in ? ParabolaPeak(at(0, -1), at(0, 0), at(0, 1)) : 0.0);
   if (!x_in || !y_in) return d;
@@ -120,40 +121,43 @@ Eigen::Vector2d PeakOffset(const cv::Mat& r, const cv::Point& p) {
   return newton.cwiseMax(-0.5).cwiseMin(0.5);
 }
 
+// The correlation of the template centred on each integer centre in `centres` (clipped to where
+// the template fits in the image), and the rectangle of centres it covers.
+std::optional<std::pair<cv::Mat, cv::Rect>> ResponseAt(const cv::Mat& image, const cv::Mat& templ,
+                                                       const cv::Mat& mask,
+                                                       const cv::Rect& centres) {
+  const int hx = templ.cols / 2, hy = templ.rows / 2;
+  cv::Rect roi(centres.x - hx, centres.y - hy, centres.width + 2 * hx, centres.height + 2 * hy);
+  roi &= cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.width < templ.cols || roi.height < templ.rows) return std::nullopt;
+  cv::Mat response = CorrelationMap(image(roi), templ, mask);
+  return std::make_pair(response, cv::Rect(roi.x + hx, roi.y + hy, response.cols, response.rows));
+}
+
 // The best template centre among the integer centres in `centres` (a rectangle of centres, in
-// image px), refined by a parabola. The correlation is computed one px beyond the rectangle on
-// every side, so a peak on its edge is refined as well as one inside (the vertex then lies at
-// most half a pixel beyond the rectangle). nullopt when nothing could be correlated.
+// image px), refined to sub-pixel. A peak on the rectangle's edge gets its missing neighbours
+// computed, so it is refined like one inside (the vertex then lies at most half a pixel beyond the
+// rectangle). nullopt when nothing could be correlated.
 std::optional<TemplateMatch> BestInCentres(const cv::Mat& image, const cv::Mat& templ,
                                            const cv::Mat& mask, const cv::Rect& centres) {
-  const int hx = templ.cols / 2, hy = templ.rows / 2;
-  // Centres centres.x - 1 .. centres.x + width need image columns from centres.x - 1 - hx.
-  cv::Rect roi(centres.x - 1 - hx, centres.y - 1 - hy, centres.width + 2 + 2 * hx,
-               centres.height + 2 + 2 * hy);
-  roi &= cv::Rect(0, 0, image.cols, image.rows);
-  if (roi.width < templ.cols + 2 || roi.height < templ.rows + 2) return std::nullopt;
-  const cv::Mat response = CorrelationMap(image(roi), templ, mask);
-  // Response (i, j) is the template centred at (roi.x + i + hx, roi.y + j + hy).
-  const int x0 = std::max(0, centres.x - hx - roi.x);
-  const int x1 = std::min(response.cols - 1, centres.x + centres.width - 1 - hx - roi.x);
-  const int y0 = std::max(0, centres.y - hy - roi.y);
-  const int y1 = std::min(response.rows - 1, centres.y + centres.height - 1 - hy - roi.y);
-  if (x0 > x1 || y0 > y1) return std::nullopt;
-  double max_v = -3.0;
+  const auto r = ResponseAt(image, templ, mask, centres);
+  if (!r || r->first.cols < 1 || r->first.rows < 1) return std::nullopt;
+  const cv::Mat& response = r->first;
+  double max_v = 0;
   cv::Point max_p;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const double v = response.at<float>(y, x);
-      if (v > max_v) {
-        max_v = v;
-        max_p = cv::Point(x, y);
-      }
-    }
+  cv::minMaxLoc(response, nullptr, &max_v, nullptr, &max_p);
   if (!(max_v > -1.5) || !std::isfinite(max_v)) return std::nullopt;
-  const Eigen::Vector2d d = PeakOffset(response, max_p);
-  const double dx = d.x(), dy = d.y();
+  const cv::Point at(r->second.x + max_p.x, r->second.y + max_p.y);  // image px
+  Eigen::Vector2d d;
+  if (max_p.x > 0 && max_p.y > 0 && max_p.x < response.cols - 1 && max_p.y < response.rows - 1) {
+    d = PeakOffset(response, max_p);
+  } else {
+    const auto ring = ResponseAt(image, templ, mask, cv::Rect(at.x - 1, at.y - 1, 3, 3));
+    d = ring ? PeakOffset(ring->first, cv::Point(at.x - ring->second.x, at.y - ring->second.y))
+             : Eigen::Vector2d::Zero();
+  }
   TemplateMatch m;
-  m.centre_px = Eigen::Vector2d(roi.x + max_p.x + hx + dx, roi.y + max_p.y + hy + dy);
+  m.centre_px = Eigen::Vector2d(at.x + d.x(), at.y + d.y());
   m.ncc = std::min(1.0, max_v);
   return m;
 }

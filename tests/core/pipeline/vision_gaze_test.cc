@@ -2,6 +2,7 @@
 // acquired while the person looks at the head, the face zoom comes in, the face is tracked, and
 // the report carries the face-tracking keys. Also: a bad gaze-source name is a clear error.
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,10 +87,10 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
 }
 
 TEST(VisionGazeTest, RecoversAfterAHandCoversTheFace) {
-  // head_pose_sweep until 10 s: a hand over the face from 8.5 to 9.3 s. Measured: the track is
-  // lost once and back on the first frame after the hand has left (t_recover_s 0.0; the issue
-  // asks 0.5 s); the head holds still meanwhile (the whole-face template's matches on the hand
-  // are ignored, being away from the last face position).
+  // head_pose_sweep until 10 s (yaw to +-30 deg): a hand over the face from 8.5 to 9.3 s. Measured:
+  // the track is lost once and back on the first frame after the hand has left (t_recover_s 0.0;
+  // the issue asks 0.5 s); the head holds still meanwhile (the whole-face template's matches on the
+  // hand are ignored, being away from the last face position).
   SimRunOptions options;
   options.gaze_source = "vision";
   options.until_s = 10.0;
@@ -102,6 +103,13 @@ TEST(VisionGazeTest, RecoversAfterAHandCoversTheFace) {
   EXPECT_GE(report.face.t_recover_s, 0.0);
   EXPECT_LE(report.face.t_recover_s, 0.5);
   EXPECT_LT(report.face.head_translation_rmse_m, 0.008);
+  std::cout << "head_pose_sweep 0-10 s: translation RMSE "
+            << report.face.head_translation_rmse_m * 1000 << " mm, rotation RMSE "
+            << report.face.head_rotation_rmse_deg << " deg\n";
+  // Measured 1.09 deg (1.47 before the template search's sub-pixel fix, ace6f76); the issue's
+  // 1 deg is not met yet (docs/face_tracking.md). The bound catches features that snap to whole
+  // pixels again.
+  EXPECT_LT(report.face.head_rotation_rmse_deg, 1.3);
 }
 
 TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {

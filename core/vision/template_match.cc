@@ -183,8 +183,7 @@ std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& temp
     return BestInCentres(image, templ, mask, window);
   // Coarse to fine: the window at half resolution, then +-2 px at full resolution around the
   // winner. A quarter of the pixels at a quarter of the positions. The template is cut to an
-  // even size first, so that both halve exactly (its centre column hx then lies at the boundary
-  // between the coarse pixels hx / 2 - 1 and hx / 2 when hx is even, and so on).
+  // even size (2 hx x 2 hy) first, so that it and the image halve by exactly the same factor.
   const int hx = templ.cols / 2, hy = templ.rows / 2;
   cv::Rect roi(window.x - hx, window.y - hy, window.width + 2 * hx, window.height + 2 * hy);
   roi &= cv::Rect(0, 0, image.cols, image.rows);

@@ -3,7 +3,8 @@
 // process: ego-motion compensation (k_v = 0), the forward-backward flow check, and the
 // motion-consistent skin evidence. Prints one row per scenario and variant: attention time,
 // tracking error of the centroid and of the true head (mean ± std px, left/right), depth RMSE
-// (Kalman / raw), the share of the person's frames spent tracking, false attention events.
+// (Kalman / raw), the share of the person's frames spent tracking, false attention events, and
+// the floor under the centroid error's RMS that the pan motor's limits leave (L/R px).
 //   ./build/bench/attention_ablation [--scenario NAME]...   (default: the four attention scenes)
 // Takes about 20 s per run on this machine; a sweep, not a test.
 #include <cstdio>
@@ -58,8 +59,9 @@ int main(int argc, char** argv) {
   };
   ConfigureAllocatorForImages();
   Logger::Instance().SetMinLevel(LogLevel::kError);
-  std::printf("%-17s %-26s %6s %-28s %-28s %-13s %5s %5s\n", "scenario", "variant", "t_att",
-              "centroid err L / R (px)", "truth err L / R (px)", "depth K / raw", "track", "false");
+  std::printf("%-17s %-26s %6s %-28s %-28s %-13s %5s %5s %s\n", "scenario", "variant", "t_att",
+              "centroid err L / R (px)", "truth err L / R (px)", "depth K / raw", "track", "false",
+              "floor L / R");
   for (const std::string& name : scenarios) {
     const sim::Scenario scenario =
         sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name + ".json");
@@ -69,10 +71,12 @@ int main(int argc, char** argv) {
       SimSession session(scenario, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
       const RunReport r = session.Run();
       const AttentionReport& a = r.attention;
-      std::printf("%-17s %-26s %6.2f %-28s %-28s %5.3f / %5.3f %5.2f %5d\n", name.c_str(), v.name,
-                  a.t_attention_s, Err(a.tracking_err_left_px, a.tracking_err_right_px).c_str(),
+      std::printf("%-17s %-26s %6.2f %-28s %-28s %5.3f / %5.3f %5.2f %5d %5.1f / %5.1f\n",
+                  name.c_str(), v.name, a.t_attention_s,
+                  Err(a.tracking_err_left_px, a.tracking_err_right_px).c_str(),
                   Err(a.truth_err_left_px, a.truth_err_right_px).c_str(), a.depth_rmse_m,
-                  a.depth_raw_rmse_m, a.tracking_fraction, a.false_attention);
+                  a.depth_raw_rmse_m, a.tracking_fraction, a.false_attention,
+                  a.tracking_floor_left_px, a.tracking_floor_right_px);
       std::fflush(stdout);
     }
   }

@@ -25,6 +25,24 @@ double Rmse(const std::vector<double>& e) {
 
 }  // namespace
 
+double TrackingErrorFloorPx(double first_err_px, double fx_px, const PanLimits& pan,
+                            double frame_dt_s, int n) {
+  if (n <= 0 || !std::isfinite(first_err_px) || !(fx_px > 0) || !(frame_dt_s > 0) ||
+      !(pan.max_velocity_rad_s > 0) || !(pan.max_acceleration_rad_s2 > 0))
+    return -1.0;
+  const double a = pan.max_acceleration_rad_s2, v = pan.max_velocity_rad_s;
+  const double angle = std::atan(std::abs(first_err_px) / fx_px);
+  double sum_sq = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double t = k * frame_dt_s;
+    const double turned = t <= v / a ? 0.5 * a * t * t : v * t - 0.5 * v * v / a;
+    if (turned >= angle) break;
+    const double left_px = fx_px * std::tan(angle - turned);
+    sum_sq += left_px * left_px;
+  }
+  return std::sqrt(sum_sq / n);
+}
+
 std::optional<AttentionSample> AttentionSampleOf(const Snapshot& s) {
   if (!s.person) return std::nullopt;
   AttentionSample a;
@@ -44,7 +62,7 @@ std::optional<AttentionSample> AttentionSampleOf(const Snapshot& s) {
 AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics& kin,
                                   const ZoomCameraModel& camera,
                                   const std::vector<AttentionSample>& samples,
-                                  const std::vector<EngineEvent>& events) {
+                                  const std::vector<EngineEvent>& events, const PanLimits& pan) {
   AttentionReport r;
   r.evaluated = !samples.empty();
   const sim::Scenario& sc = world.GetScenario();
@@ -61,6 +79,7 @@ AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics&
     if (e.name == "attention" && !world.StateAt(e.t_s).person.present) ++r.false_attention;
   std::vector<double> el, er, tl, tr, depth, depth_raw;
   int with_person = 0, tracking = 0;
+  double fx_first = 0.0;  // at the first tracked frame
   for (const AttentionSample& a : samples) {
     const sim::WorldState st = world.StateAt(a.t_s);
     if (!st.person.present) continue;
@@ -68,6 +87,7 @@ AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics&
     if (a.state != BehaviourState::kTrackPerson) continue;
     ++tracking;
     const CameraIntrinsics k = camera.AtZoom(std::clamp(a.zoom, camera.zoom_min, camera.zoom_max));
+    if (el.empty()) fx_first = k.fx;
     el.push_back(a.left_px.x() - k.cx);
     er.push_back(a.right_px.x() - k.cx);
     const Eigen::Vector3d head = st.person.HeadOrigin();
@@ -87,6 +107,12 @@ AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics&
   r.truth_err_right_px = Stats(tr);
   r.depth_rmse_m = Rmse(depth);
   r.depth_raw_rmse_m = Rmse(depth_raw);
+  if (!el.empty() && sc.frame_rate_hz > 0) {
+    const double dt = 1.0 / sc.frame_rate_hz;
+    const int n = static_cast<int>(el.size());
+    r.tracking_floor_left_px = TrackingErrorFloorPx(el.front(), fx_first, pan, dt, n);
+    r.tracking_floor_right_px = TrackingErrorFloorPx(er.front(), fx_first, pan, dt, n);
+  }
   r.tracking_fraction = with_person ? double(tracking) / with_person : 0.0;
   return r;
 }

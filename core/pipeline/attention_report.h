@@ -42,11 +42,28 @@ struct AttentionReport {
   double depth_rmse_m = -1.0;  // Kalman range to the head vs the true head range
   double depth_raw_rmse_m = -1.0;
   double tracking_fraction = 0.0;  // of the frames with a person, the share in TrackPerson
+  // The smallest RMS tracking error, sqrt(mean^2 + std^2), any head with these pan motors could
+  // reach on these frames (TrackingErrorFloorPx): -1 without tracked frames.
+  double tracking_floor_left_px = -1.0, tracking_floor_right_px = -1.0;
 };
+
+// The pan motor's limits, for the tracking error's floor.
+struct PanLimits {
+  double max_velocity_rad_s = 0.0;
+  double max_acceleration_rad_s2 = 0.0;
+};
+
+// A floor under the RMS of the x tracking error over n tracked frames, the first of them with
+// error first_err_px and the head at rest (attention is gained with the head still): however it is
+// steered, by frame k the pan has turned at most as far as accelerating flat out (then at full
+// speed) takes it, so frame k's error is at least what is left of the first frame's angle; every
+// later frame counts as zero. |mean| <= m and std <= s together need this floor <= sqrt(m^2 + s^2).
+double TrackingErrorFloorPx(double first_err_px, double fx_px, const PanLimits& pan,
+                            double frame_dt_s, int n);
 
 AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics& kinematics,
                                   const ZoomCameraModel& camera,
                                   const std::vector<AttentionSample>& samples,
-                                  const std::vector<EngineEvent>& events);
+                                  const std::vector<EngineEvent>& events, const PanLimits& pan);
 
 }  // namespace ag

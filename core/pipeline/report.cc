@@ -117,6 +117,8 @@ std::string ReportToJson(const RunReport& r) {
                             {"right", stats(a.tracking_err_right_px)}};
     j["tracking_truth_err_px"] = {{"left", stats(a.truth_err_left_px)},
                                   {"right", stats(a.truth_err_right_px)}};
+    j["tracking_err_floor_px"] = {{"left", num(a.tracking_floor_left_px)},
+                                  {"right", num(a.tracking_floor_right_px)}};
     j["false_attention"] = a.false_attention;
     j["depth_rmse_m"] = num(a.depth_rmse_m);
     j["depth_raw_rmse_m"] = num(a.depth_raw_rmse_m);

@@ -132,7 +132,10 @@ RunReport SimSession::Report() const {
     std::lock_guard<std::mutex> lock(attention_mutex_);
     samples = attention_;
   }
-  report.attention = EvaluateAttention(world_, kinematics_, camera_, samples, report.events);
+  const MotorLimits motors;  // the simulated head's (constructor)
+  report.attention =
+      EvaluateAttention(world_, kinematics_, camera_, samples, report.events,
+                        {motors.max_velocity_rad_s[0], motors.max_acceleration_rad_s2[0]});
   if (options_.gaze_source == "vision") {
     std::vector<FaceObservation> faces;
     {

@@ -15,8 +15,8 @@ namespace {
 
 RunReport RunScenario(const std::string& name) {
   const std::string face = std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png";
-  SimSession session(sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name),
-                     face, SimRunOptions());
+  SimSession session(sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name), face,
+                     SimRunOptions());
   return session.Run();
 }
 
@@ -26,6 +26,16 @@ void Print(const std::string& name, const AttentionReport& a) {
             << a.tracking_err_right_px.mean << " +- " << a.tracking_err_right_px.std
             << " px, depth RMSE " << a.depth_rmse_m << " m (raw " << a.depth_raw_rmse_m
             << "), tracking " << a.tracking_fraction << "\n";
+}
+
+double Rms(const MeanStd& e) { return std::hypot(e.mean, e.std); }
+
+// No head beats the floor (docs/report.md): a floor above a measured RMS would be a wrong floor.
+void ExpectAboveFloor(const AttentionReport& a) {
+  EXPECT_GT(a.tracking_floor_left_px, 0.0);
+  EXPECT_GT(a.tracking_floor_right_px, 0.0);
+  EXPECT_GE(Rms(a.tracking_err_left_px), a.tracking_floor_left_px);
+  EXPECT_GE(Rms(a.tracking_err_right_px), a.tracking_floor_right_px);
 }
 
 TEST(AttentionScenariosTest, AWalkingPersonIsKeptAtTheImageCentre) {
@@ -41,6 +51,7 @@ TEST(AttentionScenariosTest, AWalkingPersonIsKeptAtTheImageCentre) {
     EXPECT_LE(std::abs(e->mean), 3.0);
     EXPECT_LE(e->std, 8.0);
   }
+  ExpectAboveFloor(a);
   EXPECT_GT(a.depth_rmse_m, 0.0);
   EXPECT_LT(a.depth_rmse_m, a.depth_raw_rmse_m);
   EXPECT_LE(a.t_attention_s, 1.5);
@@ -59,6 +70,13 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   EXPECT_LE(a.t_attention_s, 1.0);
   EXPECT_GT(a.tracking_fraction, 0.78);
   EXPECT_EQ(a.false_attention, 0);
+  // The issue's |mean| <= 3 and std <= 8 px need an RMS under sqrt(3^2 + 8^2) = 8.5 px. The hand
+  // is waved 111 / 153 px (left / right) off centre when tracking starts, and the pan motor's
+  // 20 rad/s^2 and 4 rad/s alone leave a floor of 14.1 / 20.4 px over the run's 220 tracked
+  // frames (measured 2026-12-14): no steering could meet it.
+  ExpectAboveFloor(a);
+  EXPECT_GT(a.tracking_floor_left_px, std::hypot(3.0, 8.0));
+  EXPECT_GT(a.tracking_floor_right_px, std::hypot(3.0, 8.0));
   // The person never leaves. Between the wave and the walk they stand still (p_o 0.04-0.05, below
   // the presence threshold) and the filter had one 3-D fix, too few to be confirmed: the head
   // went home at 3.5 s and gained attention again at 4.0 s until weak evidence near the filter

@@ -33,6 +33,7 @@ class SimulatedMotorDriver : public MotorDriver {
   void Stop() override;
   EncoderReading Read() override;
   DriverStatus Status() const override { return DriverStatus::kOk; }
+  const MotorLimits& Limits() const { return limits_; }
 
   // The true (unquantised) joint state, for ground truth.
   JointState TruePosition();

@@ -132,7 +132,7 @@ RunReport SimSession::Report() const {
     std::lock_guard<std::mutex> lock(attention_mutex_);
     samples = attention_;
   }
-  const MotorLimits motors;  // the simulated head's (constructor)
+  const MotorLimits& motors = motors_->Limits();
   report.attention =
       EvaluateAttention(world_, kinematics_, camera_, samples, report.events,
                         {motors.max_velocity_rad_s[0], motors.max_acceleration_rad_s2[0]});

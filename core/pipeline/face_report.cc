@@ -38,6 +38,7 @@ FaceReport EvaluateFaceTracking(const sim::World& world,
       ++r.models_acquired;
       if (r.t_first_model_s < 0) r.t_first_model_s = o.t_s;
     }
+    if (o.anchored) ++r.models_anchored;
     if (o.model_generation == 0) continue;
     ++after_first;
     const sim::WorldState state = world.StateAt(o.t_s);

@@ -29,6 +29,7 @@ struct FaceReport {
   int occlusions = 0;             // occlusions seen after the first acquisition
   double t_first_model_s = -1.0;  // when the first model was acquired (-1: never)
   int models_acquired = 0;
+  int models_anchored = 0;  // later re-measurements of a model's points (a new generation each)
   double tracked_fraction = 0.0;  // of the frames after the first acquisition
 };
 

@@ -135,6 +135,7 @@ std::string ReportToJson(const RunReport& r) {
     j["face_occlusions"] = f.occlusions;
     j["t_first_model_s"] = num(f.t_first_model_s);
     j["face_models_acquired"] = f.models_acquired;
+    j["face_models_anchored"] = f.models_anchored;
     j["face_tracked_fraction"] = f.tracked_fraction;
   }
   j["safety_clamps"] = r.safety_clamps;

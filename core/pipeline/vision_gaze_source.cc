@@ -46,16 +46,21 @@ VisionGazeSource::~VisionGazeSource() = default;
 
 void VisionGazeSource::SetModel(const FaceModel& model) {
   tracker_.emplace(model, options_.tracker);
-  model_eye_px_ = 1e9;  // a given model is never replaced automatically
+  model_eye_px_ = 1e9;     // a given model is never replaced automatically ...
+  anchored_eye_px_ = 0.0;  // ... but its points are measured on the first frame that allows it
   ++generation_;
   smoother_.Reset();
 }
 
 void VisionGazeSource::StartModel(const FaceModel& model, const Eigen::Isometry3d& world_from_model,
+                                  const cv::Mat& left, const cv::Mat& right,
                                   const StereoCameras& cameras, FaceObservation* obs) {
   tracker_.emplace(model, options_.tracker);
   tracker_->StartAt(world_from_model);
   model_eye_px_ = OuterEyePx(cameras, model, world_from_model);
+  anchored_eye_px_ = model_eye_px_;
+  if (options_.anchor_model && model_eye_px_ >= options_.reacquire_below_eye_px)
+    tracker_->AnchorModel(left, right, cameras);
   ++generation_;
   smoother_.Reset();
   obs->acquired = true;
@@ -80,9 +85,34 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   if (!CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
                          options_.eyes))
     AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
-  StartModel(*a.model, a.world_from_model, cameras, obs);
+  StartModel(*a.model, a.world_from_model, left, right, cameras, obs);
   AG_LOG(INFO) << "face model acquired at t = " << obs->t_s << " s (generation " << generation_
                << ", outer eye corners " << model_eye_px_ << " px apart)";
+  return true;
+}
+
+bool VisionGazeSource::MaybeAnchor(const cv::Mat& left, const cv::Mat& right,
+                                   const StereoCameras& cameras, const FaceTrackResult& r) {
+  if (!options_.anchor_model || !r.pose_valid || r.recovered ||
+      still_zoom_frames_ < options_.anchor_still_frames ||
+      model_eye_px_ < options_.reacquire_below_eye_px)  // a small model is acquired again instead
+    return false;
+  const FaceModel& model = tracker_->Model();
+  const double eye_px = OuterEyePx(cameras, model, r.world_from_model);
+  if (std::abs(eye_px / anchored_eye_px_ - 1.0) <= options_.anchor_size_change) return false;
+  const Eigen::Isometry3d model_from_world = r.world_from_model.inverse();
+  const Eigen::Vector3d camera_m = model_from_world * cameras.world_from_left.translation();
+  const double max_cos = std::cos(options_.anchor_view_deg * M_PI / 180.0);
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const FaceFeatureModel& fm = model.features[f];
+    if (!r.features[f].inlier) return false;
+    if ((camera_m - fm.position_m).normalized().dot(fm.view_m.normalized()) < max_cos) return false;
+  }
+  if (tracker_->AnchorModel(left, right, cameras) < kNumFaceFeatures - 1) return false;
+  anchored_eye_px_ = eye_px;
+  ++generation_;
+  AG_LOG(INFO) << "face model points measured again (generation " << generation_
+               << ", outer eye corners " << eye_px << " px apart)";
   return true;
 }
 
@@ -109,7 +139,7 @@ bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
   a.model->left_eyeball_m = old.left_eyeball_m;
   a.model->iris_angle_rad = old.iris_angle_rad;
   if (!a.model->Check()) return false;
-  StartModel(*a.model, a.world_from_model, cameras, obs);
+  StartModel(*a.model, a.world_from_model, left, right, cameras, obs);
   AG_LOG(INFO) << "face found again by dlib at t = " << obs->t_s << " s (generation " << generation_
                << ", eyeball calibration kept)";
   return true;
@@ -123,6 +153,11 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   const double width_scale = 320.0 / k.width;
   // Grey once: acquisition, tracking and the gaze all work on grey images.
   const cv::Mat left = ToGrey(frame.left), right = ToGrey(frame.right);
+  still_zoom_frames_ =
+      last_zoom_ >= 0 && std::abs(frame.zoom - last_zoom_) < options_.anchor_still_zoom
+          ? still_zoom_frames_ + 1
+          : 0;
+  last_zoom_ = frame.zoom;
   if (!tracker_) {
     if (frame.t_s - last_attempt_s_ >= options_.acquire_interval_s) {
       last_attempt_s_ = frame.t_s;
@@ -175,7 +210,10 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       obs.pose_valid = false;
       obs.confirming = true;
     }
-    if (r.pose_valid && streak_ >= options_.confirm_frames) confirmed_pose_ = r.world_from_model;
+    if (r.pose_valid && streak_ >= options_.confirm_frames) {
+      confirmed_pose_ = r.world_from_model;
+      obs.anchored = MaybeAnchor(left, right, cameras, r);
+    }
     // Lost: a recovery that was not confirmed must not be where the next one starts from.
     if (!r.pose_valid && confirmed_pose_) tracker_->HintLastPose(*confirmed_pose_);
   } else if (tracker_) {

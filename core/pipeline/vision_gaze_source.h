@@ -38,7 +38,7 @@ struct VisionGazeOptions {
   // acquired again once they are 1.5 times as far apart (the zoom came in) ...
   double reacquire_below_eye_px = 40.0;
   // ... and the measured gaze points within this of the head (the person looks at it).
-  double look_at_head_deg = 8.0;
+  double look_at_head_deg = 16.0;
   // While the track is lost, the whole-face template's face position keeps the head on the face
   // only within this of where the face was last tracked.
   double face_guess_radius_m = 0.15;
@@ -49,6 +49,19 @@ struct VisionGazeOptions {
   // the old model's eyeball calibration (the person need not look at the head; both models share
   // the frame the eye corners define). Tried every acquire_interval_s. 0: never.
   double redetect_after_s = 1.5;
+  // A new model's points are re-measured on its acquisition frame by the tracker's own search
+  // (FaceTracker::AnchorModel), and again (a new generation) once the face is tracked at another
+  // size: when the outer eye corners are more than anchor_size_change apart (relative) from where
+  // the points were last measured, the zoom has been still for anchor_still_frames frames (changing
+  // by less than anchor_still_zoom a frame), and every feature is seen within anchor_view_deg of
+  // the direction its patch was cut from. The sub-pixel biases of the stereo match change with the
+  // image size (the model cut at 47 px between the eyes and tracked at 60 px: a still face 0.6-1.2
+  // deg from its acquisition pose).
+  bool anchor_model = true;
+  double anchor_size_change = 0.1;
+  int anchor_still_frames = 5;
+  double anchor_still_zoom = 0.003;
+  double anchor_view_deg = 10.0;
   bool Check() const;
 };
 
@@ -61,6 +74,7 @@ struct FaceObservation {
   bool recovered = false;
   bool confirming = false;              // tracked, but not yet confirmed since a recovery
   bool acquired = false;                // a (new) model was acquired on this frame
+  bool anchored = false;                // the model's points were re-measured (a new generation)
   int model_generation = 0;             // 0: no model yet; +1 per acquisition
   std::optional<GazeMeasurement> gaze;  // raw, this frame
   std::optional<GazeSample> sample;     // smoothed, as the engine gets it
@@ -89,7 +103,12 @@ class VisionGazeSource : public GazeSource {
   // Grey images.
   // A new model tracked from its acquisition pose (a new generation).
   void StartModel(const FaceModel& model, const Eigen::Isometry3d& world_from_model,
-                  const StereoCameras& cameras, FaceObservation* obs);
+                  const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+                  FaceObservation* obs);
+  // Re-measures the model's points on this tracked frame when the face's size has changed
+  // (anchor_* options).
+  bool MaybeAnchor(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+                   const FaceTrackResult& r);
   // Tracks the frame a model was just acquired on from the acquisition's pose: the observation
   // gets the new model's own pose (its frame differs from the last model's).
   FaceTrackResult TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,
@@ -106,6 +125,9 @@ class VisionGazeSource : public GazeSource {
   std::optional<FaceTracker> tracker_;
   std::optional<FaceView> view_;  // of the last frame, once a model exists
   double model_eye_px_ = 0.0;     // outer-eye distance in the image the model was cut from
+  double anchored_eye_px_ = 0.0;  // ... and where its points were last measured
+  double last_zoom_ = -1.0;
+  int still_zoom_frames_ = 0;
   double last_attempt_s_ = -1e9;
   // The last failed acquisition's face (its matched eye corners): passed on without a gaze, so
   // the behaviour keeps the face in view and zooms in for the next attempt.

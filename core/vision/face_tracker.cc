@@ -13,6 +13,9 @@ namespace ag {
 
 namespace {
 
+// AnchorModel moves a point at most this far (0.5 px of disparity is ~6 mm at 1.1 m and zoom 2.7).
+constexpr double kMaxAnchorShiftM = 0.005;
+
 Eigen::Vector2d PatchCentre(const cv::Mat& patch) {
   return Eigen::Vector2d((patch.cols - 1) / 2.0, (patch.rows - 1) / 2.0);
 }
@@ -82,6 +85,29 @@ void FaceTracker::StartAt(const Eigen::Isometry3d& world_from_model) {
   pose_valid_once_ = true;
   for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
   state_ = FaceTrackState::kTracking;
+}
+
+int FaceTracker::AnchorModel(const cv::Mat& left, const cv::Mat& right,
+                             const StereoCameras& cameras) {
+  THROW_CHECK_MSG(state_ == FaceTrackState::kTracking, "face tracker: AnchorModel before StartAt");
+  const Eigen::Isometry3d start = pose_;
+  const FaceTrackResult r = Track(ToGrey(left), ToGrey(right), cameras);
+  pose_ = start;
+  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+  if (!r.pose_valid) return 0;
+  int moved = 0;
+  const Eigen::Isometry3d model_from_world = start.inverse();
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    const FaceTrackFeature& t = r.features[f];
+    if (!t.inlier || !(t.weight > 0)) continue;
+    const Eigen::Vector3d p = model_from_world * t.match.point_m;
+    // Farther than a sub-pixel bias can move it: a different spot, not the same one re-measured.
+    if ((p - model_.features[f].position_m).norm() > kMaxAnchorShiftM) continue;
+    model_.features[f].position_m = p;
+    model_points_[f] = model_.features[f].position_m;
+    ++moved;
+  }
+  return moved;
 }
 
 void FaceTracker::HintLastPose(const Eigen::Isometry3d& world_from_model) {
@@ -215,8 +241,16 @@ FaceTrackResult FaceTracker::Track(const cv::Mat& lg, const cv::Mat& rg,
     const cv::Mat templ_r = SamplePatch(lg, ml->centre_px, b_inv, side_r);
     const cv::Mat mask_r = SampleMask(mask_l, PatchCentre(mask_l), b_inv, side_r);
     const Eigen::Vector2d right_guess = *rp + b * (ml->centre_px - *lp);
-    const auto mr = MatchNear(rg, templ_r, right_guess, options_.stereo_radius_px, mask_r);
+    auto mr = MatchNear(rg, templ_r, right_guess, options_.stereo_radius_px, mask_r);
     if (!mr) continue;
+    // The disparity carries the depth (12 mm per px at 1.1 m, zoom 2.7): refined by Lucas-Kanade
+    // from the correlation peak (docs/face_tracking.md for what it measured).
+    if (options_.stereo_refine_lk) {
+      const cv::Mat templ_f = SamplePatchFloat(lg, ml->centre_px, b_inv, side_r);
+      if (const auto p = RefineTranslation(rg, templ_f, mask_r, mr->centre_px, 1.0))
+        mr->centre_px = *p;
+    }
+
     out.match.left_px = ml->centre_px;
     out.match.left_ncc = ml->ncc;
     out.match.right_px = mr->centre_px;

@@ -37,7 +37,10 @@ struct FaceTrackerOptions {
   // Feature search window half-size, as a fraction of the predicted outer-eye distance in px (at
   // 60 px between the eyes: 9 px, a head turning at 80 deg/s at 30 Hz). At least 3 px.
   double search_eye_fraction = 0.15;
-  int stereo_radius_px = 2;       // the stereo search around the predicted right position
+  int stereo_radius_px = 2;  // the stereo search around the predicted right position
+  // The stereo match's sub-pixel position refined by Lucas-Kanade (RefineTranslation) from the
+  // correlation peak's quadratic.
+  bool stereo_refine_lk = true;
   double min_feature_ncc = 0.5;   // c1 or c2 below this: the feature gets no weight
   double lost_reliability = 0.3;  // mean c1 c2 over the six below this: lost
   double max_ray_gap_m = 0.005;   // rays farther apart than this: not one point
@@ -96,6 +99,14 @@ class FaceTracker {
 
   // Starts tracking at a pose (the acquisition's world_from_model).
   void StartAt(const Eigen::Isometry3d& world_from_model);
+  // Measures the features on the frame the model was acquired from, at the pose given to StartAt
+  // (call right after it), with this tracker's own search, and moves each matched feature's 3-D
+  // point to what it measured there (in the model frame at that pose; the frame stays). The
+  // acquisition's epipolar search and the tracker's stereo match locate a peak with different
+  // sub-pixel biases (0.1-0.3 px, 1-1.4 mm in depth at 1.1 m), so a still face would otherwise be
+  // tracked 0.8 deg from its acquisition pose. Returns how many features moved (a feature the
+  // tracker cannot match keeps its point).
+  int AnchorModel(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras);
   // Forgets the pose: the next frame searches.
   void Lose();
   // While searching: where the face was last known for sure (a caller that confirms recoveries

@@ -230,6 +230,91 @@ std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& temp
   return best ? best : BestInCentres(image, templ, mask, window);
 }
 
+std::optional<Eigen::Vector2d> RefineTranslation(const cv::Mat& image, const cv::Mat& templ,
+                                                 const cv::Mat& mask,
+                                                 const Eigen::Vector2d& start_px,
+                                                 double max_shift_px, int iterations) {
+  if (image.empty() || image.type() != CV_8UC1 || templ.empty() || templ.channels() != 1 ||
+      templ.cols % 2 == 0 || templ.rows % 2 == 0 || !start_px.allFinite() || !(max_shift_px > 0) ||
+      (!mask.empty() && mask.size() != templ.size()))
+    return std::nullopt;
+  cv::Mat t;
+  templ.convertTo(t, CV_32F);
+  const int hx = templ.cols / 2, hy = templ.rows / 2;
+  // The image around the start as float: the template, the largest shift and a 1 px gradient ring.
+  const int margin = static_cast<int>(std::ceil(max_shift_px)) + 2;
+  const cv::Rect roi(static_cast<int>(std::floor(start_px.x())) - hx - margin,
+                     static_cast<int>(std::floor(start_px.y())) - hy - margin,
+                     templ.cols + 2 * margin + 1, templ.rows + 2 * margin + 1);
+  if ((roi & cv::Rect(0, 0, image.cols, image.rows)) != roi) return std::nullopt;
+  cv::Mat f;
+  image(roi).convertTo(f, CV_32F);
+  Eigen::Vector2d p = start_px;
+  double gain = 1.0, offset = 0.0;
+  bool photometric_set = false;
+  cv::Mat sampled;
+  for (int it = 0; it < iterations; ++it) {
+    // sampled(v + 1, u + 1) = image at p + (u - hx, v - hy), with a ring for the gradients.
+    // A translation has the same bilinear weights at every pixel (exact; warpAffine would round
+    // the position to 1/32 px).
+    const double x0 = p.x() - roi.x - hx - 1, y0 = p.y() - roi.y - hy - 1;
+    const int ix = static_cast<int>(std::floor(x0)), iy = static_cast<int>(std::floor(y0));
+    if (ix < 0 || iy < 0 || ix + templ.cols + 2 >= f.cols || iy + templ.rows + 2 >= f.rows)
+      return std::nullopt;
+    const float ax = static_cast<float>(x0 - ix), ay = static_cast<float>(y0 - iy);
+    const float w00 = (1 - ax) * (1 - ay), w01 = ax * (1 - ay), w10 = (1 - ax) * ay, w11 = ax * ay;
+    sampled.create(templ.rows + 2, templ.cols + 2, CV_32F);
+    for (int v = 0; v < sampled.rows; ++v) {
+      const float* r0 = f.ptr<float>(iy + v) + ix;
+      const float* r1 = f.ptr<float>(iy + v + 1) + ix;
+      float* out = sampled.ptr<float>(v);
+      for (int u = 0; u < sampled.cols; ++u)
+        out[u] = w00 * r0[u] + w01 * r0[u + 1] + w10 * r1[u] + w11 * r1[u + 1];
+    }
+    if (!photometric_set) {  // start the gain and offset at the least-squares fit
+      double st = 0, si = 0, stt = 0, sti = 0, n = 0;
+      for (int v = 0; v < templ.rows; ++v)
+        for (int u = 0; u < templ.cols; ++u) {
+          if (!mask.empty() && !mask.at<std::uint8_t>(v, u)) continue;
+          const double tv = t.at<float>(v, u), iv = sampled.at<float>(v + 1, u + 1);
+          st += tv, si += iv, stt += tv * tv, sti += tv * iv, n += 1;
+        }
+      const double var = stt - st * st / std::max(n, 1.0);
+      if (n < 6 || !(var > 1e-6 * std::max(n, 1.0))) return std::nullopt;
+      gain = (sti - st * si / n) / var;
+      offset = (si - gain * st) / n;
+      photometric_set = true;
+    }
+    Eigen::Matrix4d h = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d b = Eigen::Vector4d::Zero();
+    for (int v = 0; v < templ.rows; ++v) {
+      const float* row = sampled.ptr<float>(v + 1);
+      const float* up = sampled.ptr<float>(v);
+      const float* down = sampled.ptr<float>(v + 2);
+      const float* tr = t.ptr<float>(v);
+      const std::uint8_t* mr = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(v);
+      for (int u = 0; u < templ.cols; ++u) {
+        if (mr && !mr[u]) continue;
+        const double gx = 0.5 * (row[u + 2] - row[u]), gy = 0.5 * (down[u + 1] - up[u + 1]);
+        const Eigen::Vector4d j(gx, gy, -tr[u], -1.0);
+        const double e = row[u + 1] - gain * tr[u] - offset;
+        h += j * j.transpose();
+        b += j * e;
+      }
+    }
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(h);
+    if (!lu.isInvertible()) return std::nullopt;
+    const Eigen::Vector4d d = -lu.solve(b);
+    if (!d.allFinite()) return std::nullopt;
+    p += d.head<2>();
+    gain += d(2);
+    offset += d(3);
+    if ((p - start_px).cwiseAbs().maxCoeff() > max_shift_px) return std::nullopt;
+    if (d.head<2>().norm() < 1e-3) break;
+  }
+  return p;
+}
+
 cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre_px,
                     const Eigen::Matrix2d& a, int side) {
   const double c = (side - 1) / 2.0;
@@ -240,6 +325,22 @@ cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre_px,
   cv::warpAffine(image, out, m, cv::Size(side, side), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_REPLICATE);
   return out;
+}
+
+cv::Mat SamplePatchFloat(const cv::Mat& image, const Eigen::Vector2d& centre_px,
+                         const Eigen::Matrix2d& a, int side) {
+  // Only the image the patch can reach (its corners, and a pixel for the interpolation), as float.
+  const double c = (side - 1) / 2.0;
+  const double reach = (a.cwiseAbs() * Eigen::Vector2d(c, c)).maxCoeff() + 2.0;
+  cv::Rect roi(static_cast<int>(std::floor(centre_px.x() - reach)),
+               static_cast<int>(std::floor(centre_px.y() - reach)),
+               static_cast<int>(std::ceil(2 * reach)) + 2,
+               static_cast<int>(std::ceil(2 * reach)) + 2);
+  roi &= cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.empty()) return cv::Mat(side, side, CV_32F, cv::Scalar(0));
+  cv::Mat f;
+  image(roi).convertTo(f, CV_32F);
+  return SamplePatch(f, centre_px - Eigen::Vector2d(roi.x, roi.y), a, side);
 }
 
 cv::Mat SampleMask(const cv::Mat& mask, const Eigen::Vector2d& centre_px, const Eigen::Matrix2d& a,

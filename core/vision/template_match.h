@@ -28,6 +28,19 @@ std::optional<TemplateMatch> MatchNear(const cv::Mat& image, const cv::Mat& temp
                                        const Eigen::Vector2d& predicted_px, int radius_px,
                                        const cv::Mat& mask = cv::Mat());
 
+// Refines where `templ` (odd-sided, CV_8U or CV_32F) lies in `image` (CV_8U) near `start_px` by
+// Gauss-Newton on the sum of squared differences between the image, sampled bilinearly at
+// centre + (u, v), and the template under a gain and an offset (Lucas-Kanade for a translation with
+// a linear brightness change), over the mask's pixels. Start it at a correlation peak: it follows
+// the nearest minimum. Between two samplings of one scene it is closer to the truth than the
+// peak's quadratic (0.12 against 0.16 px worst on a sharp texture; template_match_test). nullopt
+// when the patch is flat, the template leaves the image, or the result lies farther than
+// max_shift_px from the start.
+std::optional<Eigen::Vector2d> RefineTranslation(const cv::Mat& image, const cv::Mat& templ,
+                                                 const cv::Mat& mask,
+                                                 const Eigen::Vector2d& start_px,
+                                                 double max_shift_px = 1.0, int iterations = 8);
+
 // Sub-pixel peak: the vertex offset (-0.5..0.5) of the parabola through (-1, left), (0, centre),
 // (1, right) when centre is a maximum, else 0. For a minimum pass the values negated.
 double ParabolaPeak(double left, double centre, double right);
@@ -40,6 +53,9 @@ cv::Mat CorrelationMap(const cv::Mat& image, const cv::Mat& templ, const cv::Mat
 // replicated.
 cv::Mat SamplePatch(const cv::Mat& image, const Eigen::Vector2d& centre_px,
                     const Eigen::Matrix2d& a, int side);
+// The same sampled to float (CV_32F) from a CV_8U image, without rounding the interpolated values.
+cv::Mat SamplePatchFloat(const cv::Mat& image, const Eigen::Vector2d& centre_px,
+                         const Eigen::Matrix2d& a, int side);
 // The same for a mask: nearest neighbour, and 0 (unused) outside the source.
 cv::Mat SampleMask(const cv::Mat& mask, const Eigen::Vector2d& centre_px, const Eigen::Matrix2d& a,
                    int side);

@@ -64,8 +64,9 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
             << "\n";
   // Measured: the attempt at 0 s (zoom 1, 23 px between the eyes) matches the eye corners but not
   // all six features; its face position brings the zoom in, and the model is acquired at 0.5 s
-  // at 51 px (before, a zoom-1 model was acquired and replaced at 34 and 52 px); tracked on every
-  // frame after; 0.36 mm and 1.21 deg RMSE over these 4 s.
+  // at 51 px (before, a zoom-1 model was acquired and replaced at 34 and 52 px) and anchored again
+  // at 61 px; tracked on every frame after; 0.38 mm and 1.01 deg RMSE over these 4 s (1.21 deg
+  // before the anchoring).
   EXPECT_GE(f.models_acquired, 1);
   EXPECT_LE(f.t_first_model_s, 1.0);
   EXPECT_GT(last_eye_px, 45.0);  // tracked at high resolution (the zoom's aim: 60 px)
@@ -86,30 +87,36 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   EXPECT_LT(max_zoom, 3.2);
 }
 
-TEST(VisionGazeTest, RecoversAfterAHandCoversTheFace) {
-  // head_pose_sweep until 10 s (yaw to +-30 deg): a hand over the face from 8.5 to 9.3 s. Measured:
-  // the track is lost once and back on the first frame after the hand has left (t_recover_s 0.0;
-  // the issue asks 0.5 s); the head holds still meanwhile (the whole-face template's matches on the
-  // hand are ignored, being away from the last face position).
+TEST(VisionGazeTest, TracksTheHeadPoseSweepAndRecoversAfterTheHand) {
+  // head_pose_sweep, the issue's accuracy scenario: yaw to +-30 deg, pitch to +-20 deg at 1.1 m,
+  // zoom control on, a hand over the face from 8.5 to 9.3 s. Measured: the track is lost once and
+  // back on the first frame after the hand has left (t_recover_s 0.0; the issue asks 0.5 s); the
+  // head holds still meanwhile (the whole-face template's matches on the hand are ignored, being
+  // away from the last face position).
   SimRunOptions options;
   options.gaze_source = "vision";
-  options.until_s = 10.0;
   SimSession session(
       sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/head_pose_sweep.json"), kFace,
       options);
   const RunReport report = session.Run();
-  ASSERT_TRUE(report.face.evaluated);
-  EXPECT_EQ(report.face.occlusions, 1);
-  EXPECT_GE(report.face.t_recover_s, 0.0);
-  EXPECT_LE(report.face.t_recover_s, 0.5);
-  EXPECT_LT(report.face.head_translation_rmse_m, 0.008);
-  std::cout << "head_pose_sweep 0-10 s: translation RMSE "
-            << report.face.head_translation_rmse_m * 1000 << " mm, rotation RMSE "
-            << report.face.head_rotation_rmse_deg << " deg\n";
-  // Measured 1.09 deg (1.47 before the template search's sub-pixel fix, ace6f76); the issue's
-  // 1 deg is not met yet (docs/face_tracking.md). The bound catches features that snap to whole
-  // pixels again.
-  EXPECT_LT(report.face.head_rotation_rmse_deg, 1.3);
+  const FaceReport& f = report.face;
+  ASSERT_TRUE(f.evaluated);
+  EXPECT_EQ(f.occlusions, 1);
+  EXPECT_GE(f.t_recover_s, 0.0);
+  EXPECT_LE(f.t_recover_s, 0.5);
+  std::cout << "head_pose_sweep: translation RMSE " << f.head_translation_rmse_m * 1000
+            << " mm, rotation RMSE " << f.head_rotation_rmse_deg << " deg, eye gaze median "
+            << f.eye_gaze_median_err_deg << " deg; " << f.models_acquired << " models acquired, "
+            << f.models_anchored << " anchored again\n";
+  // The model cut at 47 px between the eyes (the zoom still coming in) has its points measured
+  // again once the face is tracked at 60 px.
+  EXPECT_GE(f.models_anchored, 1);
+  // Measured 0.43 mm, 0.73 deg and 2.6 deg on this (the default) seed; over seeds 1-10
+  // 0.73-1.17 deg (docs/report.md). Before the anchoring 0.63 mm, 1.06 deg, 4.1 deg. The
+  // issue's bounds: 2 mm, 1 deg, 5 deg.
+  EXPECT_LT(f.head_translation_rmse_m, 0.002);
+  EXPECT_LT(f.head_rotation_rmse_deg, 1.0);
+  EXPECT_LT(f.eye_gaze_median_err_deg, 5.0);
 }
 
 TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {

@@ -48,6 +48,7 @@ TrackStats RunTracker(const std::string& scenario, double seconds,
   }
   FaceTracker tracker(*a.model, options);
   tracker.StartAt(a.world_from_model);
+  tracker.AnchorModel(first.images.left, first.images.right, first.cameras);  // as the engine does
   const Eigen::Isometry3d head_from_model =
       first.state.person.world_from_head.inverse() * a.world_from_model;
   double sum_t2 = 0, sum_r2 = 0;
@@ -97,7 +98,8 @@ TEST(FaceTrackerTest, FollowsAGazeShiftToTheCup) {
   // and the eyes turning further (the eye-corner patches leave the eye opening out).
   const TrackStats st = RunTracker("look_at_cup.json", 6.0);
   EXPECT_EQ(st.tracked, st.frames);
-  // Measured 0.20 mm and 0.62 deg (the spring fit alone: 0.24 mm, 0.88 deg); the issue asks 2 mm
+  // Measured 0.17 mm and 0.29 deg (max 0.58; before the model was anchored on its acquisition
+  // frame and the stereo match refined by Lucas-Kanade: 0.20 mm, 0.62 deg); the issue asks 2 mm
   // and 1 deg.
   EXPECT_LT(st.translation_rmse_m, 0.002);
   EXPECT_LT(st.rotation_rmse_deg, 1.0);
@@ -105,8 +107,10 @@ TEST(FaceTrackerTest, FollowsAGazeShiftToTheCup) {
 
 TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
   // head_pose_sweep: +-30 deg yaw, +-20 deg pitch, a hand over the face from 8.5 to 9.3 s.
-  // Measured 0.50 mm and 0.75 deg RMSE over the tracked frames (max 1.85 deg): the issue's 2 mm
-  // and 1 deg. Tracking resumes on the frame the hand has left the face (the issue: within 0.5 s).
+  // Measured 0.60 mm and 0.83 deg RMSE over the tracked frames (max 2.1 deg): the issue's 2 mm
+  // and 1 deg (0.55 mm, 0.76 deg before the anchoring and the Lucas-Kanade stereo step, which
+  // help the engine, where the zoom changes, more than this fixed-zoom run; docs/face_tracking.md).
+  // Tracking resumes on the frame the hand has left the face (the issue: within 0.5 s).
   const TrackStats st = RunTracker("head_pose_sweep.json", 16.0);
   std::cout << "tracked " << st.tracked_uncovered << "/" << st.uncovered
             << " frames without the hand; recovered " << st.recover_s << " s after it left\n";
@@ -115,7 +119,7 @@ TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
   EXPECT_LE(st.recover_s, 0.5);
   EXPECT_LT(st.translation_rmse_m, 0.002);
   EXPECT_LT(st.rotation_rmse_deg, 1.0);
-  // The spring fit alone (no refinement on the pixels) measured 0.95 mm and 1.85 deg (max 10.5
+  // The spring fit alone (no refinement on the pixels) measured 0.96 mm and 1.71 deg (max 7.3
   // deg while a turned-away eye corner is dropped): the refinement is what meets the issue.
   FaceTrackerOptions spring_only;
   spring_only.refine_on_pixels = false;
@@ -159,6 +163,56 @@ TEST(FaceTrackerTest, FindsTheFaceWithTheWholeFaceTemplate) {
   e = Compare(r.world_from_model, g.state.person.world_from_head * head_from_model);
   EXPECT_LT(e.translation_m, 0.002);
   EXPECT_LT(e.rotation_deg, 1.5);
+}
+
+TEST(FaceTrackerTest, AnchoringTracksTheAcquisitionFrameAtItsOwnPose) {
+  // The acquisition's epipolar search and the tracker's stereo match locate a feature with
+  // different sub-pixel errors, so tracking the very frame a model was cut from does not return
+  // the acquisition's pose; once the model is anchored on that frame it does.
+  for (const double zoom : {2.7, 3.0}) {
+    testing::SimFaceScene scene("head_pose_sweep.json", zoom);
+    const testing::SimFaceScene::Frame first = scene.At(0);
+    const FaceAcquisition a =
+        AcquireFaceModel(first.images.left, first.images.right, first.cameras, Detector());
+    ASSERT_TRUE(a.model.has_value()) << a.error;
+    FaceTracker plain(*a.model);
+    plain.StartAt(a.world_from_model);
+    const FaceTrackResult before =
+        plain.Process(first.images.left, first.images.right, first.cameras);
+    FaceTracker anchored(*a.model);
+    anchored.StartAt(a.world_from_model);
+    EXPECT_EQ(anchored.AnchorModel(first.images.left, first.images.right, first.cameras),
+              kNumFaceFeatures);
+    double moved_max = 0.0;
+    for (int f = 0; f < kNumFaceFeatures; ++f)
+      moved_max = std::max(
+          moved_max,
+          (anchored.Model().features[f].position_m - a.model->features[f].position_m).norm());
+    const FaceTrackResult after =
+        anchored.Process(first.images.left, first.images.right, first.cameras);
+    ASSERT_TRUE(before.pose_valid && after.pose_valid);
+    const double e_before = Compare(before.world_from_model, a.world_from_model).rotation_deg;
+    const double e_after = Compare(after.world_from_model, a.world_from_model).rotation_deg;
+    std::cout << "zoom " << zoom << ": the acquisition frame tracked " << e_before
+              << " deg from its pose, anchored " << e_after << " deg; points moved up to "
+              << moved_max * 1000 << " mm\n";
+    // Measured 0.91 / 0.34 deg before (zoom 2.7 / 3), 0.09 / 0.05 after; points moved by up to
+    // 1.7 mm. What is left: the triangulated points sit between rays that miss each other by up
+    // to a few tenths of a mm, and the pose refinement fits the pixels, not the points (a second
+    // anchoring measured the same).
+    EXPECT_LT(e_after, 0.15) << zoom;
+    EXPECT_GT(e_before, 0.2) << zoom;
+    EXPECT_LT(moved_max, 0.005) << zoom;
+  }
+  // Anchoring needs the pose of the frame: before StartAt it is an error.
+  testing::SimFaceScene scene("head_pose_sweep.json", 3.0);
+  const testing::SimFaceScene::Frame first = scene.At(0);
+  const FaceAcquisition a =
+      AcquireFaceModel(first.images.left, first.images.right, first.cameras, Detector());
+  ASSERT_TRUE(a.model.has_value());
+  FaceTracker tracker(*a.model);
+  EXPECT_THROW(tracker.AnchorModel(first.images.left, first.images.right, first.cameras),
+               CheckError);
 }
 
 TEST(FaceTrackerTest, RejectsBadInput) {

@@ -68,12 +68,14 @@ const Sequence& Frames() {
   return seq;
 }
 
-void TrackStep(benchmark::State& state, double tilt_step_deg, bool refine_on_pixels = true) {
+void TrackStep(benchmark::State& state, double tilt_step_deg, bool refine_on_pixels = true,
+               bool stereo_refine_lk = true) {
   cv::setNumThreads(1);
   const Sequence& seq = Frames();
   FaceTrackerOptions options;
   options.tilt_step_deg = tilt_step_deg;
   options.refine_on_pixels = refine_on_pixels;
+  options.stereo_refine_lk = stereo_refine_lk;
   FaceTracker tracker(seq.model, options);
   tracker.StartAt(seq.start);
   std::size_t i = 1;
@@ -95,6 +97,10 @@ void TrackStep(benchmark::State& state, double tilt_step_deg, bool refine_on_pix
 
 void BM_TrackStep(benchmark::State& state) { TrackStep(state, FaceTrackerOptions().tilt_step_deg); }
 void BM_TrackStepNoTiltSearch(benchmark::State& state) { TrackStep(state, 0.0); }
+// Without the Lucas-Kanade step of the stereo match: what it costs.
+void BM_TrackStepNoStereoLk(benchmark::State& state) {
+  TrackStep(state, FaceTrackerOptions().tilt_step_deg, true, false);
+}
 // The spring fit alone: what the pose refinement on the pixels costs.
 void BM_TrackStepSpringFitOnly(benchmark::State& state) {
   TrackStep(state, FaceTrackerOptions().tilt_step_deg, false);
@@ -163,6 +169,7 @@ void BM_GreyConversionBaseline(benchmark::State& state) {
 BENCHMARK(BM_GreyConversionBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStepNoTiltSearch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TrackStepNoStereoLk)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackStepSpringFitOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Recovery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RecoveryFromLastPose)->Unit(benchmark::kMicrosecond);

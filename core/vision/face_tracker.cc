@@ -289,6 +289,10 @@ std::optional<FaceTrackResult> FaceTracker::TryTrackFrom(const Eigen::Isometry3d
   const Eigen::Isometry3d last = pose_;
   pose_ = start;
   state_ = FaceTrackState::kTracking;
+  // The tilts are evidence from the frames before the loss, from a view that has since changed:
+  // a recovery starts from the acquired planes (measured: three_objects rotation RMSE 1.60 -> 1.38
+  // deg over seeds 1-8, docs/face_tracking.md).
+  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
   FaceTrackResult tracked = Track(lg, rg, cameras);
   if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
     tracked.recovered = true;

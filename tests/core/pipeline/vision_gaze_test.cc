@@ -111,8 +111,8 @@ TEST(VisionGazeTest, TracksTheHeadPoseSweepAndRecoversAfterTheHand) {
   // The model cut at 47 px between the eyes (the zoom still coming in) has its points measured
   // again once the face is tracked at 60 px.
   EXPECT_GE(f.models_anchored, 1);
-  // Measured 0.43 mm, 0.73 deg and 2.6 deg on this (the default) seed; over seeds 1-10
-  // 0.73-1.17 deg (docs/report.md). Before the anchoring 0.63 mm, 1.06 deg, 4.1 deg. The
+  // Measured 0.43 mm, 0.76 deg and 2.6 deg on this (the default) seed; over seeds 1-10
+  // 0.73-1.15 deg (docs/report.md). Before the anchoring 0.63 mm, 1.06 deg, 4.1 deg. The
   // issue's bounds: 2 mm, 1 deg, 5 deg.
   EXPECT_LT(f.head_translation_rmse_m, 0.002);
   EXPECT_LT(f.head_rotation_rmse_deg, 1.0);

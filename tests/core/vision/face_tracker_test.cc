@@ -107,7 +107,7 @@ TEST(FaceTrackerTest, FollowsAGazeShiftToTheCup) {
 
 TEST(FaceTrackerTest, FollowsTheHeadPoseSweep) {
   // head_pose_sweep: +-30 deg yaw, +-20 deg pitch, a hand over the face from 8.5 to 9.3 s.
-  // Measured 0.60 mm and 0.83 deg RMSE over the tracked frames (max 2.1 deg): the issue's 2 mm
+  // Measured 0.60 mm and 0.82 deg RMSE over the tracked frames (max 2.1 deg): the issue's 2 mm
   // and 1 deg (0.55 mm, 0.76 deg before the anchoring and the Lucas-Kanade stereo step, which
   // help the engine, where the zoom changes, more than this fixed-zoom run; docs/face_tracking.md).
   // Tracking resumes on the frame the hand has left the face (the issue: within 0.5 s).

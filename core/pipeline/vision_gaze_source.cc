@@ -91,7 +91,7 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   return true;
 }
 
-bool VisionGazeSource::MaybeAnchor(const cv::Mat& left, const cv::Mat& right,
+bool VisionGazeSource::MaybeAnchor(double t_s, const cv::Mat& left, const cv::Mat& right,
                                    const StereoCameras& cameras, const FaceTrackResult& r) {
   if (!options_.anchor_model || !r.pose_valid || r.recovered ||
       still_zoom_frames_ < options_.anchor_still_frames ||
@@ -111,8 +111,8 @@ bool VisionGazeSource::MaybeAnchor(const cv::Mat& left, const cv::Mat& right,
   if (tracker_->AnchorModel(left, right, cameras) < kNumFaceFeatures - 1) return false;
   anchored_eye_px_ = eye_px;
   ++generation_;
-  AG_LOG(INFO) << "face model points measured again (generation " << generation_
-               << ", outer eye corners " << eye_px << " px apart)";
+  AG_LOG(INFO) << "face model points measured again at t = " << t_s << " s (generation "
+               << generation_ << ", outer eye corners " << eye_px << " px apart)";
   return true;
 }
 
@@ -212,7 +212,7 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     }
     if (r.pose_valid && streak_ >= options_.confirm_frames) {
       confirmed_pose_ = r.world_from_model;
-      obs.anchored = MaybeAnchor(left, right, cameras, r);
+      obs.anchored = MaybeAnchor(frame.t_s, left, right, cameras, r);
     }
     // Lost: a recovery that was not confirmed must not be where the next one starts from.
     if (!r.pose_valid && confirmed_pose_) tracker_->HintLastPose(*confirmed_pose_);

@@ -107,8 +107,8 @@ class VisionGazeSource : public GazeSource {
                   FaceObservation* obs);
   // Re-measures the model's points on this tracked frame when the face's size has changed
   // (anchor_* options).
-  bool MaybeAnchor(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
-                   const FaceTrackResult& r);
+  bool MaybeAnchor(double t_s, const cv::Mat& left, const cv::Mat& right,
+                   const StereoCameras& cameras, const FaceTrackResult& r);
   // Tracks the frame a model was just acquired on from the acquisition's pose: the observation
   // gets the new model's own pose (its frame differs from the last model's).
   FaceTrackResult TrackAcquisitionFrame(const cv::Mat& left, const cv::Mat& right,

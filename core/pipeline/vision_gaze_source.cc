@@ -108,7 +108,8 @@ bool VisionGazeSource::MaybeAnchor(double t_s, const cv::Mat& left, const cv::Ma
     if (!r.features[f].inlier) return false;
     if ((camera_m - fm.position_m).normalized().dot(fm.view_m.normalized()) < max_cos) return false;
   }
-  if (tracker_->AnchorModel(left, right, cameras) < kNumFaceFeatures - 1) return false;
+  // Any point moved is a new model (a feature not matched again keeps its older point).
+  if (tracker_->AnchorModel(left, right, cameras) == 0) return false;
   anchored_eye_px_ = eye_px;
   ++generation_;
   AG_LOG(INFO) << "face model points measured again at t = " << t_s << " s (generation "

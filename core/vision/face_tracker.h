@@ -99,12 +99,13 @@ class FaceTracker {
 
   // Starts tracking at a pose (the acquisition's world_from_model).
   void StartAt(const Eigen::Isometry3d& world_from_model);
-  // Measures the features on the frame the model was acquired from, at the pose given to StartAt
-  // (call right after it), with this tracker's own search, and moves each matched feature's 3-D
-  // point to what it measured there (in the model frame at that pose; the frame stays). The
-  // acquisition's epipolar search and the tracker's stereo match locate a peak with different
-  // sub-pixel biases (0.1-0.3 px, 1-1.4 mm in depth at 1.1 m), so a still face would otherwise be
-  // tracked 0.8 deg from its acquisition pose. Returns how many features moved (a feature the
+  // Measures the features on a frame at the tracker's current pose, with this tracker's own
+  // search, and moves each matched inlier's 3-D point to what it measured there (in the model
+  // frame at that pose; the frame stays; at most 5 mm). Called right after StartAt with the
+  // acquisition frame, or with the frame just tracked (its pose is the current one). The
+  // acquisition's epipolar search and the tracker's stereo match locate a feature with different
+  // sub-pixel errors (0.1-0.3 px, 1-1.4 mm in depth at 1.1 m), so a still face would otherwise be
+  // tracked 0.3-0.9 deg from its acquisition pose. Returns how many features moved (a feature the
   // tracker cannot match keeps its point).
   int AnchorModel(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras);
   // Forgets the pose: the next frame searches.

@@ -80,10 +80,14 @@ FaceTracker::FaceTracker(FaceModel model, FaceTrackerOptions options)
   THROW_CHECK_MSG(template_eye_px_ > 2, "face tracker: the face template is too small");
 }
 
+void FaceTracker::ResetTilts() {
+  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+}
+
 void FaceTracker::StartAt(const Eigen::Isometry3d& world_from_model) {
   pose_ = world_from_model;
   pose_valid_once_ = true;
-  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+  ResetTilts();
   state_ = FaceTrackState::kTracking;
 }
 
@@ -93,7 +97,7 @@ int FaceTracker::AnchorModel(const cv::Mat& left, const cv::Mat& right,
   const Eigen::Isometry3d start = pose_;
   const FaceTrackResult r = Track(ToGrey(left), ToGrey(right), cameras);
   pose_ = start;
-  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+  ResetTilts();
   if (!r.pose_valid) return 0;
   int moved = 0;
   const Eigen::Isometry3d model_from_world = start.inverse();
@@ -292,7 +296,7 @@ std::optional<FaceTrackResult> FaceTracker::TryTrackFrom(const Eigen::Isometry3d
   // The tilts are evidence from the frames before the loss, from a view that has since changed:
   // a recovery starts from the acquired planes (measured: three_objects rotation RMSE 1.60 -> 1.38
   // deg over seeds 1-8, docs/face_tracking.md).
-  for (int f = 0; f < kNumFaceFeatures; ++f) normals_[f] = PatchNormal(model_.features[f]);
+  ResetTilts();
   FaceTrackResult tracked = Track(lg, rg, cameras);
   if (tracked.pose_valid && tracked.reliability >= options_.recovery_reliability) {
     tracked.recovered = true;

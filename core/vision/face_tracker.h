@@ -128,6 +128,8 @@ class FaceTracker {
   std::optional<FaceTrackResult> TryTrackFrom(const Eigen::Isometry3d& start, const cv::Mat& lg,
                                               const cv::Mat& rg, const StereoCameras& cameras);
   FaceTrackResult Recover(const cv::Mat& lg, const cv::Mat& rg, const StereoCameras& cameras);
+  // Every patch back on the plane it was acquired on (no tilt).
+  void ResetTilts();
   // Fits the pose to the features' matches; fills pose, weights, reliability.
   bool Fit(const StereoCameras& cameras, FaceTrackResult* result) const;
 

@@ -15,10 +15,25 @@ option(AG_BUILD_TESTS "Build the test suite" ON)
 option(AG_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(AG_BUILD_GUI "Build the Qt GUI (widgets/, app/activegaze)" ON)
 option(AG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AG_TSAN "Build with ThreadSanitizer" OFF)
+option(AG_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
 
 if(AG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: a NaN or huge double cast to an integer (pixel indices) is a report.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(AG_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(AG_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AG_BUILD_FUZZERS needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # Coverage feedback from every library, not only the harnesses.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -27,7 +42,6 @@ include(cmake/activegaze_helpers.cmake)
 
 # Where the shipped resources live; the CLI and tests find defaults here.
 set(AG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
-set(AG_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
 
 add_subdirectory(core)
 if(AG_BUILD_GUI)
@@ -41,4 +55,7 @@ if(AG_BUILD_TESTS)
 endif()
 if(AG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(AG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

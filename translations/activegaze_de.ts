@@ -816,12 +816,12 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <translation>Simulationstempo (1 = Echtzeit, 0 = so schnell wie möglich).</translation>
     </message>
     <message>
-        <source>--quit-after needs a number of seconds &gt;= 0</source>
-        <translation>--quit-after braucht eine Sekundenzahl &gt;= 0</translation>
+        <source>--quit-after needs a number of seconds from 0 to 1000000</source>
+        <translation>--quit-after braucht eine Sekundenzahl von 0 bis 1000000</translation>
     </message>
     <message>
-        <source>--speed needs a number &gt;= 0</source>
-        <translation>--speed braucht eine Zahl &gt;= 0</translation>
+        <source>--speed needs a number from 0 to 100</source>
+        <translation>--speed braucht eine Zahl von 0 bis 100</translation>
     </message>
     <message>
         <source>no such scenario file: %1</source>

@@ -816,12 +816,12 @@ or one side-by-side stream (a file or a device number):</source>
         <translation>シミュレーション速度 (1 = 実時間、0 = 最高速)。</translation>
     </message>
     <message>
-        <source>--quit-after needs a number of seconds &gt;= 0</source>
-        <translation>--quit-after には 0 以上の秒数が必要です</translation>
+        <source>--quit-after needs a number of seconds from 0 to 1000000</source>
+        <translation>--quit-after には 0 から 1000000 までの秒数が必要です</translation>
     </message>
     <message>
-        <source>--speed needs a number &gt;= 0</source>
-        <translation>--speed には 0 以上の数値が必要です</translation>
+        <source>--speed needs a number from 0 to 100</source>
+        <translation>--speed には 0 から 100 までの数値が必要です</translation>
     </message>
     <message>
         <source>no such scenario file: %1</source>

@@ -816,12 +816,12 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <translation>Simuleringshastighet (1 = realtid, 0 = snabbast).</translation>
     </message>
     <message>
-        <source>--quit-after needs a number of seconds &gt;= 0</source>
-        <translation>--quit-after behöver ett antal sekunder &gt;= 0</translation>
+        <source>--quit-after needs a number of seconds from 0 to 1000000</source>
+        <translation>--quit-after behöver ett antal sekunder från 0 till 1000000</translation>
     </message>
     <message>
-        <source>--speed needs a number &gt;= 0</source>
-        <translation>--speed behöver ett tal &gt;= 0</translation>
+        <source>--speed needs a number from 0 to 100</source>
+        <translation>--speed behöver ett tal från 0 till 100</translation>
     </message>
     <message>
         <source>no such scenario file: %1</source>

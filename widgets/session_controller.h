@@ -56,6 +56,8 @@ class SessionController : public QObject {
   Session* CurrentSession() const { return session_.get(); }
   bool Loading() const { return loading_; }
   std::optional<SessionRunner::Mode> Mode() const;
+  // True when no frame is in progress and none will start until Play or Step (or the run ended).
+  bool Idle() const { return runner_ && runner_->Idle(); }
   bool Stepped() const { return session_ && session_->Stepped(); }
 
  signals:

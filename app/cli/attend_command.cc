@@ -16,6 +16,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/frame_reader.h"
 #include "app/cli/resources.h"
+#include "core/util/file_io.h"
 #include "core/vision/attention_tracker.h"
 
 namespace ag::cli {
@@ -41,8 +42,15 @@ int AttendCommand(const std::vector<std::string>& args) {
   const SkinChart chart =
       SkinChart::Load(cl.Value("chart").value_or(ResourceDir() + "/skin/skin_chart.yml"));
   FrameReader reader(images, video);
-  std::ofstream out(*out_path, std::ios::trunc);
-  if (!out) throw std::runtime_error(*out_path + ": cannot write");
+  std::vector<std::string> inputs = reader.Inputs();
+  if (const auto v = cl.Value("chart")) inputs.push_back(*v);
+  CheckOutputPath(*out_path, "--out", inputs);
+  if (const auto dir = cl.Value("overlay"))
+    for (const auto& input : reader.Inputs())
+      if (std::filesystem::path(input).parent_path() == std::filesystem::path(*dir))
+        throw std::invalid_argument("--overlay " + *dir + ": the input images' folder");
+  AtomicOutputFile file(*out_path, "attention track");
+  std::ostream& out = file.Stream();
   out << "frame,x,y,p_o,present\n";
   std::unique_ptr<AttentionTracker> tracker;
   cv::Mat frame, small;
@@ -72,6 +80,7 @@ int AttendCommand(const std::vector<std::string>& args) {
     ++n;
   }
   if (n == 0) throw std::runtime_error("no frames read");
+  file.Commit();
   std::fprintf(stderr, "attend: %ld frames, a person present in %ld (%.0f%%) -> %s\n", n, present,
                100.0 * present / n, out_path->c_str());
   return 0;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/strict_number.h"
+
 namespace ag::cli {
 
 CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<std::string>& valued,
@@ -12,6 +14,7 @@ CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<st
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + a + "'");
     const std::string name = a.substr(2);
+    if (Has(name)) throw std::invalid_argument("option --" + name + " given twice");
     if (switches.count(name)) {
       switches_.insert(name);
     } else if (valued.count(name)) {
@@ -36,16 +39,11 @@ std::optional<std::string> CommandLine::Value(const std::string& name) const {
 double CommandLine::Number(const std::string& name, double fallback) const {
   const auto v = Value(name);
   if (!v) return fallback;
-  std::size_t used = 0;
-  double out = 0;
-  try {
-    out = std::stod(*v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v->size() || !std::isfinite(out))
-    throw std::invalid_argument("option --" + name + " needs a number, got '" + *v + "'");
-  return out;
+  const auto out = ParseStrictDouble(*v);
+  if (!out)
+    throw std::invalid_argument("option --" + name + " needs a number, got '" + QuoteForError(*v) +
+                                "'");
+  return *out;
 }
 
 std::optional<Eigen::Vector3d> CommandLine::Vector3(const std::string& name) const {
@@ -56,19 +54,15 @@ std::optional<Eigen::Vector3d> CommandLine::Vector3(const std::string& name) con
   std::string part;
   int n = 0;
   while (std::getline(in, part, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (n >= 3 || used != part.size() || !std::isfinite(x))
-      throw std::invalid_argument("option --" + name + " needs x,y,z in metres, got '" + *v + "'");
-    out(n++) = x;
+    const auto x = ParseStrictDouble(part);
+    if (n >= 3 || !x)
+      throw std::invalid_argument("option --" + name + " needs x,y,z in metres, got '" +
+                                  QuoteForError(*v) + "'");
+    out(n++) = *x;
   }
-  if (n != 3)
-    throw std::invalid_argument("option --" + name + " needs x,y,z in metres, got '" + *v + "'");
+  if (n != 3 || (!v->empty() && v->back() == ','))
+    throw std::invalid_argument("option --" + name + " needs x,y,z in metres, got '" +
+                                QuoteForError(*v) + "'");
   return out;
 }
 

@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "core/util/image_file.h"
+
 namespace ag::cli {
 
 // Frames from a folder of images or a video file, in order.
@@ -29,26 +31,52 @@ class FrameReader {
       }
       std::sort(files_.begin(), files_.end());
       if (files_.empty()) throw std::runtime_error(*images + ": no .png/.jpg images");
+      inputs_ = files_;
     } else {
       if (!std::filesystem::exists(*video)) throw std::runtime_error(*video + ": no such file");
       capture_.open(*video);
       if (!capture_.isOpened()) throw std::runtime_error(*video + ": cannot open as a video");
+      const double w = capture_.get(cv::CAP_PROP_FRAME_WIDTH),
+                   h = capture_.get(cv::CAP_PROP_FRAME_HEIGHT);
+      if (!(w >= 1 && h >= 1 && w <= kMaxImageSidePx && h <= kMaxImageSidePx))
+        throw std::runtime_error(*video + ": frames of " + std::to_string(w) + "x" +
+                                 std::to_string(h) + " px; at most " +
+                                 std::to_string(kMaxImageSidePx) + " a side");
+      inputs_ = {*video};
     }
+    where_ = images ? *images : *video;
   }
   bool Next(cv::Mat* frame) {
     if (!files_.empty()) {
       if (next_ >= files_.size()) return false;
-      *frame = cv::imread(files_[next_], cv::IMREAD_COLOR);
-      if (frame->empty()) throw std::runtime_error(files_[next_] + ": not a readable image");
+      *frame = ReadImageFile(files_[next_], "image");
       ++next_;
-      return true;
+    } else if (!capture_.read(*frame) || frame->empty()) {
+      return false;
     }
-    return capture_.read(*frame) && !frame->empty();
+    // Every frame the size of the first: the trackers are built for one image size.
+    if (size_.empty()) size_ = frame->size();
+    if (frame->size() != size_)
+      throw std::runtime_error(Where() + ": frame " + std::to_string(frames_) + " is " +
+                               std::to_string(frame->cols) + "x" + std::to_string(frame->rows) +
+                               ", the first was " + std::to_string(size_.width) + "x" +
+                               std::to_string(size_.height));
+    ++frames_;
+    return true;
   }
+  // The inputs, for checking that an output does not overwrite one.
+  std::vector<std::string> Inputs() const { return inputs_; }
 
  private:
-  std::vector<std::string> files_;
+  std::string Where() const {
+    return files_.empty() ? where_ : files_[std::min(next_, files_.size()) - 1];
+  }
+
+  std::vector<std::string> files_, inputs_;
+  std::string where_;
   std::size_t next_ = 0;
+  long frames_ = 0;
+  cv::Size size_;
   cv::VideoCapture capture_;
 };
 

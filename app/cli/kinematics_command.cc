@@ -9,6 +9,8 @@
 #include <limits>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "core/geometry/camera_io.h"
@@ -30,6 +32,11 @@ const char kKinematicsUsage[] =
     "0.0075)\n"
     "  --json                 one JSON object per step, then a summary object\n";
 
+// One JSON object per line; non-finite numbers become null (JSON has no inf or nan).
+static void PrintJsonLine(const nlohmann::json& j) {
+  std::printf("%s\n", j.dump().c_str());
+}
+
 int KinematicsCommand(const std::vector<std::string>& args) {
   const CommandLine cl(args, {"head", "camera", "zoom", "face", "object", "from", "to", "step"},
                        {"json"});
@@ -39,7 +46,12 @@ int KinematicsCommand(const std::vector<std::string>& args) {
   const HeadKinematics kin(head == "ideal" ? HeadGeometry::Ideal() : HeadGeometry::Default());
   const ZoomCameraModel camera =
       cl.Value("camera") ? ReadZoomCameraYaml(*cl.Value("camera")) : DefaultZoomCamera();
-  const CameraIntrinsics k = camera.AtZoom(cl.Number("zoom", camera.zoom_min));
+  const double zoom = cl.Number("zoom", camera.zoom_min);
+  if (!(zoom >= camera.zoom_min && zoom <= camera.zoom_max))
+    throw std::invalid_argument("--zoom must be within the camera's " +
+                                std::to_string(camera.zoom_min) + " to " +
+                                std::to_string(camera.zoom_max));
+  const CameraIntrinsics k = camera.AtZoom(zoom);
   const Eigen::Vector3d face = cl.Vector3("face").value_or(Eigen::Vector3d(0.05, 0.10, 1.00));
   const Eigen::Vector3d object = cl.Vector3("object").value_or(Eigen::Vector3d(-0.10, -0.15, 0.55));
   const double from = cl.Number("from", 0.15), to = cl.Number("to", 0.65),
@@ -70,8 +82,7 @@ int KinematicsCommand(const std::vector<std::string>& args) {
     if (!ik.ok()) {
       ++failures;
       if (json) {
-        std::printf("{\"d_m\":%.4f,\"status\":\"%s\",\"message\":\"%s\"}\n", d,
-                    IkStatusName(ik.status), ik.message.c_str());
+        PrintJsonLine({{"d_m", d}, {"status", IkStatusName(ik.status)}, {"message", ik.message}});
       } else {
         std::printf("%8.4f  %s: %s\n", d, IkStatusName(ik.status), ik.message.c_str());
       }
@@ -82,13 +93,15 @@ int KinematicsCommand(const std::vector<std::string>& args) {
     const double offset = px ? (*px - Eigen::Vector2d(k.cx, k.cy)).norm() : NAN;
     if (px && offset < best_offset_px) best_offset_px = offset, best_d = d;
     if (json) {
-      std::printf(
-          "{\"d_m\":%.4f,\"status\":\"ok\",\"pan_deg\":%.4f,\"tilt_deg\":%.4f,\"left_vergence_"
-          "deg\":%.4f,"
-          "\"right_vergence_deg\":%.4f,\"fixation_error_rad\":%.3g,\"object_left_px\":[%.2f,%.2f]}"
-          "\n",
-          d, RadToDeg(q.pan_rad), RadToDeg(q.tilt_rad), RadToDeg(q.left_vergence_rad),
-          RadToDeg(q.right_vergence_rad), ik.max_error_rad, px ? px->x() : NAN, px ? px->y() : NAN);
+      PrintJsonLine({{"d_m", d},
+                     {"status", "ok"},
+                     {"pan_deg", RadToDeg(q.pan_rad)},
+                     {"tilt_deg", RadToDeg(q.tilt_rad)},
+                     {"left_vergence_deg", RadToDeg(q.left_vergence_rad)},
+                     {"right_vergence_deg", RadToDeg(q.right_vergence_rad)},
+                     {"fixation_error_rad", ik.max_error_rad},
+                     {"object_left_px", px ? nlohmann::json::array({px->x(), px->y()})
+                                           : nlohmann::json(nullptr)}});
     } else {
       std::printf("%8.4f %9.3f %9.3f %9.3f %9.3f %10.3f %8.1f,%8.1f\n", d, RadToDeg(q.pan_rad),
                   RadToDeg(q.tilt_rad), RadToDeg(q.left_vergence_rad),
@@ -97,10 +110,15 @@ int KinematicsCommand(const std::vector<std::string>& args) {
     }
   }
   if (json) {
-    std::printf(
-        "{\"summary\":true,\"steps\":%d,\"ik_failures\":%d,\"object_d_m\":%.4f,"
-        "\"closest_step_d_m\":%.4f,\"closest_step_offset_px\":%.3f}\n",
-        steps, failures, object_d, best_d, best_offset_px);
+    // No step saw the object: no closest step (null, not inf).
+    const bool seen = std::isfinite(best_offset_px);
+    PrintJsonLine({{"summary", true},
+                   {"steps", steps},
+                   {"ik_failures", failures},
+                   {"object_d_m", object_d},
+                   {"closest_step_d_m", seen ? nlohmann::json(best_d) : nlohmann::json(nullptr)},
+                   {"closest_step_offset_px",
+                    seen ? nlohmann::json(best_offset_px) : nlohmann::json(nullptr)}});
   } else {
     std::printf(
         "%d steps, %d IK failures; the object is nearest the image centre (%.2f px) at d = "

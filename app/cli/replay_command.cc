@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
 #include "core/pipeline/replay_session.h"
+#include "core/util/file_io.h"
 
 namespace ag::cli {
 
@@ -29,13 +30,14 @@ int ReplayCommand(const std::vector<std::string>& args) {
   if (search != "fast" && search != "stepping")
     throw std::invalid_argument("--search must be stepping or fast");
   options.behaviour.search = search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
+  const auto report_path = cl.Value("report");
+  if (report_path)
+    CheckOutputPath(*report_path, "--report",
+                    {dir + "/telemetry.csv", dir + "/gaze.csv", dir + "/scenario.json",
+                     dir + "/recording.json", dir + "/events.json"});
   ReplaySession session(dir, FaceTexturePath(), options);
   const RunReport report = session.Run();
-  if (const auto path = cl.Value("report")) {
-    std::ofstream out(*path, std::ios::trunc);
-    if (!out) throw std::runtime_error(*path + ": cannot write");
-    out << ReportToJson(report) << "\n";
-  }
+  if (report_path) ReplaceTextFile(*report_path, ReportToJson(report) + "\n", "report");
   std::fprintf(stderr, "replayed %llu frames of %s: %zu searches, success %.2f\n",
                static_cast<unsigned long long>(report.frames), dir.c_str(), report.searches.size(),
                report.success_rate);

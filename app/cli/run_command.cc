@@ -13,6 +13,9 @@
 #include "app/cli/resources.h"
 #include "core/pipeline/engine_parameters.h"
 #include "core/pipeline/sim_session.h"
+#include "core/util/bounded_text.h"
+#include "core/util/file_io.h"
+#include "core/util/strict_number.h"
 
 namespace ag::cli {
 
@@ -25,7 +28,9 @@ const char kRunUsage[] =
     "  --seed N               override the scenario's seed\n"
     "  --set KEY=V[,KEY=V..]  engine parameters (the GUI's parameter keys, docs/cli.md)\n"
     "  --realtime             threaded real-time mode (default: deterministic stepped mode)\n"
-    "  --record DIR           write frames (PNG), telemetry.csv and events.json\n"
+    "  --record DIR           write frames (PNG), telemetry.csv and events.json (a folder\n"
+    "                         that holds a recording is refused unless --overwrite)\n"
+    "  --overwrite            replace the recording in --record DIR\n"
     "  --telemetry OUT.csv    write only the per-frame telemetry (no images)\n"
     "  --report OUT.json      the run report (required)\n";
 
@@ -39,14 +44,10 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
       throw std::invalid_argument("--set: expected KEY=VALUE, got '" + item + "'");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
     double value = 0;
-    std::size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || text.empty())
-      throw std::invalid_argument("--set " + key + ": not a number: '" + text + "'");
+    const auto parsed = ParseStrictDouble(text);
+    if (!parsed)
+      throw std::invalid_argument("--set " + key + ": not a number: '" + QuoteForError(text) + "'");
+    value = *parsed;
     std::string error;
     if (!SetEngineParameter(options, key, value, &error))
       throw std::invalid_argument("--set " + error);
@@ -57,17 +58,32 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
 int RunCommand(const std::vector<std::string>& args) {
   const CommandLine cl(
       args, {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry", "report"},
-      {"realtime"});
+      {"realtime", "overwrite"});
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
     throw std::invalid_argument("run needs --scenario FILE --report OUT.json");
-  sim::Scenario scenario = sim::LoadScenario(*scenario_path);
+  // Outputs are checked before the run, so a long run is never lost to an unwritable path.
+  CheckOutputPath(*report_path, "--report", {*scenario_path});
+  if (const auto csv = cl.Value("telemetry")) CheckOutputPath(*csv, "--telemetry", {*scenario_path});
+  if (cl.Has("record") && cl.Has("telemetry"))
+    throw std::invalid_argument("--record writes its own telemetry; give one of --record, --telemetry");
+  const std::string scenario_text = ReadBoundedText(*scenario_path, "scenario file");
+  sim::Scenario scenario = sim::ParseScenario(scenario_text, *scenario_path);
   if (cl.Has("seed")) {
     const double seed = cl.Number("seed", 0);
     if (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed))
       throw std::invalid_argument("--seed must be a whole number from 0 to 4294967295");
     scenario.seed = static_cast<unsigned>(seed);
+  }
+  std::unique_ptr<RecordingWriter> recorder;
+  if (const auto dir = cl.Value("record")) {
+    recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
+    // The scenario goes with the recording, with its fingerprint and the seed the run used, so a
+    // replay is scored against the same truth.
+    recorder->WriteScenario(scenario_text, scenario.seed, scenario.width, scenario.height);
+  } else if (const auto csv = cl.Value("telemetry")) {
+    recorder = RecordingWriter::TelemetryOnly(*csv);
   }
   SimRunOptions options;
   const std::string search = cl.Value("search").value_or("fast");
@@ -81,23 +97,11 @@ int RunCommand(const std::vector<std::string>& args) {
     throw std::invalid_argument("--gaze-source must be simulated or vision");
   if (const auto set = cl.Value("set")) ApplyParameterSettings(*set, &options.engine);
   SimSession session(scenario, FaceTexturePath(), options);
-  std::unique_ptr<RecordingWriter> recorder;
-  if (const auto dir = cl.Value("record")) {
-    recorder = std::make_unique<RecordingWriter>(*dir);
-    // The scenario goes with the recording, so a replay can be scored against the same truth.
-    std::filesystem::copy_file(*scenario_path, *dir + "/scenario.json",
-                               std::filesystem::copy_options::overwrite_existing);
-    session.GetEngine().SetRecorder(recorder.get());
-  } else if (const auto csv = cl.Value("telemetry")) {
-    recorder = RecordingWriter::TelemetryOnly(*csv);
-    session.GetEngine().SetRecorder(recorder.get());
-  }
+  if (recorder) session.GetEngine().SetRecorder(recorder.get());
   const RunReport report = session.Run();
-  if (const auto dir = cl.Value("record"))
-    std::ofstream(*dir + "/events.json") << ReportToJson(report) << "\n";
-  std::ofstream out(*report_path, std::ios::trunc);
-  if (!out) throw std::runtime_error(*report_path + ": cannot write");
-  out << ReportToJson(report) << "\n";
+  const std::string json = ReportToJson(report) + "\n";
+  if (const auto dir = cl.Value("record")) ReplaceTextFile(*dir + "/events.json", json, "events");
+  ReplaceTextFile(*report_path, json, "report");
   std::fprintf(
       stderr,
       "%s (%s search, %s): %zu searches, success %.2f, worst error %.3f m, worst t_search %.2f s, "

@@ -12,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/frame_reader.h"
 #include "core/geometry/camera_io.h"
+#include "core/util/file_io.h"
 #include "core/vision/face_model.h"
 #include "core/vision/mono_face_tracker.h"
 
@@ -37,8 +38,12 @@ int TrackFaceCommand(const std::vector<std::string>& args) {
     for (int f = 0; f < kNumFaceFeatures; ++f) points[f] = model.features[f].position_m;
   }
   FrameReader reader(images, video);
-  std::ofstream out(*out_path, std::ios::trunc);
-  if (!out) throw std::runtime_error(*out_path + ": cannot write");
+  std::vector<std::string> inputs = reader.Inputs();
+  for (const char* option : {"camera", "model"})
+    if (const auto v = cl.Value(option)) inputs.push_back(*v);
+  CheckOutputPath(*out_path, "--out", inputs);
+  AtomicOutputFile file(*out_path, "face track");
+  std::ostream& out = file.Stream();
   out << "frame,state,face_x,face_y,face_w,face_h";
   for (int f = 0; f < kNumFaceFeatures; ++f)
     out << "," << FaceFeatureName(f) << "_x," << FaceFeatureName(f) << "_y";
@@ -54,6 +59,12 @@ int TrackFaceCommand(const std::vector<std::string>& args) {
       if (const auto camera = cl.Value("camera")) {
         const ZoomCameraModel m = ReadZoomCameraYaml(*camera);
         k = m.AtZoom(m.zoom_min);
+        // Another resolution of the same camera is scaled; another shape is another camera.
+        if (std::abs(double(frame.cols) * k.height - double(frame.rows) * k.width) >
+            0.01 * double(k.width) * k.height)
+          throw std::runtime_error(*camera + ": a " + std::to_string(k.width) + "x" +
+                                   std::to_string(k.height) + " camera, but the frames are " +
+                                   std::to_string(frame.cols) + "x" + std::to_string(frame.rows));
         if (k.width != frame.cols || k.height != frame.rows)
           k = m.Scaled(static_cast<double>(frame.cols) / k.width).AtZoom(m.zoom_min);
       } else {
@@ -81,6 +92,7 @@ int TrackFaceCommand(const std::vector<std::string>& args) {
     ++n;
   }
   if (n == 0) throw std::runtime_error("no frames read");
+  file.Commit();
   std::fprintf(stderr, "track-face: %ld frames, face tracked on %ld (%.1f%%)\n", n, tracked,
                100.0 * tracked / n);
   return 0;

@@ -16,9 +16,13 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <exception>
+#include <optional>
 
 #include "app/gui/main_window.h"
 #include "core/util/allocator.h"
+#include "core/util/file_io.h"
+#include "core/util/strict_number.h"
 #include "widgets/language.h"
 
 namespace {
@@ -81,13 +85,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "activegaze: %s\n", message.toLocal8Bit().constData());
     return 2;
   };
-  bool ok = true;
-  const double quit_s = parser.isSet(quit_after) ? parser.value(quit_after).toDouble(&ok) : -1.0;
-  if (!ok || (parser.isSet(quit_after) && quit_s < 0))
-    return fail(QCoreApplication::translate("main", "--quit-after needs a number of seconds >= 0"));
-  const double speed_x = parser.value(speed).toDouble(&ok);
-  if (!ok || speed_x < 0)
-    return fail(QCoreApplication::translate("main", "--speed needs a number >= 0"));
+  // Strict numbers (no nan, inf, hex or junk), within what a timer and the pacing can hold.
+  const auto number = [&](const QCommandLineOption& option) {
+    return ag::ParseStrictDouble(parser.value(option).toStdString());
+  };
+  const std::optional<double> quit_value = parser.isSet(quit_after) ? number(quit_after) : -1.0;
+  if (!quit_value || (parser.isSet(quit_after) && !(*quit_value >= 0 && *quit_value <= 1e6)))
+    return fail(QCoreApplication::translate(
+        "main", "--quit-after needs a number of seconds from 0 to 1000000"));
+  const double quit_s = *quit_value;
+  const std::optional<double> speed_value = number(speed);
+  if (!speed_value || !(*speed_value >= 0 && *speed_value <= 100))
+    return fail(QCoreApplication::translate("main", "--speed needs a number from 0 to 100"));
+  const double speed_x = *speed_value;
+  if (parser.isSet(screenshot)) {
+    try {
+      ag::CheckOutputPath(parser.value(screenshot).toStdString(), "--screenshot");
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(e.what()));
+    }
+  }
   if (parser.isSet(scenario) && !QFileInfo::exists(parser.value(scenario)))
     return fail(QCoreApplication::translate("main", "no such scenario file: %1")
                     .arg(parser.value(scenario)));

@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/util/bounded_text.h"
 #include "core/util/check.h"
 #include "core/util/file_io.h"
 #include "core/util/logging.h"
@@ -170,13 +171,12 @@ void WriteZoomCameraYaml(const std::string& path, const ZoomCameraModel& model) 
 }
 
 ZoomCameraModel ReadZoomCameraYaml(const std::string& path) {
-  std::ifstream probe(path);
-  THROW_CHECK_MSG(probe.good(), path << ": camera file not found or unreadable");
-  return ReadGuarded(path, cv::FileStorage::READ, path);
+  return ZoomCameraFromYamlString(ReadBoundedText(path, "camera file"), path);
 }
 
 ZoomCameraModel ZoomCameraFromYamlString(const std::string& yaml, const std::string& origin) {
   THROW_CHECK_MSG(!yaml.empty(), origin << ": empty camera file");
+  CheckStructure(yaml, origin, "camera file");
   return ReadGuarded(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY, origin);
 }
 

@@ -246,6 +246,7 @@ void Engine::ControlTick(double t) {
   last_tick_s_ = t;
   const int before = controller_.WatchdogEvents();
   controller_.Tick(t, dt);
+  ++control_ticks_;
   if (controller_.WatchdogEvents() != before && t > options_.control.watchdog_s) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     behaviour_.AddEvent(t, "watchdog_hold", "no fresh target");
@@ -268,7 +269,7 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
   long& n = next_tick_;
   long& k = next_frame_;
   try {
-    for (;;) {
+    while (!interrupted_.load()) {
       const double t_tick = n * tick, t_frame = k * frame_period;
       if (std::min(t_tick, t_frame) >= until_s - 1e-9) {  // [now, until): until is the next call's
         if (std::isfinite(until_s)) clock->AdvanceTo(std::max(clock->NowSeconds(), until_s));

@@ -53,6 +53,10 @@ class Engine {
   // until the source ends, or stop_when() says so (checked after every frame). Calls resume where
   // the previous one stopped.
   void RunStepped(VirtualClock* clock, double until_s, const std::function<bool()>& stop_when = {});
+  // Ends a RunStepped call in progress at its next tick or frame, and every later one at once:
+  // for a front end closing a run, so that closing never waits for the rest of a long step.
+  // Thread-safe; cannot be undone (the run stops part-way through a step).
+  void InterruptStepped() { interrupted_ = true; }
 
   // Threaded real-time mode.
   void Start();
@@ -90,6 +94,7 @@ class Engine {
   std::vector<EngineEvent> Events() const;
   std::vector<SearchRecord> Searches() const;
   std::uint64_t Frames() const { return frames_.load(); }
+  std::uint64_t ControlTicks() const { return control_ticks_.load(); }  // thread-safe
   const HeadController& Controller() const { return controller_; }
   const SafeMotorDriver& Safety() const { return safe_; }
 
@@ -120,6 +125,7 @@ class Engine {
   RecordingWriter* recorder_ = nullptr;
   ZoomDriver* zoom_ = nullptr;
   std::atomic<std::uint64_t> frames_{0};
+  std::atomic<std::uint64_t> control_ticks_{0};
   std::atomic<bool> running_{false};
   double last_tick_s_ = -1.0;
   long next_tick_ = -1;  // stepped mode: the next control tick and frame to run
@@ -127,6 +133,7 @@ class Engine {
   mutable std::mutex manual_mutex_;
   std::optional<JointState> manual_target_;  // stepped mode: the next tick to run
   std::atomic<bool> source_ended_{false};
+  std::atomic<bool> interrupted_{false};
   OneSlotQueue<StereoFrame> frame_queue_;
   std::unique_ptr<CaptureWorker> capture_;
   std::unique_ptr<VisionWorker> vision_;

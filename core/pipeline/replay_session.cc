@@ -3,6 +3,9 @@
 #include <filesystem>
 
 #include "core/sim/stereo_rig.h"
+#include "core/util/bounded_text.h"
+#include "core/util/check.h"
+#include "core/util/logging.h"
 #include "core/sim/world.h"
 
 namespace ag {
@@ -10,14 +13,36 @@ namespace ag {
 ReplaySession::ReplaySession(const std::string& dir, const std::string& face_photo_path,
                              const EngineOptions& options)
     : dir_(dir), options_(options), camera_(DefaultZoomCamera()) {
-  source_ = std::make_unique<RecordingSource>(dir);
-  gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
-  if (std::filesystem::exists(dir + "/scenario.json")) {
-    world_ =
-        std::make_unique<sim::World>(sim::LoadScenario(dir + "/scenario.json"), face_photo_path);
+  const std::optional<RecordingManifest> manifest = ReadRecordingManifest(dir);
+  const std::string scenario_path = dir + "/scenario.json";
+  if (std::filesystem::exists(scenario_path)) {
+    // The truth is the scenario the recording was made from, or none: a scenario.json that is
+    // not the recorded one (or cannot be shown to be) would score the run against another world.
+    const std::string text = ReadBoundedText(scenario_path, "scenario file");
+    THROW_CHECK_MSG(manifest && !manifest->scenario_fnv1a64.empty(),
+                    dir << ": scenario.json but no recording.json naming its fingerprint; the "
+                           "replay cannot tell that it is the scenario this was recorded from");
+    THROW_CHECK_MSG(Fnv1a64Hex(text) == manifest->scenario_fnv1a64,
+                    scenario_path << ": not the scenario this recording was made from (its "
+                                     "fingerprint "
+                                  << Fnv1a64Hex(text) << ", recorded "
+                                  << manifest->scenario_fnv1a64 << ")");
+    sim::Scenario scenario = sim::ParseScenario(text, scenario_path);
+    if (manifest->seed) scenario.seed = *manifest->seed;
+    world_ = std::make_unique<sim::World>(scenario, face_photo_path);
     kinematics_ = sim::ScenarioKinematics(world_->GetScenario());
     camera_ = sim::ScenarioCamera(world_->GetScenario());
+  } else {
+    AG_LOG(WARNING) << dir << ": no scenario.json: the replay is not scored (no ground truth)";
   }
+  if (manifest) {
+    THROW_CHECK_MSG(manifest->image_width == camera_.width && manifest->image_height == camera_.height,
+                    dir << ": recorded at " << manifest->image_width << "x"
+                        << manifest->image_height << ", but the camera model is " << camera_.width
+                        << "x" << camera_.height);
+  }
+  source_ = std::make_unique<RecordingSource>(dir, cv::Size(camera_.width, camera_.height));
+  gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
   duration_s_ = static_cast<double>(source_->FrameCount()) / source_->FrameRateHz();
   engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), &motors_, gaze_.get(),
                                      &clock_, options_);
@@ -47,6 +72,7 @@ RunReport ReplaySession::Report() const {
   report.frames = engine_->Frames();
   report.sim_s = clock_.NowSeconds();
   report.events = engine_->Events();
+  report.scored = world_ != nullptr;
   if (world_) {
     Summarise(*world_, engine_->Searches(), &report);
   } else {

@@ -85,7 +85,7 @@ std::string ReportToJson(const RunReport& r) {
            {"contrast", h.contrast > -2 ? json(h.contrast) : json(nullptr)}});
     const Eigen::Vector3d& p = e.record.found_point_m;
     searches.push_back(
-        {{"found", e.found},
+        {{"found", r.scored ? json(e.found) : json(nullptr)},
          {"completed", e.record.completed},
          {"found_object_id", e.found_object_id.empty() ? json(nullptr) : json(e.found_object_id)},
          {"true_object_id", e.true_object_id.empty() ? json(nullptr) : json(e.true_object_id)},
@@ -103,7 +103,8 @@ std::string ReportToJson(const RunReport& r) {
           e.record.method == SearchMethod::kFast ? json(e.record.confirm_zoom) : json(nullptr)}});
   }
   j["searches"] = searches;
-  j["success_rate"] = r.success_rate;
+  j["scored"] = r.scored;
+  j["success_rate"] = r.scored ? json(r.success_rate) : json(nullptr);
   j["object_error_m"] = num(r.object_error_m);
   j["t_search_s"] = num(r.t_search_s);
   j["watchdog_holds"] = r.watchdog_holds;

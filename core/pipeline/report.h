@@ -29,6 +29,9 @@ struct RunReport {
   double wall_s = 0.0, sim_s = 0.0;
   std::vector<EngineEvent> events;
   std::vector<SearchEvaluation> searches;
+  // False when there is no ground truth (a replay without its scenario): then success_rate and
+  // every truth-based field is written as null, never as 0.
+  bool scored = true;
   double success_rate = 0.0;     // fraction of searches that found the looked-at object
   double object_error_m = -1.0;  // worst over the searches
   double t_search_s = -1.0;      // worst over the searches

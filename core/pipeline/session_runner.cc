@@ -36,6 +36,9 @@ SessionRunner::~SessionRunner() {
     quit_ = true;
   }
   wake_.notify_all();
+  // A frame in progress may be long (a replay's frame period, a search); closing does not wait
+  // for it.
+  session_->GetEngine().InterruptStepped();
   thread_.join();
   if (live_started_) session_->StopLive();
 }
@@ -86,12 +89,20 @@ int SessionRunner::PendingSteps() const {
   return steps_;
 }
 
+bool SessionRunner::IdleLocked() const {
+  return !busy_ && ((mode_ == Mode::kPaused && steps_ == 0) || mode_ == Mode::kEnded ||
+                    mode_ == Mode::kFailed);
+}
+
+bool SessionRunner::Idle() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return IdleLocked();
+}
+
 bool SessionRunner::WaitUntilIdle(double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);
-  return idle_.wait_for(lock, std::chrono::duration<double>(timeout_s), [this] {
-    return !busy_ && ((mode_ == Mode::kPaused && steps_ == 0) || mode_ == Mode::kEnded ||
-                      mode_ == Mode::kFailed);
-  });
+  return idle_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                        [this] { return IdleLocked(); });
 }
 
 // One frame of a stepped session, with the lock released while the engine runs.

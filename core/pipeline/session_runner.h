@@ -30,11 +30,14 @@ class SessionRunner {
   Mode GetMode() const;
   std::string Error() const;  // when kFailed
   int PendingSteps() const;
-  // Blocks until the runner is paused with no step pending, or ended; false on timeout.
+  // True when the runner is paused with no step pending and no frame in progress, or ended.
+  bool Idle() const;
+  // Blocks until Idle(); false on timeout.
   bool WaitUntilIdle(double timeout_s);
 
  private:
   void Loop();
+  bool IdleLocked() const;
   void RunOneFrame(std::unique_lock<std::mutex>* lock);
 
   Session* session_;

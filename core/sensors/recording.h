@@ -33,14 +33,34 @@ struct TelemetryExtras {
   std::optional<Attention> attention;
 };
 
+// What a recording was made from (recording.json): the scenario file's fingerprint and the seed
+// the run used, so that a replay scores against the same truth or not at all.
+struct RecordingManifest {
+  std::string scenario_fnv1a64;  // hex FNV-1a 64 of scenario.json's bytes; "" for real cameras
+  std::optional<std::uint32_t> seed;  // the run's seed (a --seed override included)
+  int image_width = 0, image_height = 0;
+};
+
+// FNV-1a 64 of `bytes`, as 16 hex digits.
+std::string Fnv1a64Hex(const std::string& bytes);
+
 class RecordingWriter {
  public:
-  // Creates the folder; throws CheckError if it cannot be written.
-  explicit RecordingWriter(const std::string& dir);
+  // Creates the folder. A folder that already holds a recording is refused (CheckError), before
+  // anything in it is touched, unless `overwrite`: then the old recording's files are removed
+  // first. Throws CheckError if the folder cannot be written.
+  explicit RecordingWriter(const std::string& dir, bool overwrite = false);
+  // True when `dir` holds a recording's files (telemetry.csv, frames, gaze.csv).
+  static bool HoldsRecording(const std::string& dir);
   // Telemetry only: one CSV file, no images and no gaze file (`activegaze-cli run --telemetry`).
   static std::unique_ptr<RecordingWriter> TelemetryOnly(const std::string& csv_path);
   void WriteFrame(const StereoFrame& frame, const TelemetryExtras& extras);
   void WriteGaze(const std::vector<GazeSample>& samples);
+  void WriteManifest(const RecordingManifest& manifest);  // recording.json, atomically
+  // A simulated run's truth: scenario.json (`scenario_json` as the run parsed it) and the
+  // manifest with its fingerprint, the run's seed and image size.
+  void WriteScenario(const std::string& scenario_json, std::uint32_t seed, int image_width,
+                     int image_height);
   const std::string& Dir() const { return dir_; }
 
  private:
@@ -50,10 +70,34 @@ class RecordingWriter {
   std::ofstream telemetry_, gaze_;
 };
 
+// One telemetry row as the replay reads it.
+struct TelemetryRow {
+  std::uint64_t frame;
+  double t_s;
+  JointState joints;
+  double zoom;
+};
+
+// Parses telemetry.csv's text (`origin` names it in errors). Strict: the header, every column,
+// numbers (no hex, no junk), frame numbers and times increasing, joints within +-180 deg, zoom
+// 0.5-100, times 0..1e7 s, and a steady frame rate (no gap beyond 1.5 median frame periods: the
+// replay plays frames at a fixed rate and would misplace every later one). A last row without
+// its line end (a run killed while writing) is dropped with a warning. Throws CheckError naming
+// the line.
+std::vector<TelemetryRow> ParseTelemetry(const std::string& text, const std::string& origin);
+// The frame rate of parsed rows: 1 / the median frame period (30 Hz for a single row).
+double TelemetryFrameRateHz(const std::vector<TelemetryRow>& rows);
+// Parses gaze.csv's text; the same rules (a truncated last row dropped, times not decreasing,
+// unit directions, confidence 0-1).
+std::vector<GazeSample> ParseRecordedGaze(const std::string& text, const std::string& origin);
+// Parses recording.json's text.
+RecordingManifest ParseRecordingManifest(const std::string& text, const std::string& origin);
+
 class RecordingSource : public CameraSource {
  public:
-  // Reads telemetry.csv; throws CheckError naming the file and line on a missing or malformed file.
-  explicit RecordingSource(const std::string& dir);
+  // Reads telemetry.csv; throws CheckError naming the file and line on a missing or malformed
+  // file. With `image_size`, every frame's images must have that size (the camera model's).
+  explicit RecordingSource(const std::string& dir, cv::Size image_size = cv::Size());
   std::optional<StereoFrame> Grab() override;
   double FrameRateHz() const override { return frame_rate_hz_; }
   std::string Describe() const override { return "recording: " + dir_; }
@@ -61,14 +105,9 @@ class RecordingSource : public CameraSource {
   std::size_t FrameCount() const { return rows_.size(); }
 
  private:
-  struct Row {
-    std::uint64_t frame;
-    double t_s;
-    JointState joints;
-    double zoom;
-  };
   std::string dir_;
-  std::vector<Row> rows_;
+  cv::Size image_size_;
+  std::vector<TelemetryRow> rows_;
   std::size_t next_ = 0;
   double frame_rate_hz_ = 30.0;
   std::optional<std::string> error_;
@@ -76,5 +115,7 @@ class RecordingSource : public CameraSource {
 
 // The gaze samples of a recording (gaze.csv), in time order. Throws CheckError on a bad file.
 std::vector<GazeSample> ReadRecordedGaze(const std::string& dir);
+// The recording's manifest (recording.json); nullopt when it has none.
+std::optional<RecordingManifest> ReadRecordingManifest(const std::string& dir);
 
 }  // namespace ag

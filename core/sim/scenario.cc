@@ -7,12 +7,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/bounded_text.h"
 #include "core/util/check.h"
 
 namespace ag::sim {
 namespace {
 
 using nlohmann::json;
+
+// nlohmann's parser does not recurse, but copying or walking a deep document would: the depth is
+// bounded before parsing. A scenario lists objects and waypoints, a few brackets each.
+TextLimits ScenarioLimits() {
+  TextLimits limits;
+  limits.max_bytes = 1 << 24;
+  limits.max_openings = 1 << 16;
+  return limits;
+}
 
 // Walks a JSON object, reading typed fields with range checks; every error names the field's path.
 // Keys that are never read are reported as unknown (they are usually typos).
@@ -205,6 +215,10 @@ void ParseObject(Reader& r, ObjectSpec* o) {
   o->colour2_bgr = r.Vec3("colour2_bgr", o->colour2_bgr, 0.0, 255.0);
   o->motion_amplitude_m = r.Vec3("motion_amplitude_m", Eigen::Vector3d::Zero(), -5.0, 5.0);
   o->motion_period_s = r.Number("motion_period_s", 0.0, 0.0, 1000.0);
+  // 0: no motion. Otherwise a physical period: 0.1 s (a 10 Hz shake) or longer; a shorter one
+  // aliases at any frame rate and, near 0, turns the positions into NaN.
+  r.Fail(o->motion_period_s != 0.0 && o->motion_period_s < 0.1, "motion_period_s",
+         "must be 0 (no motion) or at least 0.1 s");
   r.Fail(!o->motion_amplitude_m.isZero() && o->motion_period_s <= 0.0, "motion_period_s",
          "must be > 0 when motion_amplitude_m is set");
 }
@@ -232,7 +246,7 @@ const ObjectSpec* Scenario::FindObject(const std::string& id) const {
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& origin) {
-  THROW_CHECK_MSG(text.size() < (1u << 24), origin << ": scenario file is larger than 16 MiB");
+  CheckStructure(text, origin, "scenario file", ScenarioLimits());
   json j;
   try {
     j = json::parse(text);
@@ -247,7 +261,9 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
     s.description = r.String("description", "");
     s.duration_s = r.Number("duration_s", 10.0, 0.01, 3600.0);
     s.frame_rate_hz = r.Number("frame_rate_hz", 30.0, 1.0, 240.0);
-    s.seed = static_cast<unsigned>(r.Number("seed", 1, 0, 4294967295.0));
+    const double seed = r.Number("seed", 1, 0, 4294967295.0);
+    r.Fail(seed != std::floor(seed), "seed", "must be a whole number");
+    s.seed = static_cast<unsigned>(seed);
     const std::string res = r.String("resolution", "320x240", {"320x240", "640x480"});
     s.width = res == "640x480" ? 640 : 320;
     s.height = res == "640x480" ? 480 : 240;
@@ -304,11 +320,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
 }
 
 Scenario LoadScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  THROW_CHECK_MSG(in.good(), path << ": scenario file not found or unreadable");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseScenario(buffer.str(), path);
+  return ParseScenario(ReadBoundedText(path, "scenario file", ScenarioLimits()), path);
 }
 
 }  // namespace ag::sim

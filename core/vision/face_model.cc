@@ -7,10 +7,13 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/util/bounded_text.h"
 #include "core/util/check.h"
 #include "core/util/file_io.h"
+#include "core/util/image_file.h"
 
 namespace ag {
 
@@ -71,19 +74,13 @@ std::string TemplatePath(const std::string& dir, const std::string& name,
   return dir + name;
 }
 
-cv::Mat ReadTemplate(const std::string& path, const std::string& where, int max_side,
-                     bool square_odd) {
-  std::ifstream probe(path, std::ios::binary);
-  THROW_CHECK_MSG(probe.good(), where << ": template file " << path << " not found");
-  probe.seekg(0, std::ios::end);
-  THROW_CHECK_MSG(probe.tellg() < (1 << 20), where << ": template file " << path << " is too big");
-  cv::Mat m;
-  try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    THROW_CHECK_MSG(false, where << ": cannot decode " << path << ": " << e.err);
-  }
-  THROW_CHECK_MSG(!m.empty(), where << ": cannot decode " << path << " as an image");
+cv::Mat DecodeTemplateFile(const std::string& path, const std::string& where) {
+  return ReadImageFile(path, where + ": template file", cv::IMREAD_UNCHANGED,
+                       kMaxFaceTemplateSide);
+}
+
+cv::Mat CheckedTemplate(const cv::Mat& m, const std::string& path, const std::string& where,
+                        int max_side, bool square_odd) {
   THROW_CHECK_MSG(PatchOk(m, max_side, square_odd),
                   where << ": " << path << " must be an 8-bit grey image, "
                         << (square_odd ? "square with an odd side, " : "") << "3 to " << max_side
@@ -130,6 +127,22 @@ std::string FaceModel::Problem() const {
   const double eyes = OuterEyeDistanceM();
   if (!(eyes >= 0.04 && eyes <= 0.16))
     return "outer eye corners must be 4-16 cm apart (got " + std::to_string(eyes * 100) + " cm)";
+  // The pose fit needs six distinct points that span a plane: coincident features (two eye
+  // corners in one place) or a line of them leave a rotation about that line unmeasured.
+  for (int a = 0; a < kNumFaceFeatures; ++a)
+    for (int b = a + 1; b < kNumFaceFeatures; ++b)
+      if ((features[a].position_m - features[b].position_m).norm() < 0.005)
+        return std::string(FaceFeatureName(a)) + " and " + FaceFeatureName(b) +
+               " must lie at least 5 mm apart";
+  {
+    Eigen::Matrix<double, 3, kNumFaceFeatures> centred;
+    for (int f = 0; f < kNumFaceFeatures; ++f) centred.col(f) = features[f].position_m;
+    centred.colwise() -= centred.rowwise().mean();
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
+    // sv(1) / sqrt(6): the RMS spread across the points' main line; a face has ~3 cm.
+    if (!(sv(1) / std::sqrt(double(kNumFaceFeatures)) >= 0.005))
+      return "the features must not lie on one line (less than 5 mm across it)";
+  }
   const double mouth_y =
       0.5 * (features[kMouthRight].position_m.y() + features[kMouthLeft].position_m.y());
   if (!(mouth_y < -0.01)) return "the mouth must lie at least 1 cm below the eyes";
@@ -217,16 +230,25 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
 }
 
 FaceModel LoadFaceModel(const std::string& yaml_path) {
-  {
-    std::ifstream probe(yaml_path, std::ios::binary);
-    THROW_CHECK_MSG(probe.good(), yaml_path << ": face model file not found or unreadable");
-    probe.seekg(0, std::ios::end);
-    THROW_CHECK_MSG(probe.tellg() < (1 << 20), yaml_path << ": too big for a face model file");
-  }
+  const std::string text = ReadBoundedText(yaml_path, "face model file");
   const std::string dir = Dir(yaml_path);
+  return FaceModelFromYaml(text, yaml_path, [&](const std::string& name, const std::string& where) {
+    return DecodeTemplateFile(dir + name, where);
+  });
+}
+
+FaceModel FaceModelFromYaml(const std::string& text, const std::string& yaml_path,
+                            const TemplateLoader& load) {
+  CheckStructure(text, yaml_path, "face model file");
   FaceModel model;
+  const auto read_template = [&](const cv::FileNode& node, const std::string& where, int max_side,
+                                 bool square_odd) {
+    const std::string name = ReadString(node, where);
+    const std::string shown = TemplatePath("", name, where);
+    return CheckedTemplate(load(name, where), shown, where, max_side, square_odd);
+  };
   try {
-    cv::FileStorage fs(yaml_path, cv::FileStorage::READ);
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     THROW_CHECK_MSG(fs.isOpened(), yaml_path << ": cannot open face model file");
     const cv::FileNode root = fs.root();
     THROW_CHECK_MSG(!root["model"].empty() && root["model"].isString() &&
@@ -265,8 +287,7 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
     }
     const std::string face_where = yaml_path + ": field 'face_template'";
     model.face_template =
-        ReadTemplate(TemplatePath(dir, ReadString(root["face_template"], face_where), face_where),
-                     face_where, kMaxFaceTemplateSide, false);
+        read_template(root["face_template"], face_where, kMaxFaceTemplateSide, false);
     const cv::FileNode features = root["features"];
     THROW_CHECK_MSG(
         features.isSeq() && features.size() == kNumFaceFeatures,
@@ -293,12 +314,10 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
       model.face_template_features_px[f] =
           Eigen::Vector2d(static_cast<double>(px[0]), static_cast<double>(px[1]));
       const std::string patch_where = where + ".patch";
-      m.patch = ReadTemplate(TemplatePath(dir, ReadString(node["patch"], patch_where), patch_where),
-                             patch_where, kMaxPatchSide, true);
+      m.patch = read_template(node["patch"], patch_where, kMaxPatchSide, true);
       if (!node["mask"].empty()) {
         const std::string mask_where = where + ".mask";
-        m.mask = ReadTemplate(TemplatePath(dir, ReadString(node["mask"], mask_where), mask_where),
-                              mask_where, kMaxPatchSide, true);
+        m.mask = read_template(node["mask"], mask_where, kMaxPatchSide, true);
       }
     }
   } catch (const cv::Exception& e) {

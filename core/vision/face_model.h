@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,5 +70,11 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path);
 // Throws CheckError naming the file and field on a missing, corrupt or hostile file (template
 // names must be plain file names beside the YAML file).
 FaceModel LoadFaceModel(const std::string& yaml_path);
+// The same from the YAML file's text (`yaml_path` names it in errors); `load` decodes a template
+// given its plain file name (already checked: no path, a .png name) and where it is referenced.
+using TemplateLoader =
+    std::function<cv::Mat(const std::string& file_name, const std::string& where)>;
+FaceModel FaceModelFromYaml(const std::string& text, const std::string& yaml_path,
+                            const TemplateLoader& load);
 
 }  // namespace ag

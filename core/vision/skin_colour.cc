@@ -5,7 +5,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/util/bounded_text.h"
 #include "core/util/check.h"
+#include "core/util/file_io.h"
 
 namespace ag {
 
@@ -118,33 +120,41 @@ cv::Mat SkinChart::ProbabilityGrid(const cv::Mat& image_bgr, double spacing_px, 
 }
 
 void SkinChart::Save(const std::string& path) const {
-  cv::FileStorage fs(path, cv::FileStorage::WRITE);
-  THROW_CHECK_MSG(fs.isOpened(), path << ": cannot write");
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << "bins" << kBins << "colour_space"
      << "CIE Lab (a, b), 8-bit OpenCV scaling";
   fs << "skin_counts" << skin_ << "non_skin_counts" << non_skin_ << "chart" << chart_;
+  // A failed write never destroys a saved chart.
+  ReplaceTextFile(path, fs.releaseAndGetString(), "skin chart");
 }
 
 SkinChart SkinChart::Load(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    THROW_CHECK_MSG(false, path << ": not a skin chart (" << e.what() << ")");
-  }
-  THROW_CHECK_MSG(fs.isOpened(), path << ": cannot read the skin chart");
+  return FromYaml(ReadBoundedText(path, "skin chart"), path);
+}
+
+SkinChart SkinChart::FromYaml(const std::string& text, const std::string& origin) {
+  CheckStructure(text, origin, "skin chart");
+  THROW_CHECK_MSG(!text.empty(), origin << ": empty skin chart");
   SkinChart chart;
   int bins = 0;
-  fs["bins"] >> bins;
-  fs["skin_counts"] >> chart.skin_;
-  fs["non_skin_counts"] >> chart.non_skin_;
+  try {
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    THROW_CHECK_MSG(fs.isOpened(), origin << ": cannot read the skin chart");
+    const cv::FileNode bins_node = fs["bins"];
+    THROW_CHECK_MSG(bins_node.isInt(), origin << ": field 'bins' must be " << kBins);
+    bins = static_cast<int>(bins_node);
+    fs["skin_counts"] >> chart.skin_;
+    fs["non_skin_counts"] >> chart.non_skin_;
+  } catch (const cv::Exception& e) {
+    THROW_CHECK_MSG(false, origin << ": not a skin chart (" << e.err << ")");
+  }
   THROW_CHECK_MSG(bins == kBins && chart.skin_.size() == cv::Size(kBins, kBins) &&
                       chart.non_skin_.size() == cv::Size(kBins, kBins) &&
                       chart.skin_.type() == CV_64F && chart.non_skin_.type() == CV_64F,
-                  path << ": not a " << kBins << "x" << kBins << " skin chart");
+                  origin << ": not a " << kBins << "x" << kBins << " skin chart");
   THROW_CHECK_MSG(cv::checkRange(chart.skin_, true, nullptr, 0.0, 1e12) &&
                       cv::checkRange(chart.non_skin_, true, nullptr, 0.0, 1e12),
-                  path << ": negative or non-finite counts");
+                  origin << ": negative or non-finite counts");
   chart.Rebuild();
   return chart;
 }

@@ -39,6 +39,8 @@ class SkinChart {
   void Save(const std::string& path) const;  // OpenCV YAML
   // Throws CheckError naming the file when it is missing, corrupt or the wrong size.
   static SkinChart Load(const std::string& path);
+  // The same from the file's text; `origin` names it in errors.
+  static SkinChart FromYaml(const std::string& text, const std::string& origin);
 
   const cv::Mat& Chart() const { return chart_; }
   double SkinSamples() const { return cv::sum(skin_)[0]; }

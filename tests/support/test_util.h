@@ -4,7 +4,10 @@
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <Eigen/Core>
@@ -12,6 +15,14 @@
 namespace ag::testing {
 
 unsigned Seed();
+
+// A whole file's bytes ("" when it cannot be read).
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
 inline std::mt19937 MakeRng(unsigned salt = 0) { return std::mt19937(Seed() + salt); }
 
 // A reusable barrier for n threads (std::barrier is C++20).

@@ -92,7 +92,7 @@ class CoreBridgeTest : public QObject {
     QSignalSpy charts(&bridge, &CoreBridge::historyChanged);
     bridge.SetFeed(feed);
     QVERIFY(frames.wait(2000));  // the 30 Hz timer
-    QTRY_COMPARE_WITH_TIMEOUT(charts.count(), 1, 2000);  // the 10 Hz timer
+    QTRY_COMPARE_WITH_TIMEOUT(charts.count(), 1, 30000);  // a guard, not a bound  // the 10 Hz timer
   }
 
   void LogMessagesFromAnotherThreadArriveQueued() {
@@ -101,7 +101,7 @@ class CoreBridgeTest : public QObject {
     Logger::Instance().SetStderrEnabled(false);
     std::thread([] { AG_LOG(WARNING) << "from a worker"; }).join();
     QCOMPARE(log.count(), 0);  // queued: not delivered on the worker thread
-    QTRY_COMPARE_WITH_TIMEOUT(log.count(), 1, 2000);
+    QTRY_COMPARE_WITH_TIMEOUT(log.count(), 1, 30000);  // a guard, not a bound
     QCOMPARE(log.at(0).at(0).toInt(), static_cast<int>(LogLevel::kWarning));
     QVERIFY(log.at(0).at(1).toString().contains("from a worker"));
     Logger::Instance().SetStderrEnabled(true);

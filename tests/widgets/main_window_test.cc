@@ -1,17 +1,71 @@
-// The whole window on the real engine: look_at_cup runs with the GUI up and the event loop stays
-// responsive; play, pause and step drive the run; the gaze-source switch reopens the scenario with
+// The whole window on the real engine: look_at_cup runs with the GUI up and the GUI never waits on
+// the engine; play, pause and step drive the run; the gaze-source switch reopens the scenario with
 // gaze from the images; the language menu retranslates the window.
 #include <QAction>
 #include <QDockWidget>
-#include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 
 #include "app/gui/main_window.h"
 #include "core/pipeline/sim_session.h"
 #include "tests/widgets/qtest_support.h"
 
 namespace ag {
+
+// Holds a session's Advance once `frames` frames have run, until Open().
+class Gate {
+ public:
+  void WaitIfClosed() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    held_ = true;
+    opened_.wait(lock, [this] { return open_; });
+    held_ = false;
+  }
+  void Open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    opened_.notify_all();
+  }
+  bool Held() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return held_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable opened_;
+  bool open_ = false, held_ = false;
+};
+
+class GatedSession : public Session {
+ public:
+  GatedSession(std::unique_ptr<SimSession> inner, std::shared_ptr<Gate> gate, int frames)
+      : inner_(std::move(inner)), gate_(std::move(gate)), frames_(frames) {}
+  ~GatedSession() override { gate_->Open(); }
+  Engine& GetEngine() override { return inner_->GetEngine(); }
+  std::string Describe() const override { return "gated " + inner_->Describe(); }
+  bool Stepped() const override { return true; }
+  bool Advance(double dt_s) override {
+    if (static_cast<int>(inner_->GetEngine().Frames()) >= frames_) gate_->WaitIfClosed();
+    return inner_->Advance(dt_s);
+  }
+  double NowSeconds() const override { return inner_->NowSeconds(); }
+  double DurationSeconds() const override { return inner_->DurationSeconds(); }
+  double FrameRateHz() const override { return inner_->FrameRateHz(); }
+  const HeadKinematics& Kinematics() const override { return inner_->Kinematics(); }
+  const ZoomCameraModel& Camera() const override { return inner_->Camera(); }
+  JointState HomeJoints() const override { return inner_->HomeJoints(); }
+  const sim::World* GroundTruth() const override { return inner_->GroundTruth(); }
+
+ private:
+  std::unique_ptr<SimSession> inner_;
+  std::shared_ptr<Gate> gate_;
+  int frames_;
+};
 
 class MainWindowTest : public QObject {
   Q_OBJECT
@@ -30,49 +84,55 @@ class MainWindowTest : public QObject {
     settings_.reset();
   }
 
-  void StaysResponsiveWhileTheEngineRuns() {
-    window_->Controller()->SetSpeed(2.0);  // 8 simulated seconds in about 4
-    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", true);
-    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 30000);
+  void TheGuiNeverWaitsOnTheEngine() {
+    // The engine is held inside a frame (a gate in the session's Advance) while the GUI works:
+    // its timers fire, the operator's controls answer and the views show the snapshots already
+    // published. A GUI that waited on the engine anywhere would stop here until the gate opens.
+    // Checked by events and their order, not by time (the event-loop latency is measured in
+    // bench/gui_latency).
+    auto gate = std::make_shared<Gate>();
+    const sim::Scenario scenario =
+        sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+    window_->Controller()->SetSpeed(0.0);
+    window_->Controller()->Open("gated look_at_cup", [scenario, gate] {
+      return std::make_unique<GatedSession>(
+          std::make_unique<SimSession>(scenario, std::string(AG_RESOURCE_DIR) +
+                                                     "/faces/astronaut.png",
+                                       SimRunOptions()),
+          gate, 240);  // 8 s of frames, then held
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 60000);
+    window_->Controller()->Play();
+    QTRY_VERIFY_WITH_TIMEOUT(gate->Held(), 120000);  // the engine is now inside a frame
     Session* session = window_->Controller()->CurrentSession();
-    // Event-loop latency: a 10 ms timer's largest gap while the engine renders and searches.
-    QElapsedTimer clock;
-    clock.start();
-    qint64 last = 0, worst = 0;
+    const double held_at_s = session->NowSeconds();
     int ticks = 0;
     QTimer probe;
-    probe.setInterval(10);
-    connect(&probe, &QTimer::timeout, [&] {
-      const qint64 now = clock.elapsed();
-      worst = std::max(worst, now - last);
-      last = now;
-      ++ticks;
-    });
-    probe.start();
-    // A plain event loop (QTest::qWait sleeps between its event processing, hiding the latency).
-    QEventLoop loop;
-    QTimer done;
-    connect(&done, &QTimer::timeout, [&] {
-      if (session->NowSeconds() >= 8.0 || clock.elapsed() > 60000) loop.quit();
-    });
-    done.start(50);
-    loop.exec();
-    probe.stop();
-    qInfo("event loop: %d ticks, largest gap %lld ms, %.1f simulated s in %.1f s", ticks, worst,
-          session->NowSeconds(), clock.elapsed() / 1000.0);
-    QVERIFY(session->NowSeconds() >= 8.0);
-    // 250 ms: about what an operator notices as a stall. The GUI thread only converts images,
-    // paints and renders the 3-D view (software GL under Xvfb); a GUI that waited on the engine
-    // would stall for whole frames of rendering and search, and over a pause for seconds.
-    QVERIFY2(worst < 250, qPrintable(QString::number(worst)));
-    // The views followed the run: by 8 s the head has tracked the face and waits for, or has
-    // seen, a steady gaze (it comes at about 5 s in look_at_cup).
+    connect(&probe, &QTimer::timeout, [&] { ++ticks; });
+    probe.start(5);
+    QTRY_VERIFY_WITH_TIMEOUT(ticks >= 20, 60000);
+    // The controls answer while the engine is held: pause, speed, the language menu.
+    window_->Controller()->Pause();
+    window_->Controller()->SetSpeed(1.0);
+    QVERIFY(languages_->SetLanguage("de"));
+    QVERIFY(languages_->SetLanguage("en"));
+    window_->RefreshAll();
+    QCoreApplication::processEvents();
+    QVERIFY(gate->Held());  // all of that happened with the engine inside its frame
+    QCOMPARE(session->NowSeconds(), held_at_s);
+    // The views followed the run up to the gate: by 8 s the head has tracked the face and waits
+    // for, or has seen, a steady gaze (it comes at about 5 s in look_at_cup).
     QVERIFY(window_->Stereo()->Left()->Image().width() == 320);
     QVERIFY(window_->Behaviour()->EventCount() >= 3);
     QVERIFY(window_->Ncc()->TimePoints() > 100);
     QVERIFY(window_->Sigma()->Points() > 100);
     QVERIFY(window_->StateText() != StateDisplayName(BehaviourState::kIdle));
     QVERIFY(window_->Scene()->TrueObjectCount() >= 2);  // the table and the cup
+    // Released, the frame in flight completes and the run stays paused.
+    gate->Open();
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->Idle(), 60000);
+    QCOMPARE(*window_->Controller()->Mode(), SessionRunner::Mode::kPaused);
+    QVERIFY(session->NowSeconds() > held_at_s);
   }
 
   void SyntheticSnapshotsThroughTheBridgeReachEveryView() {
@@ -113,15 +173,14 @@ class MainWindowTest : public QObject {
     window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", true);
     QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 30000);
     Engine& engine = window_->Controller()->CurrentSession()->GetEngine();
-    QTRY_VERIFY_WITH_TIMEOUT(engine.Frames() >= 5, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(engine.Frames() >= 5, 60000);
     window_->Controller()->Pause();
-    QTRY_COMPARE_WITH_TIMEOUT(*window_->Controller()->Mode(), SessionRunner::Mode::kPaused, 5000);
-    QTest::qWait(100);  // a frame in flight when pausing finishes
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->Idle(), 30000);  // a frame in flight finishes
     const auto frames = engine.Frames();
-    QTest::qWait(300);
+    QTest::qWait(300);  // nothing runs while paused, however long
     QCOMPARE(engine.Frames(), frames);
     window_->Controller()->Step();
-    QTRY_COMPARE_WITH_TIMEOUT(engine.Frames(), frames + 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(engine.Frames(), frames + 1, 30000);
     window_->Controller()->Stop();  // stop the motors: manual control holds the head
     QVERIFY(engine.Manual());
     QTRY_VERIFY(window_->Motors()->JogEnabled());

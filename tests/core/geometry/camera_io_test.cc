@@ -44,7 +44,7 @@ TEST(CameraIoTest, WriteReadRoundTripIsExact) {
 
 TEST(CameraIoTest, ReadsOpenCvsOwnCalibrationOfTheSharedStereoImages) {
   Logger::Instance().SetStderrEnabled(false);
-  const ZoomCameraModel m = ReadZoomCameraYaml(std::string(AG_SHARED_DATA_DIR) +
+  const ZoomCameraModel m = ReadZoomCameraYaml(std::string(AG_TEST_DATA_DIR) +
                                                "/stereo_calibration/left_intrinsics.yml");
   Logger::Instance().SetStderrEnabled(true);
   const CameraIntrinsics k = m.AtZoom(1.0);

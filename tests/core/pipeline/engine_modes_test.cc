@@ -3,9 +3,11 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/control/held_motor_driver.h"
 #include "core/pipeline/replay_session.h"
@@ -14,6 +16,7 @@
 #include "core/sim/sim_camera_source.h"
 #include "core/sim/stereo_rig.h"
 #include "core/util/logging.h"
+#include "tests/support/test_util.h"
 
 namespace ag {
 namespace {
@@ -110,14 +113,34 @@ TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
   RecordingDriver recorder(&motors);
   Engine engine(kin, camera, &source, &recorder, &gaze, &clock, EngineOptions());
   engine.Start();
-  while (source.grabbed_.load() < 45) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  // 0.2 s watchdog + the head's braking: after 0.6 s it must be at rest and stay there.
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // By events, not by time (a loaded machine may run the control loop late): the watchdog's
+  // hold, then the head at rest after braking, then 100 more control ticks with it there.
+  const auto wait_for = [](const std::function<bool()>& done) {
+    const auto guard = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    while (!done() && std::chrono::steady_clock::now() < guard)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return done();
+  };
+  const auto has_hold = [&] {
+    for (const auto& e : engine.Events())
+      if (e.name == "watchdog_hold") return true;
+    return false;
+  };
+  const bool hold_seen = wait_for(has_hold);
+  const bool at_rest = wait_for([&] {
+    const JointRates v = motors.Read().velocity;
+    return v.pan_rad_s == 0.0 && v.tilt_rad_s == 0.0 && v.left_vergence_rad_s == 0.0 &&
+           v.right_vergence_rad_s == 0.0;
+  });
   const JointState held = motors.TruePosition();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::uint64_t ticks = engine.ControlTicks();
+  const bool ticked = wait_for([&] { return engine.ControlTicks() >= ticks + 100; });
   const JointState later = motors.TruePosition();
   source.release_ = true;
   engine.Stop();
+  EXPECT_TRUE(hold_seen);
+  EXPECT_TRUE(at_rest);
+  EXPECT_TRUE(ticked);
   Logger::Instance().SetStderrEnabled(true);
   EXPECT_LT((later.AsVector() - held.AsVector()).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_TRUE(engine.Controller().Holding());
@@ -179,17 +202,23 @@ TEST(EngineModesTest, ARecordingReplaysToTheSameSearchResult) {
   options.expected_searches = 1;
   SearchRecord live;
   std::uint64_t live_frames = 0;
+  // ShortLookAtCup as a scenario file: the recording carries the truth it was made from.
+  nlohmann::json j = nlohmann::json::parse(
+      testing::ReadText(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json"));
+  j["person"]["gaze"].back()["t_s"] = 0.5;
+  j["duration_s"] = 8.0;
+  const std::string scenario_text = j.dump(2);
   {
-    SimSession session(ShortLookAtCup(), kFace, options);
+    const sim::Scenario scenario = sim::ParseScenario(scenario_text);
+    SimSession session(scenario, kFace, options);
     RecordingWriter writer(dir);
+    writer.WriteScenario(scenario_text, scenario.seed, scenario.width, scenario.height);
     session.GetEngine().SetRecorder(&writer);
     const RunReport r = session.Run();
     ASSERT_EQ(r.searches.size(), 1u);
     live = r.searches[0].record;
     live_frames = r.frames;
   }
-  std::filesystem::copy_file(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json",
-                             dir + "/scenario.json");
   ReplaySession replay(dir, kFace, EngineOptions());
   while (replay.Advance(1.0 / 30.0)) {  // in pieces, as the GUI replays
   }

@@ -9,7 +9,8 @@
 namespace ag {
 namespace {
 
-const std::string kVideo = std::string(AG_SHARED_DATA_DIR) + "/video/vtest.avi";
+// OpenCV's vtest.avi at half size (tests/data/CREDITS.md).
+const std::string kVideo = std::string(AG_TEST_DATA_DIR) + "/video/vtest_384x288.avi";
 
 TEST(OpenCvCameraSourceTest, TwoVideoFilesGiveTimestampedStereoFramesWithAFixedHead) {
   VirtualClock clock;
@@ -23,7 +24,7 @@ TEST(OpenCvCameraSourceTest, TwoVideoFilesGiveTimestampedStereoFramesWithAFixedH
     clock.AdvanceTo(i * 0.1);
     const auto f = src.Grab();
     ASSERT_TRUE(f);
-    EXPECT_EQ(f->left.size(), cv::Size(768, 576));
+    EXPECT_EQ(f->left.size(), cv::Size(384, 288));
     EXPECT_EQ(f->left.type(), CV_8UC3);
     EXPECT_EQ(cv::norm(f->left, f->right, cv::NORM_INF), 0.0);  // the same file on both sides
     EXPECT_DOUBLE_EQ(f->t_s, i * 0.1);
@@ -41,8 +42,8 @@ TEST(OpenCvCameraSourceTest, SideBySideStreamIsSplitInHalves) {
   OpenCvCameraSource src(spec, &clock);
   const auto f = src.Grab();
   ASSERT_TRUE(f);
-  EXPECT_EQ(f->left.size(), cv::Size(384, 576));
-  EXPECT_EQ(f->right.size(), cv::Size(384, 576));
+  EXPECT_EQ(f->left.size(), cv::Size(192, 288));
+  EXPECT_EQ(f->right.size(), cv::Size(192, 288));
   EXPECT_GT(cv::norm(f->left, f->right, cv::NORM_INF), 0.0);  // two different halves
 }
 

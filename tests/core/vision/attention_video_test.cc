@@ -13,7 +13,8 @@ namespace ag {
 namespace {
 
 TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
-  cv::VideoCapture video(std::string(AG_SHARED_DATA_DIR) + "/video/vtest.avi");
+  // vtest.avi at half size, 384x288 (tests/data/CREDITS.md), the size this test always ran at.
+  cv::VideoCapture video(std::string(AG_TEST_DATA_DIR) + "/video/vtest_384x288.avi");
   ASSERT_TRUE(video.isOpened());
   const SkinChart chart = SkinChart::Load(std::string(AG_RESOURCE_DIR) + "/skin/skin_chart.yml");
   std::unique_ptr<AttentionTracker> tracker;
@@ -22,7 +23,7 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   int frames = 0, judged = 0, present = 0, on_person = 0, centre_on = 0;
   const cv::Mat dilate = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(15, 15));
   while (video.read(frame)) {
-    cv::resize(frame, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);  // 384x288
+    small = frame;
     if (!tracker) tracker = std::make_unique<AttentionTracker>(small.cols, small.rows, chart);
     const AttentionEstimate e = tracker->Process(small);
     mog->apply(small, foreground);
@@ -51,7 +52,9 @@ TEST(AttentionVideoTest, FindsAndStaysOnThePeopleInVtest) {
   RecordProperty("presence", std::to_string(presence));
   RecordProperty("on_person", std::to_string(on));
   EXPECT_EQ(frames, 795);
-  // Measured 82.9% and 99.7% (the centre point: 14.0%); before the forward-backward check and
+  // Measured 81.1% and 99.5% (the centre point: 14.8%) on the half-size copy in tests/data; 82.9%
+  // and 99.7% (14.0%) on the original resized in the test, the same frames encoded once less.
+  // Before the forward-backward check and
   // the explained-change test, 90.3% and 97.9%: p_o now stays under 0.1 more often when the only
   // movers are small and far, in exchange for fewer centroids off the people. The bounds leave a
   // few points for other builds' video decoding; the control shows the criterion is not met by

@@ -143,7 +143,7 @@ TEST(FaceAcquisitionPhotoTest, FindsTheHandMarkedFeaturesOnTheAstronautPhoto) {
   const std::string data = std::string(AG_TEST_DATA_DIR) + "/astronaut_features.json";
   cv::FileStorage marks(data, cv::FileStorage::READ | cv::FileStorage::FORMAT_JSON);
   ASSERT_TRUE(marks.isOpened()) << data;
-  const cv::Mat photo = cv::imread(std::string(AG_SHARED_DATA_DIR) + "/face_texture/astronaut.png");
+  const cv::Mat photo = cv::imread(std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
   ASSERT_FALSE(photo.empty());
   const FaceLandmarkDetector detector;
   const auto found = DetectFaceFeatures(photo, detector);

@@ -187,7 +187,7 @@ TEST_F(FaceModelTest, BadTemplateImagesAreRefused) {
   cv::imwrite(patch, cv::Mat(15, 15, CV_8UC3, cv::Scalar(9, 9, 9)));  // colour
   ExpectLoadError({"features[2].patch", "grey"});
   WriteText(patch, "not a png at all");
-  ExpectLoadError({"features[2].patch", "decode"});
+  ExpectLoadError({"features[2].patch", "not a PNG"});
   fs::remove(patch);
   ExpectLoadError({"features[2].patch", "not found"});
   SaveFaceModel(SyntheticModel(), path_);

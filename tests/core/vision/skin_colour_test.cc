@@ -14,7 +14,7 @@
 namespace ag {
 namespace {
 
-const std::string kUci = std::string(AG_SHARED_DATA_DIR) + "/skin/Skin_NonSkin.txt";
+const std::string kUci = std::string(AG_TEST_BUILD_DATA_DIR) + "/skin/Skin_NonSkin.txt";
 const std::string kChart = std::string(AG_RESOURCE_DIR) + "/skin/skin_chart.yml";
 
 TEST(SkinChartTest, SeparatesHeldOutSamples) {

@@ -1,0 +1,64 @@
+#include "core/util/image_file.h"
+
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/util/check.h"
+
+namespace ag {
+namespace {
+
+std::string Encode(const cv::Mat& m, const std::string& ext) {
+  std::vector<uchar> bytes;
+  EXPECT_TRUE(cv::imencode(ext, m, bytes));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+TEST(ImageFileTest, HeadersGiveTheSizeWithoutDecoding) {
+  const cv::Mat m(37, 53, CV_8UC3, cv::Scalar(10, 20, 30));
+  for (const char* ext : {".png", ".jpg", ".bmp", ".ppm", ".pgm"}) {
+    const cv::Mat src = std::string(ext) == ".pgm" ? cv::Mat(37, 53, CV_8UC1) : m;
+    const auto size = ImageHeaderSize(Encode(src, ext));
+    ASSERT_TRUE(size.has_value()) << ext;
+    EXPECT_EQ(*size, cv::Size(53, 37)) << ext;
+  }
+  EXPECT_FALSE(ImageHeaderSize("not an image").has_value());
+  EXPECT_FALSE(ImageHeaderSize("").has_value());
+}
+
+TEST(ImageFileTest, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
+  // A PNG whose header says 10000 x 10000 (the rest is a tiny real image's): refused from the
+  // header alone, without the gigabytes a decode would take.
+  std::string png = Encode(cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3)), ".png");
+  const auto put32 = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<char>((v >> (24 - 8 * i)) & 0xff);
+  };
+  put32(16, 10000);
+  put32(20, 10000);
+  try {
+    DecodeImageBytes(png, "big.png", "image");
+    ADD_FAILURE();
+  } catch (const CheckError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.png: image is 10000x10000 pixels, larger than 4096"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ImageFileTest, ReadsRealFilesAndNamesBadOnes) {
+  const std::string path = ::testing::TempDir() + "/ag_image_file.png";
+  ASSERT_TRUE(cv::imwrite(path, cv::Mat(5, 7, CV_8UC1, cv::Scalar(9))));
+  EXPECT_EQ(ReadImageFile(path, "frame").size(), cv::Size(7, 5));
+  EXPECT_EQ(ReadImageFile(path, "frame").channels(), 3);
+  EXPECT_EQ(ReadImageFile(path, "frame", cv::IMREAD_UNCHANGED).channels(), 1);
+  EXPECT_THROW(ReadImageFile(path, "frame", cv::IMREAD_COLOR, 6), CheckError);  // 7 px wide
+  std::ofstream(path, std::ios::trunc) << "\x89PNG\r\n\x1a\n garbage";
+  EXPECT_THROW(ReadImageFile(path, "frame"), CheckError);
+  EXPECT_THROW(ReadImageFile("/nonexistent/x.png", "frame"), CheckError);
+}
+
+}  // namespace
+}  // namespace ag

@@ -32,3 +32,7 @@ set_tests_properties(widgets/activegaze_screenshot PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME translations/complete_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../translations/check_translations.sh
                  ${PROJECT_SOURCE_DIR})
+
+# The GUI's command line refuses bad input before a window opens.
+add_test(NAME widgets/gui_options_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_options_test.sh $<TARGET_FILE:activegaze>)

@@ -1,5 +1,7 @@
 // Sessions advanced in pieces give the same run as one call; the runner plays, pauses, steps and
 // ends a stepped session and reports a failing one.
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "core/pipeline/session_runner.h"
@@ -109,6 +111,21 @@ TEST(SessionTest, ManualTargetSuspendsTheBehaviourAndHoldsTheHead) {
   EXPECT_TRUE(r.searches.empty());  // the behaviour never ran
   const JointState at = session.Motors().Read().position;
   EXPECT_NEAR(at.pan_rad, target.pan_rad, 1e-3);  // encoder resolution and settle
+}
+
+TEST(SessionTest, InterruptEndsALongStep) {
+  // A step of a whole scenario (a replay whose frame period was huge made one step last for
+  // ever): interrupted from another thread, it returns at its next tick or frame. The runner's
+  // destructor does this, so closing a run never waits for the rest of a step.
+  SimSession session(ShortLookAtCup(20.0), kFace, SimRunOptions());
+  std::thread stepping([&] { session.Advance(20.0); });
+  while (session.GetEngine().Frames() < 3) std::this_thread::yield();
+  session.GetEngine().InterruptStepped();
+  stepping.join();
+  const auto frames = session.GetEngine().Frames();
+  EXPECT_LT(frames, 600u);  // it stopped part-way: 20 s would be 600 frames
+  session.Advance(1.0);     // and stays stopped
+  EXPECT_EQ(session.GetEngine().Frames(), frames);
 }
 
 }  // namespace

@@ -212,6 +212,35 @@ TEST_F(FaceModelTest, InvalidModelsAreNotSaved) {
   EXPECT_THROW(SaveFaceModel(m, path_), CheckError);
 }
 
+TEST_F(FaceModelTest, DegenerateModelsAreRefused) {
+  // Coincident eye corners gave poses 50 deg off at confidence 1: refused on save and on load.
+  FaceModel m = SyntheticModel();
+  m.features[kLeftEyeInner].position_m = m.features[kLeftEyeOuter].position_m;
+  EXPECT_NE(m.Problem().find("at least 5 mm apart"), std::string::npos) << m.Problem();
+  EXPECT_THROW(SaveFaceModel(m, path_), CheckError);
+  // A saved file edited so: the left inner corner's position_m replaced by the left outer one's.
+  SaveFaceModel(SyntheticModel(), path_);
+  std::string text = ReadText(path_);
+  const auto position_of = [&](const std::string& name) {
+    const std::size_t at = text.find("position_m", text.find("name: " + name));
+    return std::make_pair(at, text.find(']', at) + 1 - at);
+  };
+  const auto [outer_at, outer_n] = position_of("left_eye_outer");
+  const std::string outer = text.substr(outer_at, outer_n);
+  const auto [inner_at, inner_n] = position_of("left_eye_inner");
+  ASSERT_NE(text.substr(inner_at, inner_n), outer);
+  text.replace(inner_at, inner_n, outer);
+  WriteText(path_, text);
+  ExpectLoadError({path_, "at least 5 mm apart"});
+  // Every feature on one line across the face: a rotation about that line is unmeasured.
+  FaceModel line = SyntheticModel();
+  for (int f = 0; f < kNumFaceFeatures; ++f) {  // y = -x: the mouth still below the eyes
+    const double x = -0.05 + 0.02 * f;
+    line.features[f].position_m = Eigen::Vector3d(x, -x, 0.0);
+  }
+  EXPECT_NE(line.Problem().find("one line"), std::string::npos) << line.Problem();
+}
+
 TEST_F(FaceModelTest, FailedSaveKeepsTheSavedModel) {
   const FaceModel first = SyntheticModel();
   SaveFaceModel(first, path_);

@@ -225,8 +225,10 @@ void SaveFaceModel(const FaceModel& model, const std::string& yaml_path) {
   const std::string tmp = yaml_path + ".tmp";
   WriteTextFile(tmp, text, "face model", yaml_path);
   renames.emplace_back(tmp, yaml_path);
-  for (const auto& [from, to] : renames)
+  for (const auto& rename : renames) {  // no structured binding: clang 14 cannot capture one
+    const std::string &from = rename.first, &to = rename.second;
     THROW_CHECK_MSG(std::rename(from.c_str(), to.c_str()) == 0, to << ": cannot replace file");
+  }
 }
 
 FaceModel LoadFaceModel(const std::string& yaml_path) {

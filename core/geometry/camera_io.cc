@@ -139,9 +139,10 @@ ZoomCameraModel ReadFromStorage(cv::FileStorage& fs, const std::string& origin) 
     THROW_CHECK_MSG(false, origin << ": not a camera file (no field 'model' or 'camera_matrix')");
   }
   THROW_CHECK_MSG(m.Check(), origin
-                                 << ": camera model out of range (image size, zoom centre inside "
-                                    "the image, 0 < zoom_min <= zoom_max, positive focal "
-                                    "lengths, increasing k1_zoom)");
+                                 << ": camera model out of range (image size 1-4096 px, zoom "
+                                    "centre inside the image, 0.1 <= zoom_min <= zoom_max <= "
+                                    "100, focal lengths 0.04-250 image widths and fx/fy 0.5-2 "
+                                    "over the zoom range, increasing k1_zoom)");
   return m;
 }
 

@@ -86,17 +86,22 @@ bool CameraIntrinsics::InImage(const Eigen::Vector2d& pixel) const {
 }
 
 bool ZoomCameraModel::Check() const {
-  if (width <= 0 || height <= 0) return false;
+  // Physical bounds: a camera the head can carry. Images up to 4096 px a side; zoom 0.1-100x;
+  // a horizontal field of view from 0.5 to 170 deg (fx from 0.04 to 250 image widths) and pixels
+  // no more than 2:1 from square.
+  if (width <= 0 || height <= 0 || width > 4096 || height > 4096) return false;
   if (!std::isfinite(zoom_centre_x) || !std::isfinite(zoom_centre_y)) return false;
   if (zoom_centre_x < 0 || zoom_centre_x > width || zoom_centre_y < 0 || zoom_centre_y > height)
     return false;
-  if (!std::isfinite(zoom_min) || !std::isfinite(zoom_max) || zoom_min <= 0 || zoom_max < zoom_min)
+  if (!std::isfinite(zoom_min) || !std::isfinite(zoom_max) || zoom_min < 0.1 ||
+      zoom_max < zoom_min || zoom_max > 100.0)
     return false;
   for (double f : {fx_intercept_px, fx_slope_px, fy_intercept_px, fy_slope_px})
     if (!std::isfinite(f)) return false;
   // Focal lengths must be positive over the whole zoom range (linear, so the ends suffice).
   for (double z : {zoom_min, zoom_max}) {
-    if (fx_intercept_px + fx_slope_px * z <= 0 || fy_intercept_px + fy_slope_px * z <= 0)
+    const double fx = fx_intercept_px + fx_slope_px * z, fy = fy_intercept_px + fy_slope_px * z;
+    if (!(fx >= 0.04 * width && fx <= 250.0 * width && fy > 0 && fx / fy >= 0.5 && fx / fy <= 2.0))
       return false;
   }
   double last_zoom = -std::numeric_limits<double>::infinity();

@@ -74,6 +74,8 @@ struct ZoomCameraModel {
   // Empty means no distortion.
   std::vector<std::pair<double, double>> k1_by_zoom;
 
+  // Finite and within physical bounds (camera_model.cc): image 1-4096 px, zoom centre in the
+  // image, zoom 0.1-100x, fx 0.04-250 image widths, fx/fy 0.5-2, k1_by_zoom increasing.
   bool Check() const;
   // Throws CheckError if z is outside [zoom_min, zoom_max] (beyond a 1e-9 tolerance) or not finite.
   CameraIntrinsics AtZoom(double zoom) const;

@@ -53,6 +53,23 @@ expect_error "already holds a recording" "$cli" run --scenario "$tmp/short.json"
 "$cli" run --scenario "$tmp/short.json" --record "$tmp/rec" --overwrite --report "$tmp/r2.json" \
   >/dev/null 2>&1 || fail "--overwrite did not replace the recording"
 
+# --- a run killed with SIGKILL leaves a recording that replays (all but the frame in flight) ---
+"$cli" run --scenario "$resources/scenarios/look_at_cup.json" --record "$tmp/killed" \
+  --report "$tmp/killed.json" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do  # waits for rows, not for time (a guard of 1200 polls against a hang)
+  [ -f "$tmp/killed/telemetry.csv" ] && [ "$(wc -l < "$tmp/killed/telemetry.csv")" -gt 60 ] && break
+  sleep 0.25
+done
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+rows=$(($(wc -l < "$tmp/killed/telemetry.csv") - 1))
+[ "$rows" -ge 60 ] || fail "the killed run wrote only $rows rows"
+out=$("$cli" replay "$tmp/killed" 2>&1) || fail "the killed run's recording does not replay: $out"
+replayed=$(echo "$out" | sed -n 's/.*replayed \([0-9]*\) frames.*/\1/p')
+[ "$replayed" -ge "$rows" ] || fail "replayed $replayed of $rows rows: $out"
+[ ! -e "$tmp/killed.json" ] || fail "a killed run left a report"
+
 # --- replay: a recording it cannot score is not scored; bad recordings are named ---
 "$cli" replay "$tmp/rec" --report "$tmp/replay.json" >/dev/null 2>&1 || fail "replay failed"
 grep -q '"scored": true' "$tmp/replay.json" || fail "the replay with its scenario was not scored"

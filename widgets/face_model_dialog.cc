@@ -277,12 +277,7 @@ bool FaceModelDialog::SaveTo(const QString& path, QString* error) {
     }
     px[f] = Eigen::Vector2d(points_[f]->x(), points_[f]->y());
   }
-  // A named argument, not the default `{}`: clang 14 leaves that default's vector constructor
-  // undefined at link time (the tsan preset).
-  const std::array<std::vector<Eigen::Vector2d>, 2> no_eye_outlines;
-  const FaceAcquisition a =
-      AcquireFaceModelAt(left_, right_, cameras_, px, cv::Rect(), "manual",
-                         FaceAcquisitionOptions(), no_eye_outlines);
+  const FaceAcquisition a = AcquireFaceModelAt(left_, right_, cameras_, px, cv::Rect(), "manual");
   if (!a.model) {
     *error = tr("The model could not be built: %1").arg(QString::fromStdString(a.error));
     return false;

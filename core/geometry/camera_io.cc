@@ -1,6 +1,7 @@
 #include "core/geometry/camera_io.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <fstream>
 
 #include <opencv2/core.hpp>
@@ -9,6 +10,7 @@
 #include "core/util/check.h"
 #include "core/util/file_io.h"
 #include "core/util/logging.h"
+#include "core/util/yaml_subset.h"
 
 namespace ag {
 namespace {
@@ -153,6 +155,8 @@ ZoomCameraModel ReadGuarded(const std::string& source, int flags, const std::str
     return ReadFromStorage(fs, origin);
   } catch (const cv::Exception& e) {
     THROW_CHECK_MSG(false, origin << ": cannot parse camera file: " << e.err);
+  } catch (const std::length_error& e) {  // OpenCV's parser on some malformed input
+    THROW_CHECK_MSG(false, origin << ": cannot parse camera file: " << e.what());
   }
 }
 
@@ -178,6 +182,7 @@ ZoomCameraModel ReadZoomCameraYaml(const std::string& path) {
 ZoomCameraModel ZoomCameraFromYamlString(const std::string& yaml, const std::string& origin) {
   THROW_CHECK_MSG(!yaml.empty(), origin << ": empty camera file");
   CheckStructure(yaml, origin, "camera file");
+  CheckYamlSubset(yaml, origin, "camera file");
   return ReadGuarded(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY, origin);
 }
 

@@ -216,6 +216,14 @@ std::optional<Eigen::Isometry3d> ModelFrameFromFeatures(
 FaceAcquisition AcquireFaceModelAt(
     const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
     const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect box,
+    const std::string& acquisition, const FaceAcquisitionOptions& options) {
+  const std::array<std::vector<Eigen::Vector2d>, 2> no_outlines;
+  return AcquireFaceModelAt(left, right, cameras, left_px, box, acquisition, options, no_outlines);
+}
+
+FaceAcquisition AcquireFaceModelAt(
+    const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+    const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect box,
     const std::string& acquisition, const FaceAcquisitionOptions& options,
     const std::array<std::vector<Eigen::Vector2d>, 2>& eye_outlines_left_px) {
   FaceAcquisition out;

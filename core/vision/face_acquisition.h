@@ -94,8 +94,14 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
 FaceAcquisition AcquireFaceModelAt(
     const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
     const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect face_box_left,
-    const std::string& acquisition, const FaceAcquisitionOptions& options = {},
-    const std::array<std::vector<Eigen::Vector2d>, 2>& eye_outlines_left_px = {});
+    const std::string& acquisition, const FaceAcquisitionOptions& options,
+    const std::array<std::vector<Eigen::Vector2d>, 2>& eye_outlines_left_px);
+// The same without eye outlines. (An overload, not a `= {}` default: clang 14 leaves that
+// default's vector constructor undefined at link time.)
+FaceAcquisition AcquireFaceModelAt(
+    const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
+    const std::array<Eigen::Vector2d, kNumFaceFeatures>& left_px, cv::Rect face_box_left,
+    const std::string& acquisition, const FaceAcquisitionOptions& options = {});
 
 // The stereo match of one left-image point: its patch (side px) searched along the epipolar line
 // between the depths min..max in the right image; triangulated. Grey images. Used by acquisition,

@@ -1,6 +1,7 @@
 #include "core/vision/face_model.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "core/util/check.h"
 #include "core/util/file_io.h"
 #include "core/util/image_file.h"
+#include "core/util/yaml_subset.h"
 
 namespace ag {
 
@@ -242,6 +244,7 @@ FaceModel LoadFaceModel(const std::string& yaml_path) {
 FaceModel FaceModelFromYaml(const std::string& text, const std::string& yaml_path,
                             const TemplateLoader& load) {
   CheckStructure(text, yaml_path, "face model file");
+  CheckYamlSubset(text, yaml_path, "face model file");
   FaceModel model;
   const auto read_template = [&](const cv::FileNode& node, const std::string& where, int max_side,
                                  bool square_odd) {
@@ -324,6 +327,8 @@ FaceModel FaceModelFromYaml(const std::string& text, const std::string& yaml_pat
     }
   } catch (const cv::Exception& e) {
     THROW_CHECK_MSG(false, yaml_path << ": cannot parse face model file: " << e.err);
+  } catch (const std::length_error& e) {  // OpenCV's parser on some malformed input
+    THROW_CHECK_MSG(false, yaml_path << ": cannot parse face model file: " << e.what());
   }
   const std::string problem = model.Problem();
   THROW_CHECK_MSG(problem.empty(), yaml_path << ": " << problem);

@@ -1,6 +1,7 @@
 #include "core/vision/skin_colour.h"
 
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
@@ -8,6 +9,7 @@
 #include "core/util/bounded_text.h"
 #include "core/util/check.h"
 #include "core/util/file_io.h"
+#include "core/util/yaml_subset.h"
 
 namespace ag {
 
@@ -134,6 +136,7 @@ SkinChart SkinChart::Load(const std::string& path) {
 
 SkinChart SkinChart::FromYaml(const std::string& text, const std::string& origin) {
   CheckStructure(text, origin, "skin chart");
+  CheckYamlSubset(text, origin, "skin chart");
   THROW_CHECK_MSG(!text.empty(), origin << ": empty skin chart");
   SkinChart chart;
   int bins = 0;
@@ -147,6 +150,8 @@ SkinChart SkinChart::FromYaml(const std::string& text, const std::string& origin
     fs["non_skin_counts"] >> chart.non_skin_;
   } catch (const cv::Exception& e) {
     THROW_CHECK_MSG(false, origin << ": not a skin chart (" << e.err << ")");
+  } catch (const std::length_error& e) {  // OpenCV's parser on some malformed input
+    THROW_CHECK_MSG(false, origin << ": not a skin chart (" << e.what() << ")");
   }
   THROW_CHECK_MSG(bins == kBins && chart.skin_.size() == cv::Size(kBins, kBins) &&
                       chart.non_skin_.size() == cv::Size(kBins, kBins) &&

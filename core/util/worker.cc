@@ -70,7 +70,14 @@ void Worker::SetErrorCallback(std::function<void(const std::string&)> callback) 
 
 void Worker::BlockIfPaused() {
   std::unique_lock<std::mutex> lock(mutex_);
+  if (paused_ && !stop_.load()) held_in_pause_ = true;
   pause_cv_.wait(lock, [this] { return !paused_ || stop_.load(); });
+  held_in_pause_ = false;
+}
+
+bool Worker::HeldInPause() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return held_in_pause_;
 }
 
 void Worker::ThreadMain() {

@@ -38,6 +38,9 @@ class Worker {
   // The message of the exception that ended Run(), if any.
   std::optional<std::string> Error() const;
   const std::string& Name() const { return name_; }
+  // True while the worker's thread waits in BlockIfPaused (an event a caller can wait for: the
+  // pause has taken effect). Thread-safe.
+  bool HeldInPause() const;
 
   // Called on the worker's thread with the error message when Run() throws. Set before Start().
   void SetErrorCallback(std::function<void(const std::string&)> callback);
@@ -57,6 +60,7 @@ class Worker {
   mutable std::mutex mutex_;
   std::condition_variable pause_cv_;
   bool paused_ = false;
+  bool held_in_pause_ = false;
   bool started_ = false;
   State state_ = State::kIdle;
   std::optional<std::string> error_;

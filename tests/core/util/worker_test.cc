@@ -3,6 +3,7 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -85,12 +86,8 @@ TEST(WorkerTest, PausedWorkerMakesNoProgressUntilResumed) {
   worker.Pause();
   EXPECT_EQ(worker.GetState(), Worker::State::kPaused);
   // The loop can finish at most the iteration it was in; after that it blocks in BlockIfPaused.
-  // Spin (no sleep) until two consecutive reads agree across many polls.
-  long before = worker.iterations.load();
-  for (int i = 0; i < 1000000; ++i) {
-    const long now = worker.iterations.load();
-    if (now != before) before = now, i = 0;
-  }
+  // Wait for that event (polling counted it before, and a descheduled thread beat it).
+  while (!worker.HeldInPause()) std::this_thread::yield();
   const long paused_count = worker.iterations.load();
   for (int i = 0; i < 1000000; ++i) ASSERT_EQ(worker.iterations.load(), paused_count);
   worker.Resume();

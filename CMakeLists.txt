@@ -17,6 +17,12 @@ option(AG_BUILD_GUI "Build the Qt GUI (widgets/, app/activegaze)" ON)
 option(AG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AG_TSAN "Build with ThreadSanitizer" OFF)
 option(AG_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+# A hang guard per test, not a speed bound: sanitizer builds run several times slower.
+if(AG_SANITIZE OR AG_TSAN)
+  set(AG_TEST_TIMEOUT 1800 CACHE STRING "ctest timeout per test (s)")
+else()
+  set(AG_TEST_TIMEOUT 300 CACHE STRING "ctest timeout per test (s)")
+endif()
 
 if(AG_SANITIZE)
   # float-cast-overflow: a NaN or huge double cast to an integer (pixel indices) is a report.

@@ -1,6 +1,6 @@
-// Camera YAML (core/geometry/camera_io.h): CheckStructure, OpenCV FileStorage (YAML, and the XML
-// and JSON readers FileStorage picks by content) and both camera formats. A model that parses is
-// written back and must read back equal.
+// Camera YAML (core/geometry/camera_io.h): CheckStructure, the YAML-subset guard, OpenCV
+// FileStorage and both camera formats (ActiveGaze's and a plain OpenCV calibration). A model that
+// parses is written back and must read back equal.
 #include <cmath>
 
 #include "core/geometry/camera_io.h"

@@ -42,6 +42,9 @@ class Checker {
       ++i;
       if (i == line.size()) return;
       Expect(line[i] == ' ', "'-' not followed by a space");
+      // "- " with nothing after it: OpenCV 4.6's parser loops for ever on "- 1" indented under
+      // nothing followed by "- " (found by fuzz_skin_chart); OpenCV writes a bare "-".
+      Expect(line.find_first_not_of(' ', i) != std::string_view::npos, "'- ' with no value");
       Value(line, i + 1);
       return;
     }
@@ -53,6 +56,7 @@ class Checker {
     ++i;
     if (i == line.size()) return;
     Expect(line[i] == ' ', "':' not followed by a space");
+    Expect(line.find_first_not_of(' ', i) != std::string_view::npos, "': ' with no value");
     const std::size_t value_at = i + 1;
     if (key == "rows" || key == "cols") {
       std::string_view v = line.substr(value_at);

@@ -30,6 +30,7 @@ TEST(YamlSubsetTest, TheInputsThatBrokeOpenCvAreRefused) {
            "%YAML:1.\n t:d\n :",         // std::length_error
            "%YAML:1.0\n -a\nb\n-",       // a hang
            "%YAML:1.\n -\xf6\n\xff\n-",  // a hang
+           "%YAML:1.0\n - 1\n- \n- 2\n",  // a hang that passed the first version of the check
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 20000\n   cols: 20000\n   dt: d\n",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 3\n   cols: x\n   dt: d\n",
            "a: [ 1, 2\n",         // never closed

@@ -142,8 +142,10 @@ TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
   EXPECT_TRUE(at_rest);
   EXPECT_TRUE(ticked);
   Logger::Instance().SetStderrEnabled(true);
+  // Held: the watchdog's event, then no motion over 100 control ticks. (The controller's
+  // Holding() flag is not read here: after the source is released and the engine stopped it says
+  // what stopping left, and read while the control thread runs it would be a data race.)
   EXPECT_LT((later.AsVector() - held.AsVector()).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_TRUE(engine.Controller().Holding());
   bool watchdog = false;
   for (const auto& e : engine.Events()) watchdog |= e.name == "watchdog_hold";
   EXPECT_TRUE(watchdog);

@@ -34,7 +34,7 @@ void HeadController::Tick(double t, double dt) {
     std::lock_guard<std::mutex> lock(mutex_);
     target = target_;
   }
-  if (!initialised_) {
+  if (restart_.exchange(false) || !initialised_) {
     setpoint_ = driver_->Read().position;
     velocity_.setZero();
     initialised_ = true;

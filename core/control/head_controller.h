@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <mutex>
 #include <optional>
 
@@ -44,6 +45,9 @@ class HeadController {
   // One control step at time t (seconds, the engine's clock); dt is the time since the last step.
   void Tick(double t_s, double dt_s);
   bool Holding() const { return holding_; }
+  // The next Tick starts again from where the head stands (its encoders), at rest: after the
+  // motors were reconnected or their torque was off. Thread-safe.
+  void Restart() { restart_ = true; }
   // Times the watchdog has engaged.
   int WatchdogEvents() const { return watchdog_events_; }
   JointState Setpoint() const { return setpoint_; }
@@ -54,6 +58,7 @@ class HeadController {
   std::mutex mutex_;
   std::optional<JointTarget> target_;
   bool initialised_ = false, holding_ = false;
+  std::atomic<bool> restart_{false};
   int watchdog_events_ = 0;
   JointState setpoint_;
   Eigen::Vector4d velocity_ = Eigen::Vector4d::Zero();

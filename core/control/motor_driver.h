@@ -34,6 +34,13 @@ class MotorDriver {
   virtual std::string StatusMessage() const { return ""; }
   // After a fault: connect again (no restart of the session); true when the motors are back.
   virtual bool Reconnect() { return Status() == DriverStatus::kOk; }
+  // Torque on or off for every joint. Off: the joints are limp (they can be moved by hand) and
+  // ignore commands until the torque is on again, which holds them where they then stand. False
+  // when the driver has no torque to switch (a fixed head) or the switch failed (StatusMessage()).
+  virtual bool SetTorque(bool on) {
+    (void)on;
+    return false;
+  }
 };
 
 // The interface of a zoom lens driver.

@@ -30,6 +30,7 @@ class SafeMotorDriver : public MotorDriver {
   DriverStatus Status() const override { return inner_->Status(); }
   std::string StatusMessage() const override { return inner_->StatusMessage(); }
   bool Reconnect() override { return inner_->Reconnect(); }
+  bool SetTorque(bool on) override { return inner_->SetTorque(on); }
 
   long ClampedCommands() const { return clamped_.load(); }
   long RejectedCommands() const { return rejected_.load(); }

@@ -40,6 +40,7 @@ void SimulatedMotorDriver::CommandPosition(const JointState& target) {
                   "position command is not finite; the head holds its position");
   std::lock_guard<std::mutex> lock(mutex_);
   AdvanceLocked(clock_->NowSeconds());
+  if (!torque_on_) return;
   pending_.push_back(
       {t_s_ + limits_.latency_s, Mode::kPosition, kinematics_.Clamp(target).AsVector()});
 }
@@ -49,6 +50,7 @@ void SimulatedMotorDriver::CommandVelocity(const JointRates& rates) {
   THROW_CHECK_MSG(r.allFinite(), "velocity command is not finite; the head holds its position");
   std::lock_guard<std::mutex> lock(mutex_);
   AdvanceLocked(clock_->NowSeconds());
+  if (!torque_on_) return;
   Eigen::Vector4d clamped;
   for (int i = 0; i < kNumJoints; ++i)
     clamped(i) = std::clamp(r(i), -limits_.max_velocity_rad_s[i], limits_.max_velocity_rad_s[i]);
@@ -61,6 +63,19 @@ void SimulatedMotorDriver::Stop() {
   pending_.clear();  // a stop overrides commands still in flight, and acts at once
   mode_ = Mode::kVelocity;
   target_.setZero();
+}
+
+bool SimulatedMotorDriver::SetTorque(bool on) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  AdvanceLocked(clock_->NowSeconds());
+  // Limp or holding, the joints stop where they are (the simulated head has no gravity and no
+  // hand to move it) and forget the commands in flight.
+  pending_.clear();
+  v_.setZero();
+  mode_ = Mode::kPosition;
+  target_ = q_;
+  torque_on_ = on;
+  return true;
 }
 
 EncoderReading SimulatedMotorDriver::Read() {

@@ -33,6 +33,7 @@ class SimulatedMotorDriver : public MotorDriver {
   void Stop() override;
   EncoderReading Read() override;
   DriverStatus Status() const override { return DriverStatus::kOk; }
+  bool SetTorque(bool on) override;
   const MotorLimits& Limits() const { return limits_; }
 
   // The true (unquantised) joint state, for ground truth.
@@ -56,6 +57,7 @@ class SimulatedMotorDriver : public MotorDriver {
   Eigen::Vector4d q_, v_;
   Mode mode_ = Mode::kPosition;
   Eigen::Vector4d target_;  // position target or velocity command
+  bool torque_on_ = true;
   std::deque<Command> pending_;
 };
 

@@ -125,6 +125,7 @@ void DynamixelMotorDriver::Connect() {
     check(bus_.WriteValue(id, kTorqueEnable.address, 1, 1), i, "torque on");
   }
   mode_ = kPositionMode;
+  torque_on_ = true;
   std::map<std::uint8_t, std::vector<std::uint8_t>> data;
   const double t0 = clock_->NowSeconds();
   const dxl::BusResult r = bus_.SyncRead(kPresentVelocity.address, 8, Ids(), &data);
@@ -134,8 +135,11 @@ void DynamixelMotorDriver::Connect() {
   for (int i = 0; i < kNumJoints; ++i)
     last_.position[kJoints[i]] =
         AngleOf(kJoints[i], dxl::FromLittleEndian(data[options_.joints[i].id].data() + 4, 4, true));
-  status_ = DriverStatus::kOk;
-  last_error_.clear();
+  {
+    std::lock_guard<std::mutex> state(state_mutex_);
+    status_ = DriverStatus::kOk;
+    last_error_.clear();
+  }
   failures_ = 0;
 }
 
@@ -151,6 +155,7 @@ bool DynamixelMotorDriver::Reconnect() {
 }
 
 void DynamixelMotorDriver::FailLocked(DriverStatus status, const std::string& message) {
+  std::lock_guard<std::mutex> state(state_mutex_);
   status_ = status;
   last_error_ = message;
 }
@@ -177,7 +182,7 @@ void DynamixelMotorDriver::SetModeLocked(std::uint8_t mode) {
 void DynamixelMotorDriver::CommandPosition(const JointState& target) {
   THROW_CHECK_MSG(target.AllFinite(), "position command with a non-finite value");
   std::lock_guard<std::mutex> lock(mutex_);
-  if (status_ == DriverStatus::kDisconnected) return;
+  if (status_ == DriverStatus::kDisconnected || !torque_on_) return;
   SetModeLocked(kPositionMode);
   std::vector<std::vector<std::uint8_t>> data;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -197,7 +202,7 @@ void DynamixelMotorDriver::CommandVelocity(const JointRates& rates) {
                           rates.right_vergence_rad_s);
   THROW_CHECK_MSG(v.allFinite(), "velocity command with a non-finite value");
   std::lock_guard<std::mutex> lock(mutex_);
-  if (status_ == DriverStatus::kDisconnected) return;
+  if (status_ == DriverStatus::kDisconnected || !torque_on_) return;
   SetModeLocked(kVelocityMode);
   std::vector<std::vector<std::uint8_t>> data;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -298,29 +303,47 @@ EncoderReading DynamixelMotorDriver::Read() {
                    (e.ok() ? dxl::HardwareErrorText(hw[0]) : std::string("unreadable")) +
                    " (the servo turned its torque off)");
   } else if (status_ == DriverStatus::kDisconnected) {
+    std::lock_guard<std::mutex> state(state_mutex_);
     status_ = DriverStatus::kOk;  // answering again after a passing failure
   }
   return reading;
 }
 
 DriverStatus DynamixelMotorDriver::Status() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(state_mutex_);
   return status_;
 }
 
 std::string DynamixelMotorDriver::LastError() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(state_mutex_);
   return last_error_;
 }
 
-void DynamixelMotorDriver::SetTorque(bool on) {
+bool DynamixelMotorDriver::SetTorque(bool on) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (status_ == DriverStatus::kDisconnected) return false;
+  bool ok = true;
   for (std::uint8_t id : Ids()) {
+    // Back on in position mode (with the torque still off, as the servos require), never in the
+    // velocity mode left from before: enabling the torque then holds where the servo stands.
+    if (on && mode_ != kPositionMode) {
+      const dxl::BusResult m = bus_.WriteValue(id, kOperatingMode.address, kPositionMode, 1);
+      if (!m.ok()) {
+        FailLocked(DriverStatus::kFault,
+                   "torque on: position mode: " + m.message + " (" + JointOf(id) + ")");
+        return false;
+      }
+    }
     const dxl::BusResult r = bus_.WriteValue(id, kTorqueEnable.address, on ? 1 : 0, 1);
-    if (!r.ok())
+    if (!r.ok()) {
       FailLocked(DriverStatus::kFault, "torque " + std::string(on ? "on" : "off") + ": " +
                                            r.message + " (" + JointOf(id) + ")");
+      ok = false;
+    }
   }
+  if (on) mode_ = kPositionMode;
+  torque_on_ = on;
+  return ok;
 }
 
 dxl::BusCounters DynamixelMotorDriver::Counters() const {

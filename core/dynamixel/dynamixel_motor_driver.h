@@ -60,8 +60,9 @@ class DynamixelMotorDriver : public MotorDriver {
   std::string StatusMessage() const override { return LastError(); }
   // Tries Connect() again (after a fault); false with LastError() set if it fails.
   bool Reconnect() override;
-  // Torque on or off for every joint (off: the head can be moved by hand).
-  void SetTorque(bool on);
+  // Torque on or off for every joint (off: the head can be moved by hand; on: each servo holds
+  // where it stands). False, with LastError() set, when a servo refuses or does not answer.
+  bool SetTorque(bool on) override;
   dxl::BusCounters Counters() const;
   long ModeSwitches() const { return mode_switches_.load(); }
 
@@ -84,6 +85,10 @@ class DynamixelMotorDriver : public MotorDriver {
   mutable std::mutex mutex_;
   dxl::DynamixelBus bus_;
   std::uint8_t mode_ = 0;  // the servos' operating mode as last written
+  bool torque_on_ = true;  // false after SetTorque(false): commands are not sent
+  // Written with mutex_ and state_mutex_ held; read with either, so the status can be read while a
+  // bus transaction is in progress (a front end's status bar never waits for a timeout).
+  mutable std::mutex state_mutex_;
   DriverStatus status_ = DriverStatus::kDisconnected;
   std::string last_error_;
   int failures_ = 0;

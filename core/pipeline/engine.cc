@@ -246,9 +246,35 @@ void Engine::EmergencyStop() {
 
 bool Engine::ReconnectMotors() {
   const bool ok = safe_.Reconnect();
+  if (ok) {
+    torque_on_ = true;       // connecting torques the servos on where they stand
+    controller_.Restart();  // from there, not from the setpoint before the fault
+  }
   std::lock_guard<std::mutex> lock(behaviour_mutex_);
   behaviour_.AddEvent(clock_->NowSeconds(), ok ? "motors_reconnected" : "motors_reconnect_failed",
                       ok ? "" : safe_.StatusMessage());
+  return ok;
+}
+
+bool Engine::SetTorque(bool on) {
+  if (!on) torque_on_ = false;  // the control loop stops commanding before the joints go limp
+  const bool ok = safe_.SetTorque(on);
+  if (ok && on) {
+    const JointState here = safe_.Read().position;
+    controller_.Restart();
+    if (here.AllFinite()) SetManualTarget(here);
+    torque_on_ = true;
+  }
+  if (!ok && !on && safe_.Status() == DriverStatus::kOk) torque_on_ = true;  // nothing switched
+  std::lock_guard<std::mutex> lock(behaviour_mutex_);
+  if (ok)
+    behaviour_.AddEvent(clock_->NowSeconds(), on ? "torque_on" : "torque_off",
+                        on ? "holding where the head stands (manual)" : "the joints are free");
+  else
+    behaviour_.AddEvent(clock_->NowSeconds(), "torque_failed",
+                        std::string(on ? "torque on: " : "torque off: ") +
+                            (safe_.StatusMessage().empty() ? "these motors have no torque switch"
+                                                           : safe_.StatusMessage()));
   return ok;
 }
 
@@ -270,7 +296,7 @@ void Engine::ControlTick(double t) {
     if (status != DriverStatus::kOk && motor_status_ == DriverStatus::kOk) safe_.Stop();
     motor_status_ = status;
   }
-  if (status == DriverStatus::kOk) controller_.Tick(t, dt);
+  if (status == DriverStatus::kOk && torque_on_.load()) controller_.Tick(t, dt);
   ++control_ticks_;
   if (controller_.WatchdogEvents() != before && t > options_.control.watchdog_s) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);

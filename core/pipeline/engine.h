@@ -105,6 +105,12 @@ class Engine {
   // Connects the motors again after a fault (logged as an event); true when they are back. The
   // controller then starts from where the head stands.
   bool ReconnectMotors();
+  // Torque off: the joints go limp (the operator can move the head by hand) and the controller
+  // sends nothing; on: the head holds where it then stands, in manual mode, until the operator
+  // hands it back. Logged as torque_off / torque_on, or torque_failed with the driver's message.
+  // False when the motors have no torque to switch or refused. Thread-safe.
+  bool SetTorque(bool on);
+  bool TorqueOn() const { return torque_on_.load(); }
 
  private:
   class CaptureWorker;
@@ -137,6 +143,7 @@ class Engine {
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<std::uint64_t> control_ticks_{0};
   std::atomic<bool> running_{false};
+  std::atomic<bool> torque_on_{true};
   double last_tick_s_ = -1.0;
   long next_tick_ = -1;  // stepped mode: the next control tick and frame to run
   long next_frame_ = 0;

@@ -83,5 +83,48 @@ TEST(HardwareInTheLoopTest, ASilentServoStopsTheHeadAndTheSessionReconnects) {
   EXPECT_TRUE(back);
 }
 
+TEST(HardwareInTheLoopTest, TorqueOffFreesTheServosAndTorqueOnHoldsWhereTheHandLeftThem) {
+  SimSession session(Scenario("look_at_cup"), kFace, ThroughTheServos());
+  session.Advance(3.0);
+  dxl::ServoEmulator* emulator = session.Dynamixel()->Emulator();
+  ASSERT_NE(emulator, nullptr);
+  Engine& engine = session.GetEngine();
+  ASSERT_TRUE(engine.SetTorque(false));
+  EXPECT_FALSE(engine.TorqueOn());
+  for (std::uint8_t id = 1; id <= 4; ++id) EXPECT_FALSE(emulator->Truth(id).torque) << int(id);
+  // The operator turns the pan by hand while the behaviour goes on: nothing drives it back.
+  emulator->Place(1, 0.30);
+  session.Advance(1.0);
+  EXPECT_NEAR(emulator->Truth(1).position_rad, 0.30, 1e-9);
+  ASSERT_TRUE(engine.SetTorque(true));
+  EXPECT_TRUE(engine.TorqueOn());
+  EXPECT_TRUE(engine.Manual());  // holding there until the operator hands the head back
+  for (std::uint8_t id = 1; id <= 4; ++id) EXPECT_TRUE(emulator->Truth(id).torque) << int(id);
+  session.Advance(1.0);
+  // One encoder tick (0.088 deg) and the controller's settling: it starts from the encoders.
+  EXPECT_NEAR(emulator->Truth(1).position_rad, 0.30, 0.003);
+  const RunReport r = session.Report();
+  std::vector<std::string> names;
+  for (const auto& e : r.events)
+    if (e.name.rfind("torque", 0) == 0) names.push_back(e.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"torque_off", "torque_on"}));
+  EXPECT_EQ(r.motor_status, "ok");
+}
+
+TEST(HardwareInTheLoopTest, TorqueOnTheSimulatedMotorsToo) {
+  SimSession session(Scenario("look_at_cup"), kFace, SimRunOptions());
+  session.Advance(1.0);
+  Engine& engine = session.GetEngine();
+  ASSERT_TRUE(engine.SetTorque(false));
+  const JointState before = session.Motors().Read().position;
+  session.Advance(2.0);  // the person looks at the cup; with the torque off the head stays
+  const JointState after = session.Motors().Read().position;
+  EXPECT_EQ(before.AsVector(), after.AsVector());
+  ASSERT_TRUE(engine.SetTorque(true));
+  engine.SetManualTarget(std::nullopt);
+  session.Advance(2.0);
+  EXPECT_NE(after.AsVector(), session.Motors().Read().position.AsVector());
+}
+
 }  // namespace
 }  // namespace ag

@@ -277,6 +277,131 @@
         <source>candidates checked</source>
         <translation>Kandidaten geprüft</translation>
     </message>
+    <message>
+        <source>motors disconnected</source>
+        <translation>Motoren getrennt</translation>
+    </message>
+    <message>
+        <source>motor fault</source>
+        <translation>Motorfehler</translation>
+    </message>
+    <message>
+        <source>motors answering again</source>
+        <translation>Motoren antworten wieder</translation>
+    </message>
+    <message>
+        <source>motors reconnected</source>
+        <translation>Motoren wieder verbunden</translation>
+    </message>
+    <message>
+        <source>reconnecting failed</source>
+        <translation>Wiederverbinden fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>torque on</source>
+        <translation>Drehmoment an</translation>
+    </message>
+    <message>
+        <source>torque off</source>
+        <translation>Drehmoment aus</translation>
+    </message>
+    <message>
+        <source>torque switch failed</source>
+        <translation>Drehmoment-Schalten fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
+    <name>ag::DeviceDialog</name>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Ping servos</source>
+        <translation>Servos anpingen</translation>
+    </message>
+    <message>
+        <source>Move zoom</source>
+        <translation>Zoom bewegen</translation>
+    </message>
+    <message>
+        <source>Grab frame</source>
+        <translation>Bild aufnehmen</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
+    <message>
+        <source>/dev/ttyUSB0, or an emulator&apos;s link</source>
+        <translation>/dev/ttyUSB0 oder der Link eines Emulators</translation>
+    </message>
+    <message>
+        <source>/dev/video0, a device index, or a video file</source>
+        <translation>/dev/video0, eine Gerätenummer oder eine Videodatei</translation>
+    </message>
+    <message>
+        <source>Serial ports (servos, zoom camera)</source>
+        <translation>Serielle Schnittstellen (Servos, Zoomkamera)</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Schnittstelle</translation>
+    </message>
+    <message>
+        <source>Servo baud rate</source>
+        <translation>Baudrate der Servos</translation>
+    </message>
+    <message>
+        <source>Servo IDs</source>
+        <translation>Servo-IDs</translation>
+    </message>
+    <message>
+        <source>Zoom baud rate</source>
+        <translation>Baudrate des Zooms</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Kameras</translation>
+    </message>
+    <message>
+        <source>Servo IDs: a list such as 1,2,3,4</source>
+        <translation>Servo-IDs: eine Liste wie 1,2,3,4</translation>
+    </message>
+    <message>
+        <source>ping servos %1 on %2 at %3 baud</source>
+        <translation>Servos %1 an %2 mit %3 Baud anpingen</translation>
+    </message>
+    <message>
+        <source>move the zoom on %1 at %2 baud</source>
+        <translation>Zoom an %1 mit %2 Baud bewegen</translation>
+    </message>
+    <message>
+        <source>grab a frame from %1</source>
+        <translation>ein Bild von %1 aufnehmen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n serial port(s) and</source>
+        <translation>
+            <numerusform>%n serielle Schnittstelle und</numerusform>
+            <numerusform>%n serielle Schnittstellen und</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n camera(s) found</source>
+        <translation>
+            <numerusform>%n Kamera gefunden</numerusform>
+            <numerusform>%n Kameras gefunden</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>FAILED</source>
+        <translation>FEHLGESCHLAGEN</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>
@@ -595,6 +720,42 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
         <translation>Das Gesicht verfolgen und den Blick in den Bildern messen statt den simulierten Blicksensor zu verwenden (öffnet das Szenario neu)</translation>
     </message>
+    <message>
+        <source>Open a head file</source>
+        <translation>Kopfdatei öffnen</translation>
+    </message>
+    <message>
+        <source>Head files (*.yml *.yaml)</source>
+        <translation>Kopfdateien (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>motors</source>
+        <translation>Motoren</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>Kameras</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>Open head...</source>
+        <translation>Kopf öffnen ...</translation>
+    </message>
+    <message>
+        <source>A live session on a real head: its cameras, motors and zoom</source>
+        <translation>Eine Live-Sitzung an einem echten Kopf: seine Kameras, Motoren und der Zoom</translation>
+    </message>
+    <message>
+        <source>Devices...</source>
+        <translation>Geräte ...</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -633,6 +794,14 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>Stop motors</source>
         <translation>Motoren stoppen</translation>
+    </message>
+    <message>
+        <source>Torque on (off: the joints are free to move by hand)</source>
+        <translation>Drehmoment an (aus: die Gelenke lassen sich von Hand bewegen)</translation>
+    </message>
+    <message>
+        <source>Reconnect motors</source>
+        <translation>Motoren neu verbinden</translation>
     </message>
 </context>
 <context>
@@ -713,6 +882,10 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>cameras</source>
         <translation>Kameras</translation>
+    </message>
+    <message>
+        <source>head %1</source>
+        <translation>Kopf %1</translation>
     </message>
 </context>
 <context>
@@ -858,6 +1031,10 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>--gaze-source must be simulated or vision</source>
         <translation>--gaze-source muss simulated oder vision sein</translation>
+    </message>
+    <message>
+        <source>A live session on this head file (its cameras, motors and zoom).</source>
+        <translation>Eine Live-Sitzung mit dieser Kopfdatei (ihre Kameras, Motoren und Zoom).</translation>
     </message>
 </context>
 </TS>

@@ -277,6 +277,129 @@
         <source>candidates checked</source>
         <translation>候補を確認</translation>
     </message>
+    <message>
+        <source>motors disconnected</source>
+        <translation>モーター切断</translation>
+    </message>
+    <message>
+        <source>motor fault</source>
+        <translation>モーター故障</translation>
+    </message>
+    <message>
+        <source>motors answering again</source>
+        <translation>モーターが再び応答</translation>
+    </message>
+    <message>
+        <source>motors reconnected</source>
+        <translation>モーター再接続</translation>
+    </message>
+    <message>
+        <source>reconnecting failed</source>
+        <translation>再接続に失敗</translation>
+    </message>
+    <message>
+        <source>torque on</source>
+        <translation>トルクオン</translation>
+    </message>
+    <message>
+        <source>torque off</source>
+        <translation>トルクオフ</translation>
+    </message>
+    <message>
+        <source>torque switch failed</source>
+        <translation>トルク切替に失敗</translation>
+    </message>
+</context>
+<context>
+    <name>ag::DeviceDialog</name>
+    <message>
+        <source>Refresh</source>
+        <translation>更新</translation>
+    </message>
+    <message>
+        <source>Ping servos</source>
+        <translation>サーボにping</translation>
+    </message>
+    <message>
+        <source>Move zoom</source>
+        <translation>ズームを動かす</translation>
+    </message>
+    <message>
+        <source>Grab frame</source>
+        <translation>フレーム取得</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>デバイス</translation>
+    </message>
+    <message>
+        <source>/dev/ttyUSB0, or an emulator&apos;s link</source>
+        <translation>/dev/ttyUSB0、またはエミュレータのリンク</translation>
+    </message>
+    <message>
+        <source>/dev/video0, a device index, or a video file</source>
+        <translation>/dev/video0、デバイス番号、または動画ファイル</translation>
+    </message>
+    <message>
+        <source>Serial ports (servos, zoom camera)</source>
+        <translation>シリアルポート（サーボ、ズームカメラ）</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>ポート</translation>
+    </message>
+    <message>
+        <source>Servo baud rate</source>
+        <translation>サーボのボーレート</translation>
+    </message>
+    <message>
+        <source>Servo IDs</source>
+        <translation>サーボID</translation>
+    </message>
+    <message>
+        <source>Zoom baud rate</source>
+        <translation>ズームのボーレート</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>Servo IDs: a list such as 1,2,3,4</source>
+        <translation>サーボID：1,2,3,4 のようなリスト</translation>
+    </message>
+    <message>
+        <source>ping servos %1 on %2 at %3 baud</source>
+        <translation>%2 の %3 ボーでサーボ %1 にping</translation>
+    </message>
+    <message>
+        <source>move the zoom on %1 at %2 baud</source>
+        <translation>%1 の %2 ボーでズームを動かす</translation>
+    </message>
+    <message>
+        <source>grab a frame from %1</source>
+        <translation>%1 からフレームを取得</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n serial port(s) and</source>
+        <translation>
+            <numerusform>シリアルポート %n 個と</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n camera(s) found</source>
+        <translation>
+            <numerusform>カメラ %n 台が見つかりました</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>FAILED</source>
+        <translation>失敗</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>
@@ -595,6 +718,42 @@ or one side-by-side stream (a file or a device number):</source>
         <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
         <translation>シミュレートされた視線センサーの代わりに、画像で顔を追跡し視線を計測します（シナリオを開き直します）</translation>
     </message>
+    <message>
+        <source>Open a head file</source>
+        <translation>ヘッドファイルを開く</translation>
+    </message>
+    <message>
+        <source>Head files (*.yml *.yaml)</source>
+        <translation>ヘッドファイル (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>motors</source>
+        <translation>モーター</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>ズーム</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>Open head...</source>
+        <translation>ヘッドを開く...</translation>
+    </message>
+    <message>
+        <source>A live session on a real head: its cameras, motors and zoom</source>
+        <translation>実機ヘッドでのライブセッション：カメラ、モーター、ズーム</translation>
+    </message>
+    <message>
+        <source>Devices...</source>
+        <translation>デバイス...</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -633,6 +792,14 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>Stop motors</source>
         <translation>モーター停止</translation>
+    </message>
+    <message>
+        <source>Torque on (off: the joints are free to move by hand)</source>
+        <translation>トルクオン（オフ：関節を手で動かせる）</translation>
+    </message>
+    <message>
+        <source>Reconnect motors</source>
+        <translation>モーターを再接続</translation>
     </message>
 </context>
 <context>
@@ -713,6 +880,10 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>cameras</source>
         <translation>カメラ</translation>
+    </message>
+    <message>
+        <source>head %1</source>
+        <translation>ヘッド %1</translation>
     </message>
 </context>
 <context>
@@ -858,6 +1029,10 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>--gaze-source must be simulated or vision</source>
         <translation>--gaze-source は simulated または vision でなければなりません</translation>
+    </message>
+    <message>
+        <source>A live session on this head file (its cameras, motors and zoom).</source>
+        <translation>このヘッドファイルでライブセッション（カメラ、モーター、ズーム）。</translation>
     </message>
 </context>
 </TS>

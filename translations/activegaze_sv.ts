@@ -277,6 +277,131 @@
         <source>candidates checked</source>
         <translation>kandidater kontrollerade</translation>
     </message>
+    <message>
+        <source>motors disconnected</source>
+        <translation>motorerna frånkopplade</translation>
+    </message>
+    <message>
+        <source>motor fault</source>
+        <translation>motorfel</translation>
+    </message>
+    <message>
+        <source>motors answering again</source>
+        <translation>motorerna svarar igen</translation>
+    </message>
+    <message>
+        <source>motors reconnected</source>
+        <translation>motorerna återanslutna</translation>
+    </message>
+    <message>
+        <source>reconnecting failed</source>
+        <translation>återanslutningen misslyckades</translation>
+    </message>
+    <message>
+        <source>torque on</source>
+        <translation>vridmoment på</translation>
+    </message>
+    <message>
+        <source>torque off</source>
+        <translation>vridmoment av</translation>
+    </message>
+    <message>
+        <source>torque switch failed</source>
+        <translation>vridmomentet kunde inte växlas</translation>
+    </message>
+</context>
+<context>
+    <name>ag::DeviceDialog</name>
+    <message>
+        <source>Refresh</source>
+        <translation>Uppdatera</translation>
+    </message>
+    <message>
+        <source>Ping servos</source>
+        <translation>Pinga servona</translation>
+    </message>
+    <message>
+        <source>Move zoom</source>
+        <translation>Flytta zoomen</translation>
+    </message>
+    <message>
+        <source>Grab frame</source>
+        <translation>Ta en bild</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Enheter</translation>
+    </message>
+    <message>
+        <source>/dev/ttyUSB0, or an emulator&apos;s link</source>
+        <translation>/dev/ttyUSB0, eller en emulators länk</translation>
+    </message>
+    <message>
+        <source>/dev/video0, a device index, or a video file</source>
+        <translation>/dev/video0, ett enhetsnummer eller en videofil</translation>
+    </message>
+    <message>
+        <source>Serial ports (servos, zoom camera)</source>
+        <translation>Serieportar (servon, zoomkamera)</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Servo baud rate</source>
+        <translation>Servonas baudhastighet</translation>
+    </message>
+    <message>
+        <source>Servo IDs</source>
+        <translation>Servo-ID:n</translation>
+    </message>
+    <message>
+        <source>Zoom baud rate</source>
+        <translation>Zoomens baudhastighet</translation>
+    </message>
+    <message>
+        <source>Cameras</source>
+        <translation>Kameror</translation>
+    </message>
+    <message>
+        <source>Servo IDs: a list such as 1,2,3,4</source>
+        <translation>Servo-ID:n: en lista som 1,2,3,4</translation>
+    </message>
+    <message>
+        <source>ping servos %1 on %2 at %3 baud</source>
+        <translation>pinga servona %1 på %2 med %3 baud</translation>
+    </message>
+    <message>
+        <source>move the zoom on %1 at %2 baud</source>
+        <translation>flytta zoomen på %1 med %2 baud</translation>
+    </message>
+    <message>
+        <source>grab a frame from %1</source>
+        <translation>ta en bild från %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n serial port(s) and</source>
+        <translation>
+            <numerusform>%n serieport och</numerusform>
+            <numerusform>%n serieportar och</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n camera(s) found</source>
+        <translation>
+            <numerusform>%n kamera hittad</numerusform>
+            <numerusform>%n kameror hittade</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>FAILED</source>
+        <translation>MISSLYCKADES</translation>
+    </message>
 </context>
 <context>
     <name>ag::FaceModelDialog</name>
@@ -595,6 +720,42 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>Track the face and measure the eye gaze in the images instead of using the simulated gaze sensor (reopens the scenario)</source>
         <translation>Följ ansiktet och mät blicken i bilderna i stället för att använda den simulerade blicksensorn (öppnar scenariot på nytt)</translation>
     </message>
+    <message>
+        <source>Open a head file</source>
+        <translation>Öppna en huvudfil</translation>
+    </message>
+    <message>
+        <source>Head files (*.yml *.yaml)</source>
+        <translation>Huvudfiler (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>motors</source>
+        <translation>motorer</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>zoom</translation>
+    </message>
+    <message>
+        <source>cameras</source>
+        <translation>kameror</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>Open head...</source>
+        <translation>Öppna huvud ...</translation>
+    </message>
+    <message>
+        <source>A live session on a real head: its cameras, motors and zoom</source>
+        <translation>En direktsession på ett riktigt huvud: dess kameror, motorer och zoom</translation>
+    </message>
+    <message>
+        <source>Devices...</source>
+        <translation>Enheter ...</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -633,6 +794,14 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>Stop motors</source>
         <translation>Stoppa motorerna</translation>
+    </message>
+    <message>
+        <source>Torque on (off: the joints are free to move by hand)</source>
+        <translation>Vridmoment på (av: lederna kan flyttas för hand)</translation>
+    </message>
+    <message>
+        <source>Reconnect motors</source>
+        <translation>Återanslut motorerna</translation>
     </message>
 </context>
 <context>
@@ -713,6 +882,10 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>cameras</source>
         <translation>kameror</translation>
+    </message>
+    <message>
+        <source>head %1</source>
+        <translation>huvud %1</translation>
     </message>
 </context>
 <context>
@@ -858,6 +1031,10 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>--gaze-source must be simulated or vision</source>
         <translation>--gaze-source måste vara simulated eller vision</translation>
+    </message>
+    <message>
+        <source>A live session on this head file (its cameras, motors and zoom).</source>
+        <translation>En direktsession med den här huvudfilen (dess kameror, motorer och zoom).</translation>
     </message>
 </context>
 </TS>

@@ -4,6 +4,7 @@ add_library(ag_widgets STATIC
   attention_plot.cc
   behaviour_panel.cc
   core_bridge.cc
+  device_dialog.cc
   face_model_dialog.cc
   image_view.cc
   log_panel.cc

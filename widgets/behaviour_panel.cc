@@ -45,6 +45,14 @@ QString EventDisplayName(const std::string& name) {
   if (name == "manual_off") return BehaviourPanel::tr("behaviour in control");
   if (name == "emergency_stop") return BehaviourPanel::tr("motors stopped");
   if (name == "error") return BehaviourPanel::tr("error");
+  if (name == "motors_disconnected") return BehaviourPanel::tr("motors disconnected");
+  if (name == "motors_fault") return BehaviourPanel::tr("motor fault");
+  if (name == "motors_ok") return BehaviourPanel::tr("motors answering again");
+  if (name == "motors_reconnected") return BehaviourPanel::tr("motors reconnected");
+  if (name == "motors_reconnect_failed") return BehaviourPanel::tr("reconnecting failed");
+  if (name == "torque_on") return BehaviourPanel::tr("torque on");
+  if (name == "torque_off") return BehaviourPanel::tr("torque off");
+  if (name == "torque_failed") return BehaviourPanel::tr("torque switch failed");
   if (name == "attention") return BehaviourPanel::tr("attention: a person");
   if (name == "person_lost") return BehaviourPanel::tr("person lost");
   if (name == "gaze_lost") return BehaviourPanel::tr("gaze measurements lost");

@@ -12,7 +12,8 @@ namespace ag {
 MotorPanel::MotorPanel(QWidget* parent)
     : QWidget(parent), zoom_name_(new QLabel(this)), zoom_readout_(new QLabel(this)),
       step_label_(new QLabel(this)), step_deg_(new QDoubleSpinBox(this)),
-      manual_(new QCheckBox(this)), home_(new QPushButton(this)), stop_(new QPushButton(this)) {
+      manual_(new QCheckBox(this)), home_(new QPushButton(this)), stop_(new QPushButton(this)),
+      torque_(new QCheckBox(this)), reconnect_(new QPushButton(this)), status_(new QLabel(this)) {
   qRegisterMetaType<Joint>();
   auto* grid = new QGridLayout;
   for (int j = 0; j < kNumJoints; ++j) {
@@ -51,7 +52,14 @@ MotorPanel::MotorPanel(QWidget* parent)
   layout->addLayout(step_row);
   layout->addWidget(manual_);
   layout->addLayout(buttons);
+  torque_->setChecked(true);
+  layout->addWidget(torque_);
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+  layout->addWidget(reconnect_);
   layout->addStretch(1);
+  connect(torque_, &QCheckBox::toggled, this, [this](bool on) { emit torqueRequested(on); });
+  connect(reconnect_, &QPushButton::clicked, this, [this] { emit reconnectRequested(); });
   connect(manual_, &QCheckBox::toggled, this, [this](bool on) {
     UpdateEnabled();
     emit manualRequested(on);
@@ -74,6 +82,18 @@ void MotorPanel::SetManual(bool manual) {
   UpdateEnabled();
 }
 
+void MotorPanel::SetTorque(bool on) {
+  const QSignalBlocker block(torque_);
+  torque_->setChecked(on);
+}
+
+void MotorPanel::ShowMotorStatus(const QString& status, bool ok) {
+  status_->setText(status);
+  status_->setStyleSheet(ok ? QString() : QStringLiteral("QLabel { color: #c62828; }"));
+  motors_ok_ = ok;
+  UpdateEnabled();
+}
+
 void MotorPanel::SetEnabledForRun(bool has_run) {
   has_run_ = has_run;
   UpdateEnabled();
@@ -89,6 +109,8 @@ void MotorPanel::UpdateEnabled() {
   step_deg_->setEnabled(jog);
   manual_->setEnabled(has_run_);
   stop_->setEnabled(has_run_);
+  torque_->setEnabled(has_run_ && motors_ok_);
+  reconnect_->setVisible(has_run_ && !motors_ok_);
 }
 
 void MotorPanel::changeEvent(QEvent* event) {
@@ -106,6 +128,8 @@ void MotorPanel::Retranslate() {
   manual_->setText(tr("Manual control (suspends the behaviour)"));
   home_->setText(tr("Home"));
   stop_->setText(tr("Stop motors"));
+  torque_->setText(tr("Torque on (off: the joints are free to move by hand)"));
+  reconnect_->setText(tr("Reconnect motors"));
 }
 
 }  // namespace ag

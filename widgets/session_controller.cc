@@ -3,7 +3,10 @@
 #include <QMetaObject>
 #include <QPointer>
 
+#include <filesystem>
+
 #include "core/pipeline/camera_session.h"
+#include "core/pipeline/live_head.h"
 #include "core/pipeline/replay_session.h"
 #include "core/pipeline/sim_session.h"
 #include "core/sim/scenario.h"
@@ -46,11 +49,30 @@ void SessionController::OpenRecording(const QString& dir) {
        [d, face, options] { return std::make_unique<ReplaySession>(d, face, options); });
 }
 
+EngineOptions SessionController::LiveOptions() const {
+  // Attention on live images needs the shipped skin chart (resources/skin/, beside the faces), as
+  // the simulator finds it.
+  EngineOptions o = options_;
+  if (o.behaviour.skin_chart_path.empty() && !face_photo_.empty()) {
+    const auto chart =
+        std::filesystem::path(face_photo_).parent_path().parent_path() / "skin/skin_chart.yml";
+    if (std::filesystem::exists(chart)) o.behaviour.skin_chart_path = chart.string();
+  }
+  return o;
+}
+
 void SessionController::OpenCameras(const OpenCvStereoSpec& spec, const QString& calibration) {
   const std::string c = calibration.toStdString();
-  const EngineOptions options = options_;
+  const EngineOptions options = LiveOptions();
   Open(tr("cameras"),
        [spec, c, options] { return std::make_unique<CameraSession>(spec, c, options); });
+}
+
+void SessionController::OpenHead(const QString& head_path) {
+  const std::string p = head_path.toStdString();
+  const EngineOptions options = LiveOptions();
+  Open(tr("head %1").arg(head_path),
+       [p, options] { return OpenLiveHead(PlanLiveHead(p, "vision"), options); });
 }
 
 void SessionController::Open(const QString& description, Factory factory) {
@@ -89,6 +111,7 @@ void SessionController::Open(const QString& description, Factory factory) {
           AG_LOG(INFO) << "opened " << self->session_->Describe();
           emit self->sessionOpened(self->session_.get());
           emit self->manualChanged(false);
+          emit self->torqueChanged(self->session_->GetEngine().TorqueOn());
         },
         Qt::QueuedConnection);
   });
@@ -149,6 +172,24 @@ void SessionController::Home() {
   if (!session_ || !manual_target_) return;
   manual_target_ = session_->HomeJoints();
   session_->GetEngine().SetManualTarget(manual_target_);
+}
+
+void SessionController::SetTorque(bool on) {
+  if (!session_) return;
+  Engine& engine = session_->GetEngine();
+  engine.SetTorque(on);
+  if (on && engine.TorqueOn() && engine.Manual()) {
+    manual_target_ = engine.ManualTarget();  // where the head stood when the torque came on
+    emit manualChanged(true);
+  }
+  emit torqueChanged(engine.TorqueOn());
+}
+
+bool SessionController::ReconnectMotors() {
+  if (!session_) return false;
+  const bool ok = session_->GetEngine().ReconnectMotors();
+  emit torqueChanged(session_->GetEngine().TorqueOn());
+  return ok;
 }
 
 std::optional<SessionRunner::Mode> SessionController::Mode() const {

@@ -41,6 +41,9 @@ class SessionController : public QObject {
   void OpenScenario(const QString& path);
   void OpenRecording(const QString& dir);
   void OpenCameras(const OpenCvStereoSpec& spec, const QString& calibration_path);
+  // A live session on a head file (docs/devices.md): its cameras, motors, zoom and calibration,
+  // with gaze from the images.
+  void OpenHead(const QString& head_path);
   void Open(const QString& description, Factory factory);
   void Close();
 
@@ -52,6 +55,10 @@ class SessionController : public QObject {
   void SetManual(bool manual);
   void Jog(Joint joint, double delta_rad);
   void Home();
+  // Torque on or off (off frees the joints; on holds them where they stand, in manual control).
+  void SetTorque(bool on);
+  // After a motor fault: connect again; false when they are not back (the event log says why).
+  bool ReconnectMotors();
 
   Session* CurrentSession() const { return session_.get(); }
   bool Loading() const { return loading_; }
@@ -68,9 +75,11 @@ class SessionController : public QObject {
   void modeChanged(int mode);  // SessionRunner::Mode
   void runFailed(const QString& message);
   void manualChanged(bool manual);
+  void torqueChanged(bool on);
 
  private:
   void PollMode();
+  EngineOptions LiveOptions() const;  // the options with the skin chart for a live session
 
   CoreBridge* bridge_;
   EngineOptions options_;

@@ -12,8 +12,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
-#include "core/pipeline/camera_session.h"
-#include "core/pipeline/head_config.h"
+#include "core/pipeline/live_head.h"
 #include "core/sensors/recording.h"
 #include "core/util/file_io.h"
 
@@ -29,14 +28,6 @@ const char kLiveUsage[] =
     "  --gaze-source vision|none  gaze from the images (default) or none\n"
     "  --search stepping|fast the gaze-line search (default fast)\n";
 
-namespace {
-
-bool AllDigits(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos && s.size() < 6;
-}
-
-}  // namespace
-
 int LiveCommand(const std::vector<std::string>& args) {
   const CommandLine cl(args, {"head", "report", "duration", "record", "gaze-source", "search"},
                        {"overwrite"});
@@ -46,42 +37,17 @@ int LiveCommand(const std::vector<std::string>& args) {
   const double duration = cl.Number("duration", -1.0);
   if (cl.Has("duration") && !(duration > 0 && duration <= 1e6))
     throw std::invalid_argument("--duration needs 0 < S <= 1e6 seconds");
-  const HeadConfig head = LoadHeadConfig(*head_path);
   // Outputs are checked before anything opens: the head file and every file it names are inputs.
-  std::vector<std::string> inputs = {*head_path};
-  for (const auto* c : {&head.left, &head.right})
-    if (*c) inputs.push_back((*c)->device);
-  for (const std::string& p : {head.camera_calibration, head.kinematics_calibration})
-    if (!p.empty()) inputs.push_back(p);
-  CheckOutputPath(*report_path, "--report", inputs);
-  if (!head.left || !head.right)
-    throw std::invalid_argument(*head_path +
-                                ": a live session needs cameras.left and cameras.right");
-  OpenCvStereoSpec spec;
-  if (AllDigits(head.left->device) && AllDigits(head.right->device)) {
-    spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;
-    spec.left_device = std::stoi(head.left->device);
-    spec.right_device = std::stoi(head.right->device);
-  } else {
-    spec.kind = OpenCvStereoSpec::Kind::kTwoFiles;
-    spec.left_file = head.left->device;
-    spec.right_file = head.right->device;
-  }
-  spec.frame_rate_hz = head.left->fps;
-  spec.exposure_latency_s = head.left->latency_s;
+  const LiveHeadPlan plan =
+      PlanLiveHead(*head_path, cl.Value("gaze-source").value_or("vision"));
+  const HeadConfig& head = plan.head;
+  CheckOutputPath(*report_path, "--report", plan.inputs);
   EngineOptions engine;
   const std::string search = cl.Value("search").value_or("fast");
   if (search != "fast" && search != "stepping")
     throw std::invalid_argument("--search must be stepping or fast");
   engine.behaviour.search = search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   engine.behaviour.skin_chart_path = ResourceDir() + "/skin/skin_chart.yml";
-  LiveDevices devices;
-  devices.motors = head.motors;
-  devices.dynamixel = head.dynamixel;
-  devices.zoom = head.zoom;
-  devices.gaze_source = cl.Value("gaze-source").value_or("vision");
-  if (devices.gaze_source != "vision" && devices.gaze_source != "none")
-    throw std::invalid_argument("--gaze-source must be vision or none");
   std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record"))
     recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
@@ -91,7 +57,8 @@ int LiveCommand(const std::vector<std::string>& args) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  CameraSession session(spec, head.camera_calibration, engine, devices);
+  const std::unique_ptr<CameraSession> live = OpenLiveHead(plan, engine);
+  CameraSession& session = *live;
   if (recorder) session.GetEngine().SetRecorder(recorder.get());
   std::fprintf(stderr, "live session on %s: %s, motors %s, zoom %s\n", head.name.c_str(),
                session.Describe().c_str(), head.motors.driver.c_str(), head.zoom.driver.c_str());

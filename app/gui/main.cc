@@ -1,4 +1,4 @@
-// `activegaze [--scenario FILE] [--recording DIR] [--screenshot OUT.png] [--quit-after SECONDS]
+// `activegaze [--scenario FILE] [--recording DIR] [--head HEAD.yml] [--screenshot OUT.png] [--quit-after SECONDS]
 //  [--language xx] [--speed X] [--layer images|skin|motion] [--plot steady|attention]
 //  [--gaze-source simulated|vision]`: the operator GUI. With --scenario (or --recording) the run
 //  starts as soon as it is loaded;
@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
       "scenario", QCoreApplication::translate("main", "Run this scenario (JSON)."), "FILE");
   const QCommandLineOption recording(
       "recording", QCoreApplication::translate("main", "Replay this recording."), "DIR");
+  const QCommandLineOption head(
+      "head",
+      QCoreApplication::translate(
+          "main", "A live session on this head file (its cameras, motors and zoom)."),
+      "HEAD.yml");
   const QCommandLineOption screenshot(
       "screenshot", QCoreApplication::translate("main", "Save the window here before quitting."),
       "OUT.png");
@@ -78,7 +83,7 @@ int main(int argc, char** argv) {
           "Where a scenario's gaze comes from: simulated (the sensor) or vision (the images)."),
       "SOURCE", "simulated");
   parser.addOptions(
-      {scenario, recording, screenshot, quit_after, language, speed, layer, plot, gaze_source});
+      {scenario, recording, head, screenshot, quit_after, language, speed, layer, plot, gaze_source});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -136,7 +141,9 @@ int main(int argc, char** argv) {
   window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
   window.SetVisionGaze(parser.value(gaze_source) == "vision");
   window.show();
-  if (parser.isSet(recording)) {
+  if (parser.isSet(head)) {
+    window.OpenHead(QFileInfo(parser.value(head)).absoluteFilePath(), true);
+  } else if (parser.isSet(recording)) {
     window.OpenRecording(parser.value(recording), true);
   } else if (parser.isSet(scenario)) {
     window.OpenScenario(QFileInfo(parser.value(scenario)).absoluteFilePath(), true);

@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 #include "widgets/face_model_dialog.h"
+#include "widgets/device_dialog.h"
 
 #include <QActionGroup>
 #include <QCloseEvent>
@@ -17,6 +18,7 @@
 
 #include <cmath>
 
+#include "core/pipeline/head_config.h"
 #include "core/util/logging.h"
 
 namespace ag {
@@ -65,6 +67,11 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages, 
   BuildMenus();
   status_label_ = new QLabel;
   statusBar()->addWidget(status_label_, 1);
+  device_label_ = new QLabel;
+  device_label_->setObjectName("device_status");
+  statusBar()->addPermanentWidget(device_label_);
+  connect(&device_timer_, &QTimer::timeout, this, [this] { UpdateDeviceStatus(); });
+  device_timer_.start(250);
   run_progress_ = new QProgressBar;
   run_progress_->setMaximumWidth(260);
   run_progress_->setVisible(false);
@@ -98,6 +105,10 @@ void MainWindow::BuildActions() {
   open_recording_ = new QAction(this);
   open_cameras_ = new QAction(this);
   face_model_ = new QAction(this);
+  open_head_ = new QAction(this);
+  open_head_->setObjectName("open_head_action");
+  devices_ = new QAction(this);
+  devices_->setObjectName("devices_action");
   vision_gaze_ = new QAction(this);
   vision_gaze_->setCheckable(true);
   face_model_->setObjectName("face_model_action");
@@ -118,6 +129,13 @@ void MainWindow::BuildActions() {
     if (!dir.isEmpty()) OpenRecording(dir, false);
   });
   connect(open_cameras_, &QAction::triggered, this, [this] { ChooseCameras(); });
+  connect(open_head_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a head file"),
+                                                      resource_dir_ + "/heads",
+                                                      tr("Head files (*.yml *.yaml)"));
+    if (!path.isEmpty()) OpenHead(path, false);
+  });
+  connect(devices_, &QAction::triggered, this, [this] { OpenDeviceDialog(); });
   connect(face_model_, &QAction::triggered, this, [this] { OpenFaceModelDialog(); });
   connect(vision_gaze_, &QAction::toggled, this, [this](bool on) { SetVisionGaze(on); });
   connect(quit_, &QAction::triggered, this, &QWidget::close);
@@ -191,7 +209,9 @@ void MainWindow::BuildDocks() {
 
 void MainWindow::BuildMenus() {
   file_menu_ = menuBar()->addMenu(QString());
-  file_menu_->addActions({open_scenario_, open_recording_, open_cameras_});
+  file_menu_->addActions({open_scenario_, open_recording_, open_cameras_, open_head_});
+  file_menu_->addSeparator();
+  file_menu_->addAction(devices_);
   file_menu_->addSeparator();
   file_menu_->addAction(face_model_);
   file_menu_->addSeparator();
@@ -301,6 +321,12 @@ void MainWindow::Wire() {
   connect(motors_, &MotorPanel::jogRequested, &controller_, &SessionController::Jog);
   connect(motors_, &MotorPanel::homeRequested, &controller_, &SessionController::Home);
   connect(motors_, &MotorPanel::stopRequested, &controller_, &SessionController::Stop);
+  connect(motors_, &MotorPanel::torqueRequested, &controller_, &SessionController::SetTorque);
+  connect(&controller_, &SessionController::torqueChanged, motors_, &MotorPanel::SetTorque);
+  connect(motors_, &MotorPanel::reconnectRequested, this, [this] {
+    controller_.ReconnectMotors();
+    UpdateDeviceStatus();
+  });
   connect(parameters_, &ParameterPanel::optionsApplied, this, [this](const EngineOptions& o) {
     controller_.SetOptions(o);
     sigma_->SetThresholds(o.behaviour.steady);
@@ -313,6 +339,52 @@ void MainWindow::OpenScenario(const QString& path, bool play) {
   const int index = source_->findData(QFileInfo(path).absoluteFilePath());
   if (index >= 0) source_->setCurrentIndex(index);
   controller_.OpenScenario(path);
+}
+
+void MainWindow::OpenHead(const QString& path, bool play) {
+  play_when_loaded_ = play;
+  head_ports_.clear();
+  try {  // the ports for the device dialog; the session's own load reports any error
+    const HeadConfig head = LoadHeadConfig(path.toStdString());
+    for (const std::string& p : {head.motors.port, head.zoom.port})
+      if (!p.empty() && p != "emulated") head_ports_ << QString::fromStdString(p);
+  } catch (const std::exception&) {
+  }
+  controller_.OpenHead(path);
+}
+
+void MainWindow::OpenDeviceDialog() {
+  if (controller_.CurrentSession())
+    AG_LOG(INFO) << "device dialog: a session is open; its ports are busy until it is closed";
+  DeviceDialog dialog(head_ports_, this);
+  dialog.exec();
+}
+
+QString MainWindow::DeviceStatusText() const { return device_label_->text(); }
+
+void MainWindow::UpdateDeviceStatus() {
+  const Session* session = controller_.CurrentSession();
+  if (!session) {
+    device_label_->clear();
+    motors_->ShowMotorStatus(QString(), true);
+    return;
+  }
+  QStringList parts, details;
+  bool all_ok = true;
+  for (const DeviceState& d : session->Devices()) {
+    const QString role = d.role == "motors"  ? tr("motors")
+                         : d.role == "zoom"  ? tr("zoom")
+                                             : tr("cameras");
+    const QString state = d.ok() ? tr("ok") : QString::fromStdString(d.status);
+    parts << QStringLiteral("%1 %2").arg(role, state);
+    details << QStringLiteral("%1: %2 — %3").arg(role, QString::fromStdString(d.name), state);
+    all_ok &= d.ok();
+    if (d.role == "motors")
+      motors_->ShowMotorStatus(d.ok() ? QString() : QString::fromStdString(d.status), d.ok());
+  }
+  device_label_->setText(parts.join(QStringLiteral(" · ")));
+  device_label_->setToolTip(details.join('\n'));
+  device_label_->setStyleSheet(all_ok ? QString() : QStringLiteral("QLabel { color: #c62828; }"));
 }
 
 void MainWindow::SetVisionGaze(bool vision) {
@@ -463,6 +535,9 @@ void MainWindow::Retranslate() {
   open_recording_->setText(tr("Open recording..."));
   open_cameras_->setText(tr("Cameras..."));
   face_model_->setText(tr("Face model from this frame..."));
+  open_head_->setText(tr("Open head..."));
+  open_head_->setToolTip(tr("A live session on a real head: its cameras, motors and zoom"));
+  devices_->setText(tr("Devices..."));
   vision_gaze_->setText(tr("Gaze from the images"));
   vision_gaze_->setToolTip(
       tr("Track the face and measure the eye gaze in the images instead of using the simulated "

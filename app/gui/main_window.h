@@ -12,6 +12,7 @@
 #include <QProgressDialog>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTimer>
 
 #include <memory>
 
@@ -40,6 +41,14 @@ class MainWindow : public QMainWindow {
   // Opens a scenario file; with `play` it starts as soon as it is loaded.
   void OpenScenario(const QString& path, bool play);
   void OpenRecording(const QString& dir, bool play);
+  // A live session on a head file (its cameras, motors, zoom, calibration); with `play` it starts
+  // as soon as it is open (from the menu the operator presses Start).
+  void OpenHead(const QString& path, bool play);
+  // The device dialog (modal): the ports and cameras found, and a test for each.
+  void OpenDeviceDialog();
+  // The devices' state in the status bar: "motors: dynamixel:/dev/ttyUSB0 ok" and so on.
+  QString DeviceStatusText() const;
+  void UpdateDeviceStatus();
   // Gaze from the images (the face tracker) instead of the simulated gaze sensor; reopens the
   // scenario that is loaded.
   void SetVisionGaze(bool vision);
@@ -95,7 +104,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
   QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
-      *face_model_, *quit_, *reset_view_, *vision_gaze_;
+      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
   QComboBox* source_;
@@ -104,6 +113,9 @@ class MainWindow : public QMainWindow {
   QLabel* speed_label_;
   QLabel* state_label_;
   QLabel* status_label_;
+  QLabel* device_label_;  // the session's devices and their state
+  QTimer device_timer_;
+  QStringList head_ports_;  // the serial ports of the head file last opened
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run
   QProgressDialog* progress_ = nullptr;
   QString loading_what_;

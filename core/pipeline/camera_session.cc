@@ -5,7 +5,6 @@
 
 namespace ag {
 
-
 CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& calibration_path,
                              const EngineOptions& options, const LiveDevices& devices)
     : camera_(calibration_path.empty() ? DefaultZoomCamera()
@@ -63,20 +62,31 @@ RunReport CameraSession::Report() const {
     if (r.completed) e.t_search_s = r.t_found_s - r.t_steady_s;
     report.searches.push_back(e);
   }
-  if (dynamixel_) {
-    report.motors = "dynamixel:" + devices_.motors.port;
-    report.motor_status =
-        DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage());
-  } else {
-    report.motors = "none";
-  }
-  if (visca_) {
-    report.zoom = "visca:" + devices_.zoom.port;
-    report.zoom_status = DriverStatusText(visca_->Driver().Status(), visca_->Driver().StatusMessage());
-  } else {
-    report.zoom = "none";
+  for (const DeviceState& d : Devices()) {
+    if (d.role == "motors") report.motors = d.name, report.motor_status = d.status;
+    if (d.role == "zoom") report.zoom = d.name, report.zoom_status = d.status;
   }
   return report;
+}
+
+std::vector<DeviceState> CameraSession::Devices() const {
+  std::vector<DeviceState> d;
+  if (dynamixel_)
+    d.push_back({"motors", "dynamixel:" + devices_.motors.port,
+                 DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
+  else
+    d.push_back({"motors", "none", "ok"});
+  if (visca_)
+    d.push_back({"zoom", "visca:" + devices_.zoom.port,
+                 DriverStatusText(visca_->Driver().Status(), visca_->Driver().StatusMessage())});
+  else
+    d.push_back({"zoom", "none", "ok"});
+  const auto error = source_->Error();
+  d.push_back({"cameras", source_->Describe(),
+               !error                      ? "ok"
+               : engine_->SourceEnded() ? "ended: " + *error
+                                           : "disconnected: " + *error});
+  return d;
 }
 
 }  // namespace ag

@@ -58,6 +58,7 @@ class CameraSession : public Session {
   const ZoomCameraModel& Camera() const override { return camera_; }
   // The report so far: unscored (no ground truth), with the devices' status.
   RunReport Report() const;
+  std::vector<DeviceState> Devices() const override;
   std::optional<std::string> SourceError() const { return source_->Error(); }
 
  private:

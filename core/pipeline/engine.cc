@@ -228,6 +228,11 @@ void Engine::SetManualTarget(std::optional<JointState> target) {
   }
 }
 
+std::optional<JointState> Engine::ManualTarget() const {
+  std::lock_guard<std::mutex> lock(manual_mutex_);
+  return manual_target_;
+}
+
 bool Engine::Manual() const {
   std::lock_guard<std::mutex> lock(manual_mutex_);
   return manual_target_.has_value();

@@ -71,6 +71,7 @@ class Engine {
   // watchdog. nullopt hands the head back to the behaviour. Thread-safe.
   void SetManualTarget(std::optional<JointState> target);
   bool Manual() const;
+  std::optional<JointState> ManualTarget() const;
   // Stops the motors at once (the operator's stop button) and holds the head there in manual mode.
   void EmergencyStop();
 

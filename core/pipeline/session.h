@@ -9,6 +9,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
@@ -18,6 +19,14 @@ namespace ag {
 namespace sim {
 class World;
 }
+
+// One device of a session as a front end shows it (the GUI's status bar) and the report records it.
+struct DeviceState {
+  std::string role;    // "motors", "zoom", "cameras"
+  std::string name;    // "simulated", "none", "dynamixel:/dev/ttyUSB0", "visca:...", the cameras
+  std::string status;  // "ok", or "disconnected: WHY" / "fault: WHY" (DriverStatusText)
+  bool ok() const { return status == "ok"; }
+};
 
 class Session {
  public:
@@ -37,6 +46,9 @@ class Session {
   virtual const ZoomCameraModel& Camera() const = 0;
   // The joints the head homes to (the run's initial pose).
   virtual JointState HomeJoints() const { return JointState(); }
+  // The motors, the zoom and the cameras with their status now. Thread-safe (the drivers' status
+  // is read without waiting for a transaction in progress).
+  virtual std::vector<DeviceState> Devices() const { return {}; }
   // Simulator ground truth (the true objects, the person); nullptr for real data.
   virtual const sim::World* GroundTruth() const { return nullptr; }
 };

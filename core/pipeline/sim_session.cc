@@ -154,20 +154,30 @@ RunReport SimSession::Report() const {
   for (const auto& e : report.events) report.watchdog_holds += e.name == "watchdog_hold";
   report.safety_clamps = engine_->Safety().ClampedCommands();
   Summarise(world_, engine_->Searches(), &report);
-  if (dynamixel_) {
-    report.motors = "dynamixel:" + options_.motors.port;
-    report.motor_status =
-        DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage());
-  }
-  if (visca_) {
-    report.zoom = "visca:" + options_.zoom.port;
-    report.zoom_status =
-        DriverStatusText(visca_->Driver().Status(), visca_->Driver().StatusMessage());
+  for (const DeviceState& d : Devices()) {
+    if (d.role == "motors") report.motors = d.name, report.motor_status = d.status;
+    if (d.role == "zoom") report.zoom = d.name, report.zoom_status = d.status;
   }
   std::lock_guard<std::mutex> lock(attention_mutex_);
   report.attention = attention_->Report(report.events, pan_limits_);
   if (faces_) report.face = faces_->Report();
   return report;
+}
+
+std::vector<DeviceState> SimSession::Devices() const {
+  std::vector<DeviceState> d;
+  if (dynamixel_)
+    d.push_back({"motors", "dynamixel:" + options_.motors.port,
+                 DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
+  else
+    d.push_back({"motors", "simulated", "ok"});
+  if (visca_)
+    d.push_back({"zoom", "visca:" + options_.zoom.port,
+                 DriverStatusText(visca_->Driver().Status(), visca_->Driver().StatusMessage())});
+  else
+    d.push_back({"zoom", "simulated", "ok"});
+  d.push_back({"cameras", "simulator", "ok"});
+  return d;
 }
 
 }  // namespace ag

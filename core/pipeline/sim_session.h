@@ -49,6 +49,7 @@ class SimSession : public Session {
   RunReport Run();
   // The report of the run so far (after Advance calls).
   RunReport Report() const;
+  std::vector<DeviceState> Devices() const override;
 
   Engine& GetEngine() override { return *engine_; }
   std::string Describe() const override;

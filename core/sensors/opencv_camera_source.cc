@@ -68,12 +68,22 @@ OpenCvCameraSource::OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* cloc
   frame_rate_hz_ = std::isfinite(fps) && fps > 0 && fps < 1000 ? fps : spec_.frame_rate_hz;
 }
 
+void OpenCvCameraSource::SetError(const std::string& message) {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  error_ = message;
+}
+
+std::optional<std::string> OpenCvCameraSource::Error() const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  return error_;
+}
+
 std::optional<StereoFrame> OpenCvCameraSource::Grab() {
   StereoFrame f;
   cv::Mat a, b;
   if (spec_.kind == OpenCvStereoSpec::Kind::kSideBySide) {
     if (!left_.read(a) || a.empty()) {
-      error_ = description_ + ": stream ended or failed";
+      SetError(description_ + ": stream ended or failed");
       return std::nullopt;
     }
     THROW_CHECK_MSG(a.cols >= 2 && a.cols % 2 == 0,
@@ -84,11 +94,11 @@ std::optional<StereoFrame> OpenCvCameraSource::Grab() {
     // grab() both first, then retrieve(), to keep the two exposures as close as OpenCV allows.
     if (!left_.grab() || !right_.grab() || !left_.retrieve(a) || !right_.retrieve(b) || a.empty() ||
         b.empty()) {
-      error_ = description_ + ": stream ended or failed";
+      SetError(description_ + ": stream ended or failed");
       return std::nullopt;
     }
     if (a.size() != b.size()) {
-      error_ = description_ + ": left and right frames differ in size";
+      SetError(description_ + ": left and right frames differ in size");
       return std::nullopt;
     }
     f.left = a;
@@ -98,10 +108,10 @@ std::optional<StereoFrame> OpenCvCameraSource::Grab() {
     const double aspect = static_cast<double>(f.left.cols) / f.left.rows;
     const double want = static_cast<double>(spec_.output_width) / spec_.output_height;
     if (std::abs(aspect / want - 1.0) > 0.01) {
-      error_ = description_ + ": frames are " + std::to_string(f.left.cols) + "x" +
+      SetError(description_ + ": frames are " + std::to_string(f.left.cols) + "x" +
                std::to_string(f.left.rows) + ", the camera calibration is " +
                std::to_string(spec_.output_width) + "x" + std::to_string(spec_.output_height) +
-               " (another aspect ratio: calibrate at this resolution)";
+               " (another aspect ratio: calibrate at this resolution)");
       return std::nullopt;
     }
     cv::Mat l, r;

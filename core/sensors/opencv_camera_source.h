@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -43,7 +44,7 @@ class OpenCvCameraSource : public CameraSource {
   std::optional<StereoFrame> Grab() override;
   double FrameRateHz() const override { return frame_rate_hz_; }
   std::string Describe() const override { return description_; }
-  std::optional<std::string> Error() const override { return error_; }
+  std::optional<std::string> Error() const override;  // thread-safe
   // The joint angles at a time (the engine's EncoderHistory); when it has none, the motors are
   // read at the grab. Set before the first Grab.
   void SetJointsAt(std::function<std::optional<JointState>(double)> joints_at) {
@@ -61,6 +62,8 @@ class OpenCvCameraSource : public CameraSource {
   cv::VideoCapture left_, right_;
   double frame_rate_hz_ = 30.0;
   std::string description_;
+  void SetError(const std::string& message);
+  mutable std::mutex error_mutex_;
   std::optional<std::string> error_;
   std::uint64_t next_index_ = 0;
 };

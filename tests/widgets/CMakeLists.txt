@@ -6,7 +6,8 @@ function(ag_add_qtest name)
   add_executable(${target} ${name}.cc)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE ag_gui_window Qt5::Test)
-  target_compile_definitions(${target} PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+  target_compile_definitions(${target} PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}"
+                                               AG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
   add_test(NAME widgets/${name}
            COMMAND ${AG_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
@@ -17,6 +18,7 @@ ag_add_qtest(core_bridge_test)
 ag_add_qtest(views_test)
 ag_add_qtest(main_window_test)
 ag_add_qtest(face_model_dialog_test)
+ag_add_qtest(device_dialog_test)
 # Real-time runs: alone, so that other tests do not starve the engine or the event loop.
 set_tests_properties(widgets/main_window_test PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 

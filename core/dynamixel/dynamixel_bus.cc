@@ -56,6 +56,13 @@ std::map<std::uint8_t, Packet> DynamixelBus::ReceiveAll(const std::vector<std::u
   }
 }
 
+void DynamixelBus::SetReplyTimeout(double seconds) {
+  BusOptions o = options_;
+  o.reply_timeout_s = seconds;
+  THROW_CHECK_MSG(o.Check(), "reply timeout " << seconds << " s outside 0 to 5 s");
+  options_ = o;
+}
+
 BusResult DynamixelBus::Transact(const Packet& instruction, Packet* reply) {
   BusResult r;
   r.id = instruction.id;

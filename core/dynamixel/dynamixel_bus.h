@@ -59,6 +59,10 @@ class DynamixelBus {
   void SyncWrite(std::uint16_t address, const std::vector<std::uint8_t>& ids,
                  const std::vector<std::vector<std::uint8_t>>& data);
 
+  // The wait for each reply (BusOptions::reply_timeout_s), e.g. longer while connecting.
+  void SetReplyTimeout(double seconds);
+  double ReplyTimeout() const { return options_.reply_timeout_s; }
+
   const BusCounters& Counters() const { return counters_; }
   const std::string& LinkName() const { return link_name_; }
 

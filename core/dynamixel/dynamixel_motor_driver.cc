@@ -82,8 +82,22 @@ std::string DynamixelMotorDriver::JointOf(std::uint8_t id) const {
   return "unknown joint";
 }
 
+namespace {
+constexpr double kConnectReplyTimeoutS = 0.1;
+}  // namespace
+
 void DynamixelMotorDriver::Connect() {
   const std::string port = bus_.LinkName();
+  // Connecting waits longer for each reply than a control tick does: a USB adapter's latency
+  // timer (FTDI: 16 ms by default) or a loaded machine running an emulator can delay the first
+  // answers past the tick's timeout, and a connection that fails on that is a false alarm.
+  const double tick_timeout = bus_.ReplyTimeout();
+  bus_.SetReplyTimeout(std::max(tick_timeout, kConnectReplyTimeoutS));
+  struct Restore {
+    dxl::DynamixelBus& bus;
+    double timeout;
+    ~Restore() { bus.SetReplyTimeout(timeout); }
+  } restore{bus_, tick_timeout};
   auto check = [&](const dxl::BusResult& r, int i, const std::string& what) {
     if (r.ok()) return;
     throw std::runtime_error(std::string(JointName(kJoints[i])) + " (servo " +

@@ -4,6 +4,8 @@
 // Waits for each test's result by its signal (testFinished), never by time.
 #include <QSignalSpy>
 
+#include <cstdlib>
+
 #include "core/dynamixel/servo_emulator.h"
 #include "core/serial/pty_device.h"
 #include "core/util/clock.h"
@@ -52,6 +54,9 @@ class DeviceDialogTest : public QObject {
     r = ClickAndWait(dialog, dialog.ZoomButton());
     QVERIFY2(!r.isEmpty() && r[0].toBool(), qPrintable(dialog.ResultText()));
     QVERIFY(r[1].toString().contains("zoomed 1.00x -> 2.0x"));
+    // For the docs: AG_SCREENSHOT_DIR=DIR saves the dialog as a user sees it after both tests.
+    if (const char* dir = std::getenv("AG_SCREENSHOT_DIR"))
+      QVERIFY(dialog.grab().save(QString(dir) + "/device_dialog.png"));
     servos.Stop();
   }
 

@@ -31,6 +31,20 @@ TEST(DeviceProbeTest, PingsTheServosOnAPseudoTerminal) {
   EXPECT_TRUE(Contains(r.message, "4 of 4 servos answered on " + pty.SlavePath())) << r.message;
 }
 
+TEST(DeviceProbeTest, TheServosAnswerEveryClientInTurn) {
+  // A device outlives its clients: a second program opening the port after the first closed it
+  // (the pty's slave side closed and opened again) finds the servos as the first did.
+  PtyDevice pty;
+  RealTimeClock clock;
+  dxl::ServoEmulator servos({1, 2, 3, 4}, &clock);
+  servos.Start(&pty);
+  for (int client = 0; client < 3; ++client) {
+    const ProbeResult r = PingServos(pty.SlavePath(), 1000000, {1, 2, 3, 4});
+    EXPECT_TRUE(r.ok) << "client " << client << ": " << r.message;
+  }
+  servos.Stop();
+}
+
 TEST(DeviceProbeTest, AMissingServoIsNamedAndTheOthersStillAnswer) {
   PtyDevice pty;
   RealTimeClock clock;

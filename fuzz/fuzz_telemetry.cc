@@ -1,5 +1,5 @@
 // telemetry.csv (core/sensors/recording.h): header, CSV cells, strict numbers, ordering and the
-// frame-rate checks. Accepted rows must satisfy what ParseTelemetry documents.
+// gap and frame-rate checks. Accepted rows must satisfy what ParseTelemetry documents.
 #include <cmath>
 
 #include "core/sensors/recording.h"
@@ -18,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       AG_FUZZ_ASSERT(r.t_s >= 0 && r.t_s <= 1e7 && r.zoom >= 0.5 && r.zoom <= 100.0,
                      std::to_string(i));
       AG_FUZZ_ASSERT(i == 0 || (r.frame > rows[i - 1].frame && r.t_s > rows[i - 1].t_s),
+                     std::to_string(i));
+      AG_FUZZ_ASSERT(r.t_s - (i == 0 ? 0.0 : rows[i - 1].t_s) <= ag::kMaxTelemetryGapS,
                      std::to_string(i));
     }
     const double hz = ag::TelemetryFrameRateHz(rows);

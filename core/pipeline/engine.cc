@@ -284,9 +284,10 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
   const double tick = 1.0 / options_.control_rate_hz;
   const double frame_period = 1.0 / source_->FrameRateHz();
   // Two exact schedules, merged: control ticks at n / rate and frames at k / frame rate (integer
-  // counts, so neither drifts over long runs); on a tie the frame goes first. A call resumes where
-  // the previous one stopped, so a run advanced in pieces (the GUI's play, pause and step) is the
-  // same as one call. Events run in [now, until_s); the clock ends at until_s.
+  // counts, so neither drifts over long runs), or at the times the source gives (a recording of a
+  // live session, whose frames came irregularly); on a tie the frame goes first. A call resumes
+  // where the previous one stopped, so a run advanced in pieces (the GUI's play, pause and step)
+  // is the same as one call. Events run in [now, until_s); the clock ends at until_s.
   if (next_tick_ < 0) {
     next_tick_ = static_cast<long>(std::ceil(clock->NowSeconds() / tick - 1e-9));
     next_frame_ = static_cast<long>(std::ceil(clock->NowSeconds() / frame_period - 1e-9));
@@ -295,7 +296,17 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
   long& k = next_frame_;
   try {
     while (!interrupted_.load()) {
-      const double t_tick = n * tick, t_frame = k * frame_period;
+      const std::optional<double> timed = source_->NextFrameTime();
+      const double t_tick = n * tick, t_frame = timed ? *timed : k * frame_period;
+      if (timed) {
+        // The clock never runs back: a source's times must increase, and a first call must not
+        // start after its first frame (a few ns of slack for the clock's rounding of until_s).
+        THROW_CHECK_MSG(std::isfinite(t_frame) && (!last_frame_s_ || t_frame > *last_frame_s_) &&
+                            t_frame >= clock->NowSeconds() - 1e-6,
+                        source_->Describe() << ": a frame at " << t_frame
+                                            << " s, not after the previous frame and the clock ("
+                                            << clock->NowSeconds() << " s)");
+      }
       if (std::min(t_tick, t_frame) >= until_s - 1e-9) {  // [now, until): until is the next call's
         if (std::isfinite(until_s)) clock->AdvanceTo(std::max(clock->NowSeconds(), until_s));
         break;
@@ -303,6 +314,7 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
       if (t_frame <= t_tick + 1e-12) {
         clock->AdvanceTo(t_frame);
         ++k;
+        if (timed) last_frame_s_ = t_frame;
         auto frame = TimedGrab();
         if (!frame) {
           source_ended_ = true;

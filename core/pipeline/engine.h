@@ -52,7 +52,8 @@ class Engine {
 
   // Stepped mode: every tick and frame in [now, until_s), then the clock stands at until_s; or
   // until the source ends, or stop_when() says so (checked after every frame). Calls resume where
-  // the previous one stopped.
+  // the previous one stopped. Frames come at the source's fixed rate, or at the times its
+  // NextFrameTime() gives (a recording's, each frame at its own time).
   void RunStepped(VirtualClock* clock, double until_s, const std::function<bool()>& stop_when = {});
   // Ends a RunStepped call in progress at its next tick or frame, and every later one at once:
   // for a front end closing a run, so that closing never waits for the rest of a long step.
@@ -140,6 +141,7 @@ class Engine {
   double last_tick_s_ = -1.0;
   long next_tick_ = -1;  // stepped mode: the next control tick and frame to run
   long next_frame_ = 0;
+  std::optional<double> last_frame_s_;  // stepped mode: the last timed frame (NextFrameTime)
   mutable std::mutex manual_mutex_;
   std::optional<JointState> manual_target_;  // stepped mode: the next tick to run
   std::atomic<bool> source_ended_{false};

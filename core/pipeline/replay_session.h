@@ -1,7 +1,8 @@
 // A recording (activegaze-cli run --record DIR) fed back through the engine as a stepped session:
-// frames, joint states and gaze samples as recorded, the head held (nothing moves on a replay).
-// With the recording's scenario.json beside it, the scenario's camera, kinematics and world give
-// the geometry and the ground truth for scoring.
+// frames, joint states and gaze samples as recorded, each frame at its recorded time, the head
+// held (nothing moves on a replay). With the recording's scenario.json beside it, the scenario's
+// camera, kinematics and world give the geometry and the ground truth for scoring; without it (a
+// live session's recording) the default camera and kinematics, and the report is unscored.
 #pragma once
 
 #include <memory>

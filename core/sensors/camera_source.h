@@ -30,6 +30,11 @@ class CameraSource {
   // one is available. nullopt when the source has ended or failed (Error() says why).
   virtual std::optional<StereoFrame> Grab() = 0;
   virtual double FrameRateHz() const = 0;
+  // When the next frame was exposed, on the engine's clock, for a source that knows it before
+  // grabbing (a recording of a live session, whose frames came at irregular times); nullopt: the
+  // stepped engine takes frames at k / FrameRateHz(). A source that gives times gives them for
+  // every frame and strictly increasing, and after its last frame the time its end is noticed.
+  virtual std::optional<double> NextFrameTime() const { return std::nullopt; }
   virtual std::string Describe() const = 0;
   virtual std::optional<std::string> Error() const { return std::nullopt; }
 };

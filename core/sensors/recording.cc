@@ -236,6 +236,13 @@ std::vector<TelemetryRow> ParseTelemetry(const std::string& text, const std::str
     THROW_CHECK_MSG(r.t_s >= 0 && r.t_s <= 1e7, where << ": time " << r.t_s
                                                       << " s outside 0 to 1e7 s");
     THROW_CHECK_MSG(rows.empty() || r.t_s > rows.back().t_s, where << ": times must increase");
+    // The bound beside kMaxTelemetryGapS says why: a replay steps the control loop through a gap.
+    const double gap = r.t_s - (rows.empty() ? 0.0 : rows.back().t_s);
+    THROW_CHECK_MSG(gap <= kMaxTelemetryGapS,
+                    where << ": frame " << r.frame << " comes " << gap << " s after "
+                          << (rows.empty() ? "the start" : "the previous frame")
+                          << "; a recording's frames are at most " << kMaxTelemetryGapS
+                          << " s apart (a camera silent that long has failed)");
     double joint_deg[4];
     for (int j = 0; j < 4; ++j) {
       joint_deg[j] = ParseNumber(cells[2 + j], where);
@@ -253,15 +260,7 @@ std::vector<TelemetryRow> ParseTelemetry(const std::string& text, const std::str
   if (rows.size() > 1) {
     const double period = 1.0 / TelemetryFrameRateHz(rows);
     THROW_CHECK_MSG(period >= 1e-3 && period <= 10.0,
-                    origin << ": frame period " << period << " s outside 1 ms to 10 s");
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-      const double gap = rows[i].t_s - rows[i - 1].t_s;
-      THROW_CHECK_MSG(gap <= 1.5 * period && gap >= 0.5 * period,
-                      origin << ": frame " << rows[i].frame << ": the time jumps by " << gap
-                             << " s (the median frame period is " << period
-                             << " s); the replay plays frames at a fixed rate and would "
-                                "misplace every later frame");
-    }
+                    origin << ": median frame period " << period << " s outside 1 ms to 10 s");
   }
   return rows;
 }
@@ -280,6 +279,10 @@ RecordingSource::RecordingSource(const std::string& dir, cv::Size image_size)
   rows_ = ParseTelemetry(
       ReadWholeFile(path, "not a recording (telemetry.csv missing or unreadable)"), path);
   frame_rate_hz_ = TelemetryFrameRateHz(rows_);
+}
+
+std::optional<double> RecordingSource::NextFrameTime() const {
+  return next_ < rows_.size() ? rows_[next_].t_s : EndTimeS();
 }
 
 std::optional<StereoFrame> RecordingSource::Grab() {

@@ -87,12 +87,12 @@ head -c -20 "$tmp/rec/telemetry.csv" > "$tmp/cut/telemetry.csv"
 out=$("$cli" replay "$tmp/cut" 2>&1) || fail "a cut-off recording did not replay: $out"
 echo "$out" | grep -q "incomplete" || fail "no warning about the cut-off row: $out"
 echo "$out" | grep -q "replayed 29 frames" || fail "expected 29 frames: $out"
-# A huge last timestamp (it made replay run for ever).
+# A huge last timestamp (it made replay run for ever): beyond the bound on a gap between frames.
 cp -r "$tmp/rec" "$tmp/late"
 last=$(tail -1 "$tmp/rec/telemetry.csv")
 sed -i '$d' "$tmp/late/telemetry.csv"
 echo "$last" | awk -F, 'BEGIN{OFS=","} {$2="9999999"; print}' >> "$tmp/late/telemetry.csv"
-expect_error "the time jumps" "$cli" replay "$tmp/late"
+expect_error "after the previous frame; a recording's frames are at most 60 s apart" "$cli" replay "$tmp/late"
 # Hex and junk in numbers.
 cp -r "$tmp/rec" "$tmp/hex"
 sed -i '3s/^\([0-9]*\),\([^,]*\),[^,]*,/\1,\2,0x10,/' "$tmp/hex/telemetry.csv"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +115,70 @@ TEST(RecordingTest, BadRecordingsAreClearErrors) {
   ASSERT_TRUE(missing_images.Error());
   EXPECT_NE(missing_images.Error()->find("frame 0"), std::string::npos);
   EXPECT_THROW(ReadRecordedGaze(dir), CheckError);  // no gaze.csv
+}
+
+const char kRequiredHeader[] =
+    "frame,t_s,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom\n";
+
+TEST(RecordingTest, IrregularFrameTimesAreKeptAndGivenBeforeEachGrab) {
+  // A live session's frames: the vision takes what it can, so the times are irregular and the
+  // frame numbers have gaps.
+  const std::string dir = FreshDir("irregular");
+  const std::vector<double> times = {0.1, 0.13, 0.31, 0.35, 0.9};
+  {
+    RecordingWriter w(dir);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      StereoFrame f = Frame(3 * i);
+      f.t_s = times[i];
+      w.WriteFrame(f, {"Attend"});
+    }
+  }
+  RecordingSource src(dir);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    ASSERT_TRUE(src.NextFrameTime());
+    EXPECT_DOUBLE_EQ(*src.NextFrameTime(), times[i]);  // known before the grab
+    const auto f = src.Grab();
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->index, 3 * i);
+    EXPECT_DOUBLE_EQ(f->t_s, times[i]);
+  }
+  // Gaps 0.03, 0.18, 0.04, 0.55: the median is 0.18 s; the end comes that long after the last.
+  EXPECT_NEAR(src.FrameRateHz(), 1.0 / 0.18, 1e-9);
+  EXPECT_NEAR(src.EndTimeS(), 0.9 + 0.18, 1e-12);
+  ASSERT_TRUE(src.NextFrameTime());
+  EXPECT_DOUBLE_EQ(*src.NextFrameTime(), src.EndTimeS());
+  EXPECT_FALSE(src.Grab());
+  EXPECT_FALSE(src.Error());
+}
+
+TEST(RecordingTest, FrameTimesMustIncreaseWithinTheGapBound) {
+  const auto message = [](const std::string& rows) -> std::string {
+    try {
+      ParseTelemetry(kRequiredHeader + rows, "t.csv");
+    } catch (const CheckError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  // Irregular but bounded: accepted, every row as written.
+  const auto rows =
+      ParseTelemetry(std::string(kRequiredHeader) +
+                         "0,0.5,0,0,0,0,1\n4,0.62,0,0,0,0,1\n5,0.7,0,0,0,0,1\n9,0.95,0,0,0,0,1\n"
+                         "10,59.6,0,0,0,0,1\n",
+                     "t.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[1].frame, 4u);
+  EXPECT_DOUBLE_EQ(rows[4].t_s, 59.6);
+  EXPECT_NE(message("0,0.5,0,0,0,0,1\n1,0.5,0,0,0,0,1\n").find("line 3: times must increase"),
+            std::string::npos);
+  // A gap beyond kMaxTelemetryGapS (the corrupt time that made a replay run for ever).
+  const std::string late = message("0,0,0,0,0,0,1\n1,0.03,0,0,0,0,1\n2,9999999,0,0,0,0,1\n");
+  EXPECT_NE(late.find("line 4: frame 2 comes 1e+07 s after the previous frame"), std::string::npos)
+      << late;
+  EXPECT_EQ(message("0,0,0,0,0,0,1\n1,0.25,0,0,0,0,1\n2,0.5,0,0,0,0,1\n3,60.5,0,0,0,0,1\n"),
+            "accepted");  // the bound itself
+  const std::string first = message("0,60.5,0,0,0,0,1\n1,60.6,0,0,0,0,1\n");
+  EXPECT_NE(first.find("line 2: frame 0 comes 60.5 s after the start"), std::string::npos) << first;
 }
 
 }  // namespace

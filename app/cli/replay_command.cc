@@ -38,9 +38,15 @@ int ReplayCommand(const std::vector<std::string>& args) {
   ReplaySession session(dir, FaceTexturePath(), options);
   const RunReport report = session.Run();
   if (report_path) ReplaceTextFile(*report_path, ReportToJson(report) + "\n", "report");
-  std::fprintf(stderr, "replayed %llu frames of %s: %zu searches, success %.2f\n",
-               static_cast<unsigned long long>(report.frames), dir.c_str(), report.searches.size(),
-               report.success_rate);
+  if (report.scored) {
+    std::fprintf(stderr, "replayed %llu frames of %s: %zu searches, success %.2f\n",
+                 static_cast<unsigned long long>(report.frames), dir.c_str(),
+                 report.searches.size(), report.success_rate);
+  } else {
+    std::fprintf(stderr, "replayed %llu frames of %s: %zu searches, not scored (no ground truth)\n",
+                 static_cast<unsigned long long>(report.frames), dir.c_str(),
+                 report.searches.size());
+  }
   return 0;
 }
 

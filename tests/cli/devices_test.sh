@@ -81,6 +81,27 @@ grep -q '"scored": false' "$tmp/live.json" || fail "a live report must be unscor
 frames=$(grep -o '"frames": [0-9]*' "$tmp/live.json" | grep -o '[0-9]*$')
 [ "$frames" -gt 0 ] || fail "live: no frames"
 [ "$(wc -l < "$tmp/live-rec/telemetry.csv")" -gt "$frames" ] || fail "live: the recording lacks rows"
+# The live recording replays: the vision is slower than the video, so its frames came at
+# irregular times, and the replay plays each at its recorded time (no scenario.json: unscored).
+rows=$(($(wc -l < "$tmp/live-rec/telemetry.csv") - 1))
+awk -F, 'NR > 2 { g = $2 - t; if (g > max) max = g; if (min == "" || g < min) min = g }
+         NR > 1 { t = $2 } END { printf "live recording: gaps %.3f to %.3f s\n", min, max }' \
+  "$tmp/live-rec/telemetry.csv" >> "$tmp/live.log"
+"$cli" replay "$tmp/live-rec" --report "$tmp/live-replay.json" 2> "$tmp/live-replay.log" \
+  || fail "the live recording did not replay: $(tail -5 "$tmp/live-replay.log")"
+grep -q '"mode": "replay"' "$tmp/live-replay.json" || fail "not a replay report"
+grep -q '"scored": false' "$tmp/live-replay.json" || fail "the replay of a live session must be unscored"
+grep -q '"success_rate": null' "$tmp/live-replay.json" || fail "success_rate is not null without truth"
+replayed=$(grep -o '"frames": [0-9]*' "$tmp/live-replay.json" | grep -o '[0-9]*$')
+[ "$replayed" -eq "$rows" ] || fail "replayed $replayed of the $rows recorded frames"
+grep -q "replayed $rows frames of $tmp/live-rec: .* not scored" "$tmp/live-replay.log" \
+  || fail "the replay did not say it is unscored: $(cat "$tmp/live-replay.log")"
+# Each frame at its own time: the replay's clock ends after the last recorded frame (a replay at
+# the median rate would end at rows / rate, before it when the vision dropped frames).
+last_t=$(tail -1 "$tmp/live-rec/telemetry.csv" | cut -d, -f2)
+sim_s=$(grep -o '"sim_s": [0-9.e+-]*' "$tmp/live-replay.json" | grep -o '[0-9.e+-]*$')
+awk -v s="$sim_s" -v t="$last_t" 'BEGIN { exit !(s > t) }' \
+  || fail "the replay ended at $sim_s s, the last frame was recorded at $last_t s"
 sed -e '/^cameras:/,/^  right:/d' "$tmp/head.yml" > "$tmp/nocam-head.yml"
 expect_error "needs cameras.left and cameras.right" "$cli" live --head "$tmp/nocam-head.yml" \
   --duration 1 --report "$tmp/x.json"

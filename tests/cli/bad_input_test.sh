@@ -92,7 +92,8 @@ cp -r "$tmp/rec" "$tmp/late"
 last=$(tail -1 "$tmp/rec/telemetry.csv")
 sed -i '$d' "$tmp/late/telemetry.csv"
 echo "$last" | awk -F, 'BEGIN{OFS=","} {$2="9999999"; print}' >> "$tmp/late/telemetry.csv"
-expect_error "after the previous frame; a recording's frames are at most 60 s apart" "$cli" replay "$tmp/late"
+expect_error "line 31: frame 29 comes 1e+07 s after the previous frame; a recording's frames are at most 60 s apart" \
+  "$cli" replay "$tmp/late"
 # Hex and junk in numbers.
 cp -r "$tmp/rec" "$tmp/hex"
 sed -i '3s/^\([0-9]*\),\([^,]*\),[^,]*,/\1,\2,0x10,/' "$tmp/hex/telemetry.csv"

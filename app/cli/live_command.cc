@@ -82,7 +82,12 @@ int LiveCommand(const std::vector<std::string>& args) {
                report.motor_status.c_str(), report.zoom_status.c_str());
   if (const auto error = session.SourceError(); error && !session.GetEngine().SourceEnded())
     std::fprintf(stderr, "cameras: %s\n", error->c_str());
-  return report.motor_status == "ok" && report.zoom_status == "ok" ? 0 : 1;
+  if (report.camera_status.rfind("disconnected", 0) == 0)
+    std::fprintf(stderr, "cameras: %s\n", report.camera_status.c_str());
+  return report.motor_status == "ok" && report.zoom_status == "ok" &&
+                 report.camera_status.rfind("disconnected", 0) != 0
+             ? 0
+             : 1;
 }
 
 }  // namespace ag::cli

@@ -65,6 +65,7 @@ RunReport CameraSession::Report() const {
   for (const DeviceState& d : Devices()) {
     if (d.role == "motors") report.motors = d.name, report.motor_status = d.status;
     if (d.role == "zoom") report.zoom = d.name, report.zoom_status = d.status;
+    if (d.role == "cameras") report.cameras = d.name, report.camera_status = d.status;
   }
   return report;
 }
@@ -83,9 +84,9 @@ std::vector<DeviceState> CameraSession::Devices() const {
     d.push_back({"zoom", "none", "ok"});
   const auto error = source_->Error();
   d.push_back({"cameras", source_->Describe(),
-               !error                      ? "ok"
-               : engine_->SourceEnded() ? "ended: " + *error
-                                           : "disconnected: " + *error});
+               !error              ? "ok"
+               : source_->Live() ? "disconnected: " + *error
+                                 : "ended: " + *error});
   return d;
 }
 

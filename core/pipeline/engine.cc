@@ -42,7 +42,7 @@ class Engine::CaptureWorker : public Worker {
       next += period;
       auto frame = e_->TimedGrab();
       if (!frame) {
-        e_->source_ended_ = true;
+        e_->SourceStopped();
         e_->frame_queue_.Close();
         return;
       }
@@ -119,6 +119,16 @@ Engine::Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
 }
 
 Engine::~Engine() { Stop(); }
+
+void Engine::SourceStopped() {
+  if (source_->Live()) {
+    const std::string why = source_->Error().value_or(source_->Describe() + ": no more frames");
+    AG_LOG(ERROR) << "cameras lost: " << why << "; the head holds where it is";
+    std::lock_guard<std::mutex> lock(behaviour_mutex_);
+    behaviour_.AddEvent(clock_->NowSeconds(), "cameras_lost", why);
+  }
+  source_ended_ = true;
+}
 
 void Engine::Fail(const std::string& message) {
   AG_LOG(ERROR) << "engine error: " << message << "; stopping the motors";
@@ -348,7 +358,7 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
         if (timed) last_frame_s_ = t_frame;
         auto frame = TimedGrab();
         if (!frame) {
-          source_ended_ = true;
+          SourceStopped();
           break;
         }
         ProcessFrame(*frame);

@@ -122,6 +122,9 @@ class Engine {
   void ProcessFrame(const StereoFrame& frame);
   void ControlTick(double t_s);
   void Fail(const std::string& message);
+  // The source gave no frame: the run's frames end. A live camera's end is a fault, logged as
+  // cameras_lost with the source's error; the control loop goes on and its watchdog holds the head.
+  void SourceStopped();
 
   HeadKinematics kinematics_;
   ZoomCameraModel camera_;

@@ -69,6 +69,7 @@ RunReport ReplaySession::Report() const {
   report.search = SearchMethodName(options_.behaviour.search);
   report.gaze_source = gaze_->Name();
   report.mode = "replay";
+  report.cameras = "recording " + dir_;
   report.frames = engine_->Frames();
   report.sim_s = clock_.NowSeconds();
   report.events = engine_->Events();

@@ -71,6 +71,8 @@ std::string ReportToJson(const RunReport& r) {
   j["motor_status"] = r.motor_status;
   j["zoom"] = r.zoom;
   j["zoom_status"] = r.zoom_status;
+  j["cameras"] = r.cameras;
+  j["camera_status"] = r.camera_status;
   j["mode"] = r.mode;
   j["frames"] = r.frames;
   j["wall_s"] = r.wall_s;

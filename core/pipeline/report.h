@@ -31,6 +31,9 @@ struct RunReport {
   std::string motor_status = "ok";   // the motor driver's status at the end, with its last error
   std::string zoom = "simulated";    // "simulated" or "visca:PORT"
   std::string zoom_status = "ok";
+  std::string cameras = "simulator";  // the cameras (a live session's devices or videos)
+  // "ok", "ended: ..." (a video's end), "disconnected: ..." (a camera unplugged or failed)
+  std::string camera_status = "ok";
   std::uint64_t frames = 0;
   double wall_s = 0.0, sim_s = 0.0;
   std::vector<EngineEvent> events;

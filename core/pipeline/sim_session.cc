@@ -157,6 +157,7 @@ RunReport SimSession::Report() const {
   for (const DeviceState& d : Devices()) {
     if (d.role == "motors") report.motors = d.name, report.motor_status = d.status;
     if (d.role == "zoom") report.zoom = d.name, report.zoom_status = d.status;
+    if (d.role == "cameras") report.cameras = d.name, report.camera_status = d.status;
   }
   std::lock_guard<std::mutex> lock(attention_mutex_);
   report.attention = attention_->Report(report.events, pan_limits_);

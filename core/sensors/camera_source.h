@@ -37,6 +37,9 @@ class CameraSource {
   virtual std::optional<double> NextFrameTime() const { return std::nullopt; }
   virtual std::string Describe() const = 0;
   virtual std::optional<std::string> Error() const { return std::nullopt; }
+  // A camera device (not a file, a recording or the simulator): its end is a fault (unplugged or
+  // failed), which the engine logs as cameras_lost.
+  virtual bool Live() const { return false; }
 };
 
 }  // namespace ag

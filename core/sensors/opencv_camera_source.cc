@@ -64,6 +64,22 @@ OpenCvCameraSource::OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* cloc
       break;
     }
   }
+  const auto is_device = [](const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::status(path, ec).type() == std::filesystem::file_type::character;
+  };
+  switch (spec_.kind) {
+    case OpenCvStereoSpec::Kind::kTwoDevices:
+      live_ = true;
+      break;
+    case OpenCvStereoSpec::Kind::kTwoFiles:
+      live_ = is_device(spec_.left_file) || is_device(spec_.right_file);
+      break;
+    case OpenCvStereoSpec::Kind::kSideBySide:
+      live_ = spec_.left_file.find_first_not_of("0123456789") == std::string::npos ||
+              is_device(spec_.left_file);
+      break;
+  }
   const double fps = left_.get(cv::CAP_PROP_FPS);
   frame_rate_hz_ = std::isfinite(fps) && fps > 0 && fps < 1000 ? fps : spec_.frame_rate_hz;
 }
@@ -83,7 +99,8 @@ std::optional<StereoFrame> OpenCvCameraSource::Grab() {
   cv::Mat a, b;
   if (spec_.kind == OpenCvStereoSpec::Kind::kSideBySide) {
     if (!left_.read(a) || a.empty()) {
-      SetError(description_ + ": stream ended or failed");
+      SetError(description_ + (live_ ? ": no frame: the camera was unplugged or failed"
+                                     : ": stream ended or failed"));
       return std::nullopt;
     }
     THROW_CHECK_MSG(a.cols >= 2 && a.cols % 2 == 0,
@@ -94,7 +111,8 @@ std::optional<StereoFrame> OpenCvCameraSource::Grab() {
     // grab() both first, then retrieve(), to keep the two exposures as close as OpenCV allows.
     if (!left_.grab() || !right_.grab() || !left_.retrieve(a) || !right_.retrieve(b) || a.empty() ||
         b.empty()) {
-      SetError(description_ + ": stream ended or failed");
+      SetError(description_ + (live_ ? ": no frame: a camera was unplugged or failed"
+                                     : ": stream ended or failed"));
       return std::nullopt;
     }
     if (a.size() != b.size()) {

@@ -45,6 +45,7 @@ class OpenCvCameraSource : public CameraSource {
   double FrameRateHz() const override { return frame_rate_hz_; }
   std::string Describe() const override { return description_; }
   std::optional<std::string> Error() const override;  // thread-safe
+  bool Live() const override { return live_; }
   // The joint angles at a time (the engine's EncoderHistory); when it has none, the motors are
   // read at the grab. Set before the first Grab.
   void SetJointsAt(std::function<std::optional<JointState>(double)> joints_at) {
@@ -61,6 +62,7 @@ class OpenCvCameraSource : public CameraSource {
   double fixed_zoom_;
   cv::VideoCapture left_, right_;
   double frame_rate_hz_ = 30.0;
+  bool live_ = false;  // camera devices (an index or a device node), not video files
   std::string description_;
   void SetError(const std::string& message);
   mutable std::mutex error_mutex_;

@@ -233,5 +233,89 @@ TEST(EngineModesTest, ARecordingReplaysToTheSameSearchResult) {
   EXPECT_EQ(replay.Report().scenario, "look_at_cup");  // scored against the recording's scenario
 }
 
+// A camera unplugged mid-run: frames, then none, with the error a device gives.
+class UnpluggedCamera : public CameraSource {
+ public:
+  UnpluggedCamera(CameraSource* inner, int frames) : inner_(inner), frames_(frames) {}
+  std::optional<StereoFrame> Grab() override {
+    if (count_++ >= frames_) {
+      unplugged_ = true;
+      return std::nullopt;
+    }
+    return inner_->Grab();
+  }
+  double FrameRateHz() const override { return inner_->FrameRateHz(); }
+  std::string Describe() const override { return "cameras 0 and 1"; }
+  std::optional<std::string> Error() const override {
+    if (!unplugged_) return std::nullopt;
+    return std::string("cameras 0 and 1: no frame: a camera was unplugged or failed");
+  }
+  bool Live() const override { return true; }
+
+ private:
+  CameraSource* inner_;
+  int frames_, count_ = 0;
+  std::atomic<bool> unplugged_{false};
+};
+
+TEST(EngineModesTest, ACameraUnpluggedMidRunIsNamedTheHeadHoldsAndTheRecordingKeepsItsFrames) {
+  Logger::Instance().SetStderrEnabled(false);
+  const std::string dir = ::testing::TempDir() + "/ag_engine_unplugged";
+  std::filesystem::remove_all(dir);
+  const sim::Scenario s =
+      sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/walk_3kmh.json");
+  const sim::World world(s, kFace);
+  const HeadKinematics kin = sim::ScenarioKinematics(s);
+  const ZoomCameraModel camera = sim::ScenarioCamera(s);
+  RealTimeClock clock;
+  SimulatedMotorDriver motors(kin, MotorLimits(), &clock, sim::InitialJoints(world, kin));
+  SimulatedZoomDriver zoom(1.0, 9.5, &clock);
+  sim::SimCameraSource sim_source(world, kin, camera, &motors, &zoom, &clock);
+  UnpluggedCamera source(&sim_source, 45);
+  SimulatedGazeSource gaze(world);
+  std::uint64_t frames = 0;
+  std::vector<EngineEvent> events;
+  {
+    RecordingWriter writer(dir);
+    Engine engine(kin, camera, &source, &motors, &gaze, &clock, EngineOptions());
+    engine.SetRecorder(&writer);
+    engine.Start();
+    const auto guard = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    const auto seen = [&](const std::string& name) {
+      for (const auto& e : engine.Events())
+        if (e.name == name) return true;
+      return false;
+    };
+    // By events: the loss, then the watchdog's hold (the control loop goes on without frames).
+    while (!(seen("cameras_lost") && engine.SourceEnded()) &&
+           std::chrono::steady_clock::now() < guard)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const std::uint64_t ticks = engine.ControlTicks();
+    while (engine.ControlTicks() < ticks + 50 && std::chrono::steady_clock::now() < guard)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    EXPECT_GE(engine.ControlTicks(), ticks + 50) << "the control loop stopped with the cameras";
+    engine.Stop();
+    frames = engine.Frames();
+    events = engine.Events();
+  }
+  Logger::Instance().SetStderrEnabled(true);
+  std::size_t lost = events.size(), hold = events.size();
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (events[i].name == "cameras_lost" && lost == events.size()) {
+      lost = i;
+      EXPECT_EQ(events[i].detail, "cameras 0 and 1: no frame: a camera was unplugged or failed");
+    }
+    if (events[i].name == "watchdog_hold" && lost < events.size() && hold == events.size()) hold = i;
+  }
+  ASSERT_LT(lost, events.size()) << "no cameras_lost event";
+  EXPECT_LT(hold, events.size()) << "the watchdog did not hold the head after the loss";
+  // Everything up to the fault was recorded, and replays (every frame the vision processed).
+  ASSERT_GT(frames, 0u);
+  RecordingSource recorded(dir);
+  std::uint64_t rows = 0;
+  while (recorded.Grab()) ++rows;
+  EXPECT_EQ(rows, frames);
+}
+
 }  // namespace
 }  // namespace ag

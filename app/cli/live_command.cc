@@ -26,17 +26,23 @@ const char kLiveUsage[] =
     "  --record DIR           record the session (frames, telemetry, events)\n"
     "  --overwrite            replace the recording in --record DIR\n"
     "  --gaze-source vision|none  gaze from the images (default) or none\n"
-    "  --search stepping|fast the gaze-line search (default fast)\n";
+    "  --search stepping|fast the gaze-line search (default fast)\n"
+    "  --reconnect-s S        while the motors are disconnected, try to connect them again\n"
+    "                         every S seconds (default 2; 0: never)\n";
 
 int LiveCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args, {"head", "report", "duration", "record", "gaze-source", "search"},
-                       {"overwrite"});
+  const CommandLine cl(
+      args, {"head", "report", "duration", "record", "gaze-source", "search", "reconnect-s"},
+      {"overwrite"});
   const auto head_path = cl.Value("head"), report_path = cl.Value("report");
   if (!head_path || !report_path)
     throw std::invalid_argument("live needs --head HEAD.yml --report OUT.json");
   const double duration = cl.Number("duration", -1.0);
   if (cl.Has("duration") && !(duration > 0 && duration <= 1e6))
     throw std::invalid_argument("--duration needs 0 < S <= 1e6 seconds");
+  const double reconnect_s = cl.Number("reconnect-s", 2.0);
+  if (!(reconnect_s == 0 || (reconnect_s >= 0.1 && reconnect_s <= 3600)))
+    throw std::invalid_argument("--reconnect-s needs 0 (never) or 0.1 to 3600 seconds");
   // Outputs are checked before anything opens: the head file and every file it names are inputs.
   const LiveHeadPlan plan =
       PlanLiveHead(*head_path, cl.Value("gaze-source").value_or("vision"));
@@ -64,7 +70,16 @@ int LiveCommand(const std::vector<std::string>& args) {
                session.Describe().c_str(), head.motors.driver.c_str(), head.zoom.driver.c_str());
   session.StartLive();
   bool signalled = false;
+  double last_reconnect = -1e9;
   while (!session.GetEngine().SourceEnded() && (duration < 0 || session.NowSeconds() < duration)) {
+    // A port that went away (an adapter unplugged, a power cut on the bus) may come back: try
+    // again now and then. A fault (a servo's hardware error) needs the operator, not a retry.
+    Engine& engine = session.GetEngine();
+    if (reconnect_s > 0 && engine.Safety().Status() == DriverStatus::kDisconnected &&
+        session.NowSeconds() - last_reconnect >= reconnect_s) {
+      last_reconnect = session.NowSeconds();
+      if (engine.ReconnectMotors()) std::fprintf(stderr, "motors reconnected\n");
+    }
     const timespec ts{0, 50000000};
     if (sigtimedwait(&set, nullptr, &ts) > 0) {
       signalled = true;

@@ -56,6 +56,11 @@ std::map<std::uint8_t, Packet> DynamixelBus::ReceiveAll(const std::vector<std::u
   }
 }
 
+void DynamixelBus::ReopenLink() {
+  link_->Reopen();
+  link_->DiscardInput();
+}
+
 void DynamixelBus::SetReplyTimeout(double seconds) {
   BusOptions o = options_;
   o.reply_timeout_s = seconds;

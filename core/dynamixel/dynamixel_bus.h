@@ -65,6 +65,8 @@ class DynamixelBus {
 
   const BusCounters& Counters() const { return counters_; }
   const std::string& LinkName() const { return link_name_; }
+  // The link opened again (ByteLink::Reopen; throws LinkError), its stale input dropped.
+  void ReopenLink();
 
  private:
   void Send(const Packet& p);

@@ -160,6 +160,8 @@ void DynamixelMotorDriver::Connect() {
 bool DynamixelMotorDriver::Reconnect() {
   std::lock_guard<std::mutex> lock(mutex_);
   try {
+    // The port may have gone and come back (a USB adapter replugged): a fresh descriptor.
+    bus_.ReopenLink();
     Connect();
     return true;
   } catch (const std::exception& e) {

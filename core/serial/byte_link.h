@@ -31,6 +31,10 @@ class ByteLink {
   virtual void DiscardInput() = 0;
   // The device's name for messages ("/dev/ttyUSB0").
   virtual std::string Name() const = 0;
+  // Closes and opens the device again by its name, for a device that went away and came back (a
+  // USB adapter unplugged and plugged in again); throws LinkError when it cannot be opened. Links
+  // that cannot go away do nothing.
+  virtual void Reopen() {}
 };
 
 }  // namespace ag

@@ -80,6 +80,17 @@ int BaudOfSpeedConstant(unsigned speed) {
 
 SerialPort::SerialPort(const std::string& path, const SerialOptions& options)
     : path_(path), options_(options) {
+  Open();
+}
+
+void SerialPort::Reopen() {
+  Close();
+  Open();
+}
+
+void SerialPort::Open() {
+  const std::string& path = path_;
+  const SerialOptions& options = options_;
   const unsigned speed = SerialSpeedConstant(options.baud);
   if (speed == 0)
     throw LinkError("serial port " + path + ": baud rate " + std::to_string(options.baud) +
@@ -117,10 +128,13 @@ SerialPort::SerialPort(const std::string& path, const SerialOptions& options)
   ::tcflush(fd_, TCIOFLUSH);
 }
 
-SerialPort::~SerialPort() {
+SerialPort::~SerialPort() { Close(); }
+
+void SerialPort::Close() {
   if (fd_ < 0) return;
   ::ioctl(fd_, TIOCNXCL);  // exclusivity outlives the descriptor while others hold the terminal
   ::close(fd_);
+  fd_ = -1;
 }
 
 void SerialPort::Write(const std::uint8_t* data, std::size_t n) {

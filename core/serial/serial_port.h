@@ -33,9 +33,12 @@ class SerialPort : public ByteLink {
   std::size_t Read(std::uint8_t* out, std::size_t max, double timeout_s) override;
   void DiscardInput() override;
   std::string Name() const override { return path_; }
+  void Reopen() override;  // the same path and options
   int Baud() const { return options_.baud; }
 
  private:
+  void Open();  // throws LinkError
+  void Close();
   std::string path_;
   SerialOptions options_;
   int fd_ = -1;

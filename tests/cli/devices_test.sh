@@ -159,4 +159,26 @@ grep -q "motors: disconnected: serial port $tmp/gone: device gone" "$tmp/gone-ru
   || fail "the run did not say the port went: $(cat "$tmp/gone-run.log")"
 grep -q '"name": "motors_disconnected"' "$tmp/gone.json" || fail "no motors_disconnected event"
 [ ! -e "$tmp/gone" ] || fail "the link of a disappeared port is still there"
+# The servo bus goes away mid-session and comes back (an adapter unplugged and plugged in again:
+# the emulator killed, a new one on the same link): the live session says so, tries again every
+# --reconnect-s, and ends with the motors ok, without a restart.
+start_emulator re dynamixel --link "$tmp/re"
+first=${pids[-1]}
+sed -e "s|$tmp/dxl|$tmp/re|" "$tmp/live-head.yml" > "$tmp/re-head.yml"
+"$cli" live --head "$tmp/re-head.yml" --duration 30 --reconnect-s 0.5 \
+  --report "$tmp/re.json" 2> "$tmp/re-live.log" &
+live=$!
+for _ in $(seq 1 600); do grep -q "live session on" "$tmp/re-live.log" && break; sleep 0.05; done
+grep -q "live session on" "$tmp/re-live.log" || fail "the live session did not start"
+kill -TERM "$first"
+wait "$first" 2>/dev/null || true
+for _ in $(seq 1 200); do [ -e "$tmp/re" ] || break; sleep 0.05; done
+start_emulator re dynamixel --link "$tmp/re"
+for _ in $(seq 1 600); do grep -q "motors reconnected" "$tmp/re-live.log" && break; sleep 0.05; done
+kill -TERM "$live"
+wait "$live" || fail "the live session ended with an error after reconnecting: $(tail -5 "$tmp/re-live.log")"
+grep -q "motors reconnected" "$tmp/re-live.log" || fail "no reconnection: $(tail -5 "$tmp/re-live.log")"
+grep -q '"name": "motors_disconnected"' "$tmp/re.json" || fail "no motors_disconnected event"
+grep -q '"name": "motors_reconnected"' "$tmp/re.json" || fail "no motors_reconnected event"
+grep -q '"motor_status": "ok"' "$tmp/re.json" || fail "the motors did not end ok after reconnecting"
 echo "devices_test: ok"

@@ -3,6 +3,9 @@
 // real head (a servo that stops answering, an overload, the port disappearing).
 #include "core/dynamixel/dynamixel_bus.h"
 
+#include <filesystem>
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "core/dynamixel/dynamixel_motor_driver.h"
@@ -224,6 +227,39 @@ TEST_F(DriverTest, APortThatDisappearsDisconnectsWithoutHanging) {
   EXPECT_EQ(driver.Status(), DriverStatus::kDisconnected);
   EXPECT_NE(driver.LastError().find("device gone"), std::string::npos) << driver.LastError();
   driver.CommandPosition({0.1, 0, 0, 0});  // dropped, no throw
+}
+
+TEST(DynamixelDriverConnect, AnAdapterUnpluggedAndPluggedInAgainReconnectsWithoutARestart) {
+  // The port's name is a link (as /dev/serial/by-id/... is): the adapter goes, its link with it;
+  // a new adapter comes up under the same name; Reconnect() opens the port again.
+  VirtualClock clock;
+  const std::string link = ::testing::TempDir() + "/ag_replugged_adapter";
+  std::filesystem::remove(link);
+  auto device = std::make_unique<PtyDevice>(link);
+  auto emulator = std::make_unique<dxl::ServoEmulator>(std::vector<std::uint8_t>{1, 2, 3, 4}, &clock);
+  emulator->Start(device.get());
+  SerialPort port(link);
+  DynamixelHeadOptions o;
+  o.bus.reply_timeout_s = 0.2;
+  DynamixelMotorDriver driver(&port, HeadKinematics(), &clock, o);
+  ASSERT_EQ(driver.Status(), DriverStatus::kOk);
+  device->Disappear();
+  driver.Read();
+  ASSERT_EQ(driver.Status(), DriverStatus::kDisconnected);
+  emulator->Stop();
+  emulator.reset();
+  device.reset();
+  EXPECT_FALSE(driver.Reconnect());  // nothing there yet: named, no throw
+  EXPECT_NE(driver.LastError().find(link), std::string::npos) << driver.LastError();
+  device = std::make_unique<PtyDevice>(link);  // plugged in again
+  emulator = std::make_unique<dxl::ServoEmulator>(std::vector<std::uint8_t>{1, 2, 3, 4}, &clock);
+  emulator->Start(device.get());
+  EXPECT_TRUE(driver.Reconnect()) << driver.LastError();
+  EXPECT_EQ(driver.Status(), DriverStatus::kOk);
+  driver.CommandPosition({0.1, 0, 0, 0});
+  clock.AdvanceTo(clock.NowSeconds() + 1.0);
+  EXPECT_NEAR(driver.Read().position.pan_rad, 0.1, 0.002);
+  emulator->Stop();
 }
 
 TEST(DynamixelDriverConnect, AMissingServoIsNamedWithItsJointAndPort) {

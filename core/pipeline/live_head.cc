@@ -1,9 +1,17 @@
 #include "core/pipeline/live_head.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ag {
 namespace {
+
+std::string Number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 bool DeviceIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos && s.size() < 6;
@@ -33,8 +41,28 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
     spec.left_file = head.left->device;
     spec.right_file = head.right->device;
   }
+  // One stereo frame has one time and one set of joint angles: the two cameras must agree.
+  if (std::abs(head.left->fps - head.right->fps) > 1e-9)
+    throw std::invalid_argument(head_path + ": cameras.left.fps " + Number(head.left->fps) +
+                                " and cameras.right.fps " + Number(head.right->fps) +
+                                " differ: a stereo pair runs at one rate");
+  if (std::abs(head.left->latency_s - head.right->latency_s) > 1e-9)
+    throw std::invalid_argument(head_path + ": cameras.left.latency_s " +
+                                Number(head.left->latency_s) + " and cameras.right.latency_s " +
+                                Number(head.right->latency_s) +
+                                " differ: a stereo frame is stamped with one exposure time");
   spec.frame_rate_hz = head.left->fps;
   spec.exposure_latency_s = head.left->latency_s;
+  const auto capture = [](const HeadCameraConfig& c) {
+    CaptureSettings s;
+    s.width = c.width;
+    s.height = c.height;
+    s.fps = c.fps;
+    s.exposure = c.exposure;
+    return s;
+  };
+  spec.left_capture = capture(*head.left);
+  spec.right_capture = capture(*head.right);
   plan.devices.motors = head.motors;
   plan.devices.dynamixel = head.dynamixel;
   plan.devices.zoom = head.zoom;

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/util/check.h"
+#include "core/util/logging.h"
 
 namespace ag {
 namespace {
@@ -28,6 +29,31 @@ cv::VideoCapture OpenDevice(int index) {
                                                    << "): cannot open "
                                                       "(missing, in use, or no permission)");
   return cap;
+}
+
+// Asks a camera device for the settings and warns, naming the camera, about what it did not take.
+void ApplyCapture(cv::VideoCapture& cap, const CaptureSettings& want, const std::string& name) {
+  if (want.width > 0) cap.set(cv::CAP_PROP_FRAME_WIDTH, want.width);
+  if (want.height > 0) cap.set(cv::CAP_PROP_FRAME_HEIGHT, want.height);
+  if (want.fps > 0) cap.set(cv::CAP_PROP_FPS, want.fps);
+  // V4L2's exposure modes through OpenCV: 1 manual, 3 automatic (aperture priority).
+  if (want.exposure >= 0) {
+    cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 1);
+    cap.set(cv::CAP_PROP_EXPOSURE, want.exposure);
+  } else {
+    cap.set(cv::CAP_PROP_AUTO_EXPOSURE, 3);
+  }
+  const int w = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
+  const int h = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
+  const double fps = cap.get(cv::CAP_PROP_FPS);
+  if ((want.width > 0 && w != want.width) || (want.height > 0 && h != want.height))
+    AG_LOG(WARNING) << name << ": asked for " << want.width << "x" << want.height
+                    << ", the camera delivers " << w << "x" << h;
+  if (want.fps > 0 && std::isfinite(fps) && fps > 0 && std::abs(fps - want.fps) > 0.5)
+    AG_LOG(WARNING) << name << ": asked for " << want.fps << " fps, the camera runs at " << fps;
+  if (want.exposure >= 0 && std::abs(cap.get(cv::CAP_PROP_EXPOSURE) - want.exposure) > 1e-6)
+    AG_LOG(WARNING) << name << ": exposure " << want.exposure << " not taken (the camera reports "
+                    << cap.get(cv::CAP_PROP_EXPOSURE) << ")";
 }
 
 }  // namespace
@@ -79,6 +105,10 @@ OpenCvCameraSource::OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* cloc
       live_ = spec_.left_file.find_first_not_of("0123456789") == std::string::npos ||
               is_device(spec_.left_file);
       break;
+  }
+  if (live_) {
+    ApplyCapture(left_, spec_.left_capture, description_ + " (left)");
+    if (right_.isOpened()) ApplyCapture(right_, spec_.right_capture, description_ + " (right)");
   }
   const double fps = left_.get(cv::CAP_PROP_FPS);
   frame_rate_hz_ = std::isfinite(fps) && fps > 0 && fps < 1000 ? fps : spec_.frame_rate_hz;

@@ -20,6 +20,14 @@
 
 namespace ag {
 
+// What to ask a camera device for (a head file's cameras.left/right); 0 / negative: leave it.
+// Not applied to video files. The device may deliver something else: a warning names both.
+struct CaptureSettings {
+  int width = 0, height = 0;  // px
+  double fps = 0;             // frames per second
+  double exposure = -1;       // the driver's exposure value (manual exposure); -1: automatic
+};
+
 struct OpenCvStereoSpec {
   enum class Kind { kTwoDevices, kTwoFiles, kSideBySide };
   Kind kind = Kind::kTwoDevices;
@@ -34,6 +42,7 @@ struct OpenCvStereoSpec {
   // From the exposure to the frame's grab: the frame's time is the grab's less this, and its joint
   // angles are looked up at that time (SetJointsAt). USB cameras: about one frame period.
   double exposure_latency_s = 0.0;
+  CaptureSettings left_capture, right_capture;  // for camera devices (right: kTwoDevices/Files)
 };
 
 class OpenCvCameraSource : public CameraSource {

@@ -1,7 +1,11 @@
 #include "core/pipeline/head_config.h"
 
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
+#include "core/pipeline/live_head.h"
 #include "core/util/check.h"
 
 namespace ag {
@@ -89,6 +93,77 @@ TEST(HeadConfig, ErrorsNameTheField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("%YAML:1.0\n---\nname: " + std::string(100, '[')).find("head.yml"),
             std::string::npos);
+}
+
+std::string WriteHead(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string ExampleText() {
+  std::ifstream in(kExample);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(LiveHeadPlan, TheHeadFilesCamerasDevicesAndInputs) {
+  const LiveHeadPlan plan = PlanLiveHead(kExample);
+  EXPECT_EQ(plan.cameras.kind, OpenCvStereoSpec::Kind::kTwoFiles);  // device paths
+  EXPECT_EQ(plan.cameras.left_file, "/dev/video0");
+  EXPECT_EQ(plan.cameras.right_file, "/dev/video1");
+  EXPECT_DOUBLE_EQ(plan.cameras.frame_rate_hz, 30.0);
+  EXPECT_DOUBLE_EQ(plan.cameras.exposure_latency_s, 0.033);
+  // What each camera device is asked for.
+  EXPECT_EQ(plan.cameras.left_capture.width, 320);
+  EXPECT_EQ(plan.cameras.right_capture.height, 240);
+  EXPECT_DOUBLE_EQ(plan.cameras.right_capture.fps, 30.0);
+  EXPECT_DOUBLE_EQ(plan.cameras.left_capture.exposure, -1.0);
+  EXPECT_EQ(plan.devices.motors.driver, "dynamixel");
+  EXPECT_EQ(plan.devices.zoom.port, "/tmp/ttyVISCA");
+  EXPECT_EQ(plan.devices.gaze_source, "vision");
+  // Inputs: the head file, both cameras, the calibration (no output may replace them).
+  EXPECT_EQ(plan.inputs.size(), 4u);
+  EXPECT_EQ(plan.inputs[0], kExample);
+}
+
+TEST(LiveHeadPlan, DeviceIndicesAndTheStereoPairsOneRateAndLatency) {
+  std::string text = Replaced(ExampleText(), "\"/dev/video0\"", "\"0\"");
+  text = Replaced(text, "\"/dev/video1\"", "\"2\"");
+  text = Replaced(text, "\"../cameras/default_320x240.yml\"",
+                  "\"" + std::string(AG_RESOURCE_DIR) + "/cameras/default_320x240.yml\"");
+  const LiveHeadPlan plan = PlanLiveHead(WriteHead("indices.yml", text));
+  EXPECT_EQ(plan.cameras.kind, OpenCvStereoSpec::Kind::kTwoDevices);
+  EXPECT_EQ(plan.cameras.left_device, 0);
+  EXPECT_EQ(plan.cameras.right_device, 2);
+  const auto error = [](const std::string& path) {
+    try {
+      PlanLiveHead(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string rate = WriteHead(
+      "rates.yml", Replaced(text, "device: \"2\", width: 320, height: 240, fps: 30",
+                            "device: \"2\", width: 320, height: 240, fps: 25"));
+  EXPECT_NE(error(rate).find("cameras.left.fps 30 and cameras.right.fps 25 differ"),
+            std::string::npos)
+      << error(rate);
+  const std::string late = WriteHead(
+      "latency.yml", Replaced(text, "exposure: -1, latency_s: 0.033 }\n  right",
+                              "exposure: -1, latency_s: 0.05 }\n  right"));
+  EXPECT_NE(error(late).find("latency_s 0.05 and cameras.right.latency_s 0.033 differ"),
+            std::string::npos)
+      << error(late);
+  EXPECT_NE(error(kExample + ".missing").find("missing"), std::string::npos);
+  EXPECT_THROW(PlanLiveHead(kExample, "simulated"), std::invalid_argument);
 }
 
 }  // namespace

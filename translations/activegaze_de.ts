@@ -756,6 +756,35 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>Devices...</source>
         <translation>Geräte ...</translation>
     </message>
+    <message numerus="yes">
+        <source>%n frame(s) recorded into %1</source>
+        <translation>
+            <numerusform>%n Bild in %1 aufgezeichnet</numerusform>
+            <numerusform>%n Bilder in %1 aufgezeichnet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Record into a folder</source>
+        <translation>In einen Ordner aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>%1 already holds a recording. Replace it?</source>
+        <translation>%1 enthält bereits eine Aufzeichnung. Ersetzen?</translation>
+    </message>
+    <message>
+        <source>Cannot record into %1:
+%2</source>
+        <translation>Aufzeichnen in %1 nicht möglich:
+%2</translation>
+    </message>
+    <message>
+        <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
+        <translation>Den Lauf in einen Ordner aufzeichnen (Bilder, Telemetrie, Blick); mit Aufzeichnung öffnen ... abspielen</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -886,6 +915,18 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>head %1</source>
         <translation>Kopf %1</translation>
+    </message>
+    <message>
+        <source>no session is open</source>
+        <translation>keine Sitzung geöffnet</translation>
+    </message>
+    <message>
+        <source>already recording into %1</source>
+        <translation>es wird bereits in %1 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>a replay is already a recording; record the scenario or the head itself</source>
+        <translation>eine Wiedergabe ist bereits eine Aufzeichnung; das Szenario oder den Kopf selbst aufzeichnen</translation>
     </message>
 </context>
 <context>

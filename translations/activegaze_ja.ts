@@ -754,6 +754,34 @@ or one side-by-side stream (a file or a device number):</source>
         <source>Devices...</source>
         <translation>デバイス...</translation>
     </message>
+    <message numerus="yes">
+        <source>%n frame(s) recorded into %1</source>
+        <translation>
+            <numerusform>%n フレームを %1 に記録</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Record into a folder</source>
+        <translation>フォルダーに記録</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <source>%1 already holds a recording. Replace it?</source>
+        <translation>%1 には既に記録があります。置き換えますか？</translation>
+    </message>
+    <message>
+        <source>Cannot record into %1:
+%2</source>
+        <translation>%1 に記録できません：
+%2</translation>
+    </message>
+    <message>
+        <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
+        <translation>実行をフォルダーに記録（フレーム、テレメトリ、視線）；記録を開く...で再生</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -884,6 +912,18 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>head %1</source>
         <translation>ヘッド %1</translation>
+    </message>
+    <message>
+        <source>no session is open</source>
+        <translation>セッションが開いていません</translation>
+    </message>
+    <message>
+        <source>already recording into %1</source>
+        <translation>既に %1 に記録中</translation>
+    </message>
+    <message>
+        <source>a replay is already a recording; record the scenario or the head itself</source>
+        <translation>再生は既に記録です；シナリオかヘッド自体を記録してください</translation>
     </message>
 </context>
 <context>

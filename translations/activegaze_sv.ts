@@ -756,6 +756,35 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>Devices...</source>
         <translation>Enheter ...</translation>
     </message>
+    <message numerus="yes">
+        <source>%n frame(s) recorded into %1</source>
+        <translation>
+            <numerusform>%n bild inspelad i %1</numerusform>
+            <numerusform>%n bilder inspelade i %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Record into a folder</source>
+        <translation>Spela in i en mapp</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Spela in</translation>
+    </message>
+    <message>
+        <source>%1 already holds a recording. Replace it?</source>
+        <translation>%1 innehåller redan en inspelning. Ersätta den?</translation>
+    </message>
+    <message>
+        <source>Cannot record into %1:
+%2</source>
+        <translation>Kan inte spela in i %1:
+%2</translation>
+    </message>
+    <message>
+        <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
+        <translation>Spela in körningen i en mapp (bilder, telemetri, blick); spela upp den med Öppna inspelning ...</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -886,6 +915,18 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>head %1</source>
         <translation>huvud %1</translation>
+    </message>
+    <message>
+        <source>no session is open</source>
+        <translation>ingen session är öppen</translation>
+    </message>
+    <message>
+        <source>already recording into %1</source>
+        <translation>spelar redan in i %1</translation>
+    </message>
+    <message>
+        <source>a replay is already a recording; record the scenario or the head itself</source>
+        <translation>en uppspelning är redan en inspelning; spela in scenariot eller huvudet självt</translation>
     </message>
 </context>
 <context>

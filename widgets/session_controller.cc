@@ -9,7 +9,10 @@
 #include "core/pipeline/live_head.h"
 #include "core/pipeline/replay_session.h"
 #include "core/pipeline/sim_session.h"
+#include "core/geometry/camera_io.h"
 #include "core/sim/scenario.h"
+#include "core/sim/world.h"
+#include "core/util/bounded_text.h"
 #include "core/util/logging.h"
 
 namespace ag {
@@ -40,6 +43,7 @@ void SessionController::OpenScenario(const QString& path) {
     run.gaze_source = gaze;
     return std::make_unique<SimSession>(sim::LoadScenario(p), face, run);
   });
+  scenario_path_ = path;
 }
 
 void SessionController::OpenRecording(const QString& dir) {
@@ -77,6 +81,7 @@ void SessionController::OpenHead(const QString& head_path) {
 
 void SessionController::Open(const QString& description, Factory factory) {
   Close();
+  scenario_path_.clear();  // OpenScenario sets it again after this
   loading_ = true;
   const int generation = ++generation_;
   emit loadingStarted(description);
@@ -119,6 +124,7 @@ void SessionController::Open(const QString& description, Factory factory) {
 
 void SessionController::Close() {
   if (!session_) return;
+  StopRecording();
   emit sessionClosing();
   bridge_->SetFeed(SnapshotFeed());
   runner_.reset();  // joins the runner thread (and stops a live session)
@@ -190,6 +196,43 @@ bool SessionController::ReconnectMotors() {
   const bool ok = session_->GetEngine().ReconnectMotors();
   emit torqueChanged(session_->GetEngine().TorqueOn());
   return ok;
+}
+
+QString SessionController::StartRecording(const QString& dir, bool overwrite) {
+  if (!session_) return tr("no session is open");
+  if (recorder_) return tr("already recording into %1").arg(recording_dir_);
+  if (dynamic_cast<ReplaySession*>(session_.get()))
+    return tr("a replay is already a recording; record the scenario or the head itself");
+  try {
+    auto writer = std::make_unique<RecordingWriter>(dir.toStdString(), overwrite);
+    const ZoomCameraModel& camera = session_->Camera();
+    if (const sim::World* world = session_->GroundTruth(); world && !scenario_path_.isEmpty()) {
+      // The truth the replay scores against: the scenario file this run was opened from.
+      writer->WriteScenario(ReadBoundedText(scenario_path_.toStdString(), "scenario file"),
+                            world->GetScenario().seed, camera.width, camera.height);
+    } else {
+      writer->WriteCameraModel(ZoomCameraToYamlString(camera), camera.width, camera.height);
+    }
+    recording_from_frame_ = session_->GetEngine().Frames();
+    session_->GetEngine().SetRecorder(writer.get());
+    recorder_ = std::move(writer);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+  recording_dir_ = dir;
+  AG_LOG(INFO) << "recording into " << dir.toStdString();
+  emit recordingChanged(true);
+  return QString();
+}
+
+std::uint64_t SessionController::StopRecording() {
+  if (!recorder_) return 0;
+  session_->GetEngine().SetRecorder(nullptr);  // waits for a frame being written
+  const std::uint64_t frames = session_->GetEngine().Frames() - recording_from_frame_;
+  recorder_.reset();
+  AG_LOG(INFO) << "recorded " << frames << " frames into " << recording_dir_.toStdString();
+  emit recordingChanged(false);
+  return frames;
 }
 
 std::optional<SessionRunner::Mode> SessionController::Mode() const {

@@ -60,6 +60,15 @@ class SessionController : public QObject {
   // After a motor fault: connect again; false when they are not back (the event log says why).
   bool ReconnectMotors();
 
+  // Records the running session into `dir` from the next frame (frames, telemetry, gaze; a
+  // scenario's truth, or a live session's camera model) until StopRecording or the session
+  // closes. A folder holding a recording is refused unless `overwrite`. Empty on success, else why.
+  QString StartRecording(const QString& dir, bool overwrite);
+  // Ends the recording after the frame in progress; returns the frames it holds.
+  std::uint64_t StopRecording();
+  bool Recording() const { return recorder_ != nullptr; }
+  QString RecordingDir() const { return recording_dir_; }
+
   Session* CurrentSession() const { return session_.get(); }
   bool Loading() const { return loading_; }
   std::optional<SessionRunner::Mode> Mode() const;
@@ -76,6 +85,7 @@ class SessionController : public QObject {
   void runFailed(const QString& message);
   void manualChanged(bool manual);
   void torqueChanged(bool on);
+  void recordingChanged(bool recording);
 
  private:
   void PollMode();
@@ -94,6 +104,10 @@ class SessionController : public QObject {
   bool loading_ = false;
   int generation_ = 0;  // drops the result of a load that was superseded
   std::thread load_thread_;
+  QString scenario_path_;  // the scenario file of the session (empty: not a scenario)
+  std::unique_ptr<RecordingWriter> recorder_;
+  QString recording_dir_;
+  std::uint64_t recording_from_frame_ = 0;
 };
 
 }  // namespace ag

@@ -12,6 +12,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
+#include "core/geometry/camera_io.h"
 #include "core/pipeline/live_head.h"
 #include "core/sensors/recording.h"
 #include "core/util/file_io.h"
@@ -65,7 +66,11 @@ int LiveCommand(const std::vector<std::string>& args) {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   const std::unique_ptr<CameraSession> live = OpenLiveHead(plan, engine);
   CameraSession& session = *live;
-  if (recorder) session.GetEngine().SetRecorder(recorder.get());
+  if (recorder) {
+    recorder->WriteCameraModel(ZoomCameraToYamlString(session.Camera()), session.Camera().width,
+                               session.Camera().height);
+    session.GetEngine().SetRecorder(recorder.get());
+  }
   std::fprintf(stderr, "live session on %s: %s, motors %s, zoom %s\n", head.name.c_str(),
                session.Describe().c_str(), head.motors.driver.c_str(), head.zoom.driver.c_str());
   session.StartLive();

@@ -109,6 +109,9 @@ void MainWindow::BuildActions() {
   open_head_->setObjectName("open_head_action");
   devices_ = new QAction(this);
   devices_->setObjectName("devices_action");
+  record_ = new QAction(style()->standardIcon(QStyle::SP_DialogSaveButton), QString(), this);
+  record_->setCheckable(true);
+  record_->setObjectName("record_action");
   vision_gaze_ = new QAction(this);
   vision_gaze_->setCheckable(true);
   face_model_->setObjectName("face_model_action");
@@ -136,6 +139,21 @@ void MainWindow::BuildActions() {
     if (!path.isEmpty()) OpenHead(path, false);
   });
   connect(devices_, &QAction::triggered, this, [this] { OpenDeviceDialog(); });
+  connect(record_, &QAction::triggered, this, [this](bool on) {
+    if (!on) {
+      const std::uint64_t frames = controller_.StopRecording();
+      statusBar()->showMessage(
+          tr("%n frame(s) recorded into %1", "", static_cast<int>(frames))
+              .arg(controller_.RecordingDir()),
+          10000);
+      return;
+    }
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Record into a folder"));
+    if (dir.isEmpty() || !StartRecording(dir)) {
+      const QSignalBlocker block(record_);
+      record_->setChecked(false);
+    }
+  });
   connect(face_model_, &QAction::triggered, this, [this] { OpenFaceModelDialog(); });
   connect(vision_gaze_, &QAction::toggled, this, [this](bool on) { SetVisionGaze(on); });
   connect(quit_, &QAction::triggered, this, &QWidget::close);
@@ -151,7 +169,7 @@ void MainWindow::BuildToolBar() {
   QToolBar* bar = addToolBar(QStringLiteral("run"));
   bar->setObjectName("run_toolbar");
   bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  bar->addActions({start_, pause_, step_, stop_});
+  bar->addActions({start_, pause_, step_, stop_, record_});
   bar->addSeparator();
   source_label_ = new QLabel;
   source_ = new QComboBox;
@@ -218,6 +236,7 @@ void MainWindow::BuildMenus() {
   file_menu_->addAction(quit_);
   run_menu_ = menuBar()->addMenu(QString());
   run_menu_->addActions({start_, pause_, step_, stop_});
+  run_menu_->addAction(record_);
   run_menu_->addSeparator();
   run_menu_->addAction(vision_gaze_);
   view_menu_ = menuBar()->addMenu(QString());
@@ -323,6 +342,10 @@ void MainWindow::Wire() {
   connect(motors_, &MotorPanel::stopRequested, &controller_, &SessionController::Stop);
   connect(motors_, &MotorPanel::torqueRequested, &controller_, &SessionController::SetTorque);
   connect(&controller_, &SessionController::torqueChanged, motors_, &MotorPanel::SetTorque);
+  connect(&controller_, &SessionController::recordingChanged, this, [this](bool on) {
+    const QSignalBlocker block(record_);
+    record_->setChecked(on);
+  });
   connect(motors_, &MotorPanel::reconnectRequested, this, [this] {
     controller_.ReconnectMotors();
     UpdateDeviceStatus();
@@ -361,6 +384,23 @@ void MainWindow::OpenDeviceDialog() {
 }
 
 QString MainWindow::DeviceStatusText() const { return device_label_->text(); }
+
+bool MainWindow::StartRecording(const QString& dir, bool ask_overwrite) {
+  bool overwrite = false;
+  if (RecordingWriter::HoldsRecording(dir.toStdString())) {
+    if (!ask_overwrite) return false;
+    overwrite = QMessageBox::question(this, tr("Record"),
+                                      tr("%1 already holds a recording. Replace it?").arg(dir)) ==
+                QMessageBox::Yes;
+    if (!overwrite) return false;
+  }
+  const QString error = controller_.StartRecording(dir, overwrite);
+  if (!error.isEmpty()) {
+    QMessageBox::warning(this, tr("Record"), tr("Cannot record into %1:\n%2").arg(dir, error));
+    return false;
+  }
+  return true;
+}
 
 void MainWindow::UpdateDeviceStatus() {
   const Session* session = controller_.CurrentSession();
@@ -470,6 +510,7 @@ void MainWindow::UpdateRunActions() {
   pause_->setEnabled(playing);
   step_->setEnabled(paused && controller_.Stepped());
   stop_->setEnabled(have);
+  record_->setEnabled(have || controller_.Recording());
   QString text;
   if (!have) {
     text = controller_.Loading() ? tr("loading") : tr("no run");
@@ -538,6 +579,9 @@ void MainWindow::Retranslate() {
   open_head_->setText(tr("Open head..."));
   open_head_->setToolTip(tr("A live session on a real head: its cameras, motors and zoom"));
   devices_->setText(tr("Devices..."));
+  record_->setText(tr("Record"));
+  record_->setToolTip(tr("Record the run into a folder (frames, telemetry, gaze); replay it with "
+                         "Open recording..."));
   vision_gaze_->setText(tr("Gaze from the images"));
   vision_gaze_->setToolTip(
       tr("Track the face and measure the eye gaze in the images instead of using the simulated "

@@ -48,6 +48,10 @@ class MainWindow : public QMainWindow {
   void OpenDeviceDialog();
   // The devices' state in the status bar: "motors: dynamixel:/dev/ttyUSB0 ok" and so on.
   QString DeviceStatusText() const;
+  // Run > Record: records the session into `dir` (asks before replacing a recording when
+  // `ask_overwrite`); false with a message box when it cannot.
+  bool StartRecording(const QString& dir, bool ask_overwrite = true);
+  QAction* RecordAction() { return record_; }
   void UpdateDeviceStatus();
   // Gaze from the images (the face tracker) instead of the simulated gaze sensor; reopens the
   // scenario that is loaded.
@@ -104,7 +108,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
   QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
-      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_;
+      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_, *record_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
   QComboBox* source_;

@@ -138,6 +138,7 @@ void Engine::Fail(const std::string& message) {
 }
 
 void Engine::ProcessFrame(const StereoFrame& frame) {
+  const std::lock_guard<std::mutex> recording(recorder_mutex_);
   const auto start = std::chrono::steady_clock::now();
   auto snap = std::make_shared<Snapshot>();
   std::optional<JointTarget> target;

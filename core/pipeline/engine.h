@@ -83,8 +83,13 @@ class Engine {
   // frame's exposure. Empty in stepped mode. Thread-safe.
   const EncoderHistory& Encoders() const { return encoders_; }
 
-  // Every frame and the gaze samples it used are written here (not owned; set before running).
-  void SetRecorder(RecordingWriter* recorder) { recorder_ = recorder; }
+  // Every frame and the gaze samples it used are written here (not owned; nullptr: stop). May be
+  // called while the engine runs (the GUI's Record): it waits for a frame in progress, so a
+  // recording holds whole frames and the writer is no longer used once this returns.
+  void SetRecorder(RecordingWriter* recorder) {
+    std::lock_guard<std::mutex> lock(recorder_mutex_);
+    recorder_ = recorder;
+  }
   // Called on the vision thread after each frame.
   void SetFrameCallback(std::function<void(const StereoFrame&, const Snapshot&)> callback) {
     frame_callback_ = std::move(callback);
@@ -143,6 +148,7 @@ class Engine {
   std::deque<std::shared_ptr<const Snapshot>> history_;
   std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
   std::function<void(const Snapshot&)> snapshot_observer_;
+  std::mutex recorder_mutex_;  // held through each frame that may be recorded
   RecordingWriter* recorder_ = nullptr;
   ZoomDriver* zoom_ = nullptr;
   std::atomic<std::uint64_t> frames_{0};

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/geometry/camera_io.h"
 #include "core/sim/stereo_rig.h"
 #include "core/util/bounded_text.h"
 #include "core/util/check.h"
@@ -34,6 +35,16 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     camera_ = sim::ScenarioCamera(world_->GetScenario());
   } else {
     AG_LOG(WARNING) << dir << ": no scenario.json: the replay is not scored (no ground truth)";
+    // A live session's recording carries the camera model it ran on.
+    const std::string camera_path = dir + "/camera.yml";
+    if (std::filesystem::exists(camera_path)) camera_ = ReadZoomCameraYaml(camera_path);
+  }
+  // Attention as the run had it: the shipped skin chart beside the face photo's folder
+  // (resources/skin/), as SimSession and the live sessions find it.
+  if (options_.behaviour.skin_chart_path.empty()) {
+    const auto chart =
+        std::filesystem::path(face_photo_path).parent_path().parent_path() / "skin/skin_chart.yml";
+    if (std::filesystem::exists(chart)) options_.behaviour.skin_chart_path = chart.string();
   }
   if (manifest) {
     THROW_CHECK_MSG(manifest->image_width == camera_.width && manifest->image_height == camera_.height,

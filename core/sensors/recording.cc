@@ -95,7 +95,7 @@ bool WriteImageAtomically(const std::string& path, const cv::Mat& image) {
 
 bool IsRecordingFile(const std::string& name) {
   static const char* kFiles[] = {"telemetry.csv", "gaze.csv", "scenario.json", "events.json",
-                                 "recording.json"};
+                                 "recording.json", "camera.yml"};
   for (const char* f : kFiles)
     if (name == f) return true;
   const bool frame = (name.rfind("left_", 0) == 0 || name.rfind("right_", 0) == 0) &&
@@ -151,6 +151,15 @@ void RecordingWriter::WriteScenario(const std::string& scenario_json, std::uint3
   RecordingManifest m;
   m.scenario_fnv1a64 = Fnv1a64Hex(scenario_json);
   m.seed = seed;
+  m.image_width = image_width;
+  m.image_height = image_height;
+  WriteManifest(m);
+}
+
+void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image_width,
+                                       int image_height) {
+  ReplaceTextFile(dir_ + "/camera.yml", camera_yaml, "camera model");
+  RecordingManifest m;
   m.image_width = image_width;
   m.image_height = image_height;
   WriteManifest(m);

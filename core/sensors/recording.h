@@ -57,6 +57,9 @@ class RecordingWriter {
   void WriteFrame(const StereoFrame& frame, const TelemetryExtras& extras);
   void WriteGaze(const std::vector<GazeSample>& samples);
   void WriteManifest(const RecordingManifest& manifest);  // recording.json, atomically
+  // A live session's camera model (camera.yml, the calibration it ran on: a replay without a
+  // scenario uses it) and the manifest with the image size.
+  void WriteCameraModel(const std::string& camera_yaml, int image_width, int image_height);
   // A simulated run's truth: scenario.json (`scenario_json` as the run parsed it) and the
   // manifest with its fingerprint, the run's seed and image size.
   void WriteScenario(const std::string& scenario_json, std::uint32_t seed, int image_width,

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QSettings>
+#include <QFileInfo>
 #include <QTemporaryDir>
 
 #include <condition_variable>
@@ -184,6 +185,38 @@ class MainWindowTest : public QObject {
     window_->Controller()->Stop();  // stop the motors: manual control holds the head
     QVERIFY(engine.Manual());
     QTRY_VERIFY(window_->Motors()->JogEnabled());
+  }
+
+  void RecordStepsAndReplaysScored() {
+    // Run > Record on a paused scenario: three single steps recorded, then the recording opened
+    // again as a replay, scored against the scenario it was made from.
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", false);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr, 30000);
+    Engine& engine = window_->Controller()->CurrentSession()->GetEngine();
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->Idle(), 30000);
+    QVERIFY(window_->RecordAction()->isEnabled());
+    const QString dir = dir_.filePath("gui_recording");
+    QVERIFY(window_->StartRecording(dir));
+    QVERIFY(window_->RecordAction()->isChecked());
+    const auto frames = engine.Frames();
+    for (int i = 1; i <= 3; ++i) {
+      window_->Controller()->Step();
+      QTRY_COMPARE_WITH_TIMEOUT(engine.Frames(), frames + i, 30000);
+      QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->Idle(), 30000);
+    }
+    QCOMPARE(window_->Controller()->StopRecording(), std::uint64_t{3});
+    QVERIFY(!window_->RecordAction()->isChecked());
+    QVERIFY(QFileInfo::exists(dir + "/scenario.json"));
+    QVERIFY(!window_->StartRecording(dir, false));  // a recording is never replaced unasked
+    window_->OpenRecording(dir, false);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->Controller()->CurrentSession() != nullptr &&
+                                 !window_->Controller()->Loading(),
+                             30000);
+    Session* replay = window_->Controller()->CurrentSession();
+    QVERIFY(replay->GroundTruth() != nullptr);  // the truth came with the recording
+    while (replay->Advance(0.1)) {
+    }
+    QCOMPARE(replay->GetEngine().Frames(), std::uint64_t{3});
   }
 
   void TheGazeSourceSwitchReopensTheScenario() {

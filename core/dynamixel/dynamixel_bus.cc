@@ -28,14 +28,15 @@ void DynamixelBus::Send(const Packet& p) {
   link_->Write(Encode(p));
 }
 
-std::optional<Packet> DynamixelBus::Receive(std::uint8_t id, bool* corrupt) {
-  auto got = ReceiveAll({id}, options_.reply_timeout_s, corrupt);
+std::optional<Packet> DynamixelBus::Receive(std::uint8_t id, bool* corrupt, int data_bytes) {
+  auto got = ReceiveAll({id}, options_.reply_timeout_s, data_bytes, corrupt);
   if (got.empty()) return std::nullopt;
   return got.begin()->second;
 }
 
 std::map<std::uint8_t, Packet> DynamixelBus::ReceiveAll(const std::vector<std::uint8_t>& ids,
-                                                        double timeout_s, bool* corrupt) {
+                                                        double timeout_s, int data_bytes,
+                                                        bool* corrupt) {
   const int crc_before = decoder_.CrcErrors(), framing_before = decoder_.FramingErrors();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   std::map<std::uint8_t, Packet> got;
@@ -44,6 +45,11 @@ std::map<std::uint8_t, Packet> DynamixelBus::ReceiveAll(const std::vector<std::u
     while (auto p = decoder_.Next()) {
       // Our own echo (half-duplex adapters) or an unexpected servo's packet is not a reply.
       if (!p->IsStatus() || got.count(p->id)) continue;
+      if (data_bytes >= 0 && (p->Error() & 0x7F) == 0 &&
+          static_cast<int>(p->Data().size()) != data_bytes) {
+        ++counters_.stale;  // a late answer to an earlier instruction
+        continue;
+      }
       if (std::find(ids.begin(), ids.end(), p->id) != ids.end()) got.emplace(p->id, *p);
     }
     *corrupt = decoder_.CrcErrors() != crc_before || decoder_.FramingErrors() != framing_before;
@@ -68,7 +74,7 @@ void DynamixelBus::SetReplyTimeout(double seconds) {
   options_ = o;
 }
 
-BusResult DynamixelBus::Transact(const Packet& instruction, Packet* reply) {
+BusResult DynamixelBus::Transact(const Packet& instruction, Packet* reply, int data_bytes) {
   BusResult r;
   r.id = instruction.id;
   for (int attempt = 0; attempt <= options_.retries; ++attempt) {
@@ -76,7 +82,7 @@ BusResult DynamixelBus::Transact(const Packet& instruction, Packet* reply) {
     ++counters_.transactions;
     Send(instruction);
     bool corrupt = false;
-    auto p = Receive(instruction.id, &corrupt);
+    auto p = Receive(instruction.id, &corrupt, data_bytes);
     if (!p) {
       corrupt ? ++counters_.corrupt : ++counters_.timeouts;
       r.status = corrupt ? BusStatus::kCorrupt : BusStatus::kTimeout;
@@ -105,7 +111,7 @@ BusResult DynamixelBus::Transact(const Packet& instruction, Packet* reply) {
 
 BusResult DynamixelBus::Ping(std::uint8_t id, std::uint16_t* model, std::uint8_t* firmware) {
   Packet reply;
-  BusResult r = Transact(PingPacket(id), &reply);
+  BusResult r = Transact(PingPacket(id), &reply, 3);
   if (!r.ok()) return r;
   const auto d = reply.Data();
   if (d.size() != 3) {
@@ -122,7 +128,7 @@ BusResult DynamixelBus::Ping(std::uint8_t id, std::uint16_t* model, std::uint8_t
 BusResult DynamixelBus::Read(std::uint8_t id, std::uint16_t address, std::uint16_t length,
                              std::vector<std::uint8_t>* data) {
   Packet reply;
-  BusResult r = Transact(ReadPacket(id, address, length), &reply);
+  BusResult r = Transact(ReadPacket(id, address, length), &reply, length);
   if (!r.ok()) return r;
   *data = reply.Data();
   if (data->size() != length) {
@@ -136,7 +142,7 @@ BusResult DynamixelBus::Read(std::uint8_t id, std::uint16_t address, std::uint16
 BusResult DynamixelBus::Write(std::uint8_t id, std::uint16_t address,
                               const std::vector<std::uint8_t>& data) {
   Packet reply;
-  return Transact(WritePacket(id, address, data), &reply);
+  return Transact(WritePacket(id, address, data), &reply, 0);
 }
 
 BusResult DynamixelBus::SyncRead(std::uint16_t address, std::uint16_t length,
@@ -153,7 +159,8 @@ BusResult DynamixelBus::SyncRead(std::uint16_t address, std::uint16_t length,
     Send(SyncReadPacket(address, length, pending));
     bool corrupt = false;
     // The servos answer in turn, one reply time each.
-    const auto got = ReceiveAll(pending, options_.reply_timeout_s * pending.size(), &corrupt);
+    const auto got =
+        ReceiveAll(pending, options_.reply_timeout_s * pending.size(), length, &corrupt);
     std::vector<std::uint8_t> missing;
     for (std::uint8_t id : pending) {
       const auto it = got.find(id);

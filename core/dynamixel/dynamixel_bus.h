@@ -36,6 +36,7 @@ struct BusResult {
 
 struct BusCounters {
   long transactions = 0, timeouts = 0, corrupt = 0, retries = 0, servo_errors = 0;
+  long stale = 0;  // late replies to earlier instructions, skipped
 };
 
 class DynamixelBus {
@@ -71,12 +72,16 @@ class DynamixelBus {
  private:
   void Send(const Packet& p);
   // Waits for a status packet from `id`; nullopt on timeout (*corrupt set when bad bytes came).
-  std::optional<Packet> Receive(std::uint8_t id, bool* corrupt);
+  // `data_bytes`: the reply's data length for this instruction; a status packet from the servo
+  // without an error and with another length is a late reply to an earlier instruction (its retry
+  // answered twice) and is skipped. Negative: any length.
+  std::optional<Packet> Receive(std::uint8_t id, bool* corrupt, int data_bytes = -1);
   // Collects status packets from any of `ids` (the first from each) until all have come or the
   // time is up; *corrupt set when bad bytes came.
   std::map<std::uint8_t, Packet> ReceiveAll(const std::vector<std::uint8_t>& ids, double timeout_s,
+                                            int data_bytes,
                                             bool* corrupt);
-  BusResult Transact(const Packet& instruction, Packet* reply);
+  BusResult Transact(const Packet& instruction, Packet* reply, int data_bytes);
 
   ByteLink* link_;
   BusOptions options_;

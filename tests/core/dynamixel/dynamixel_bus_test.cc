@@ -94,6 +94,48 @@ TEST_F(BusTest, ASilentServoIsNamed) {
   EXPECT_FALSE(all.count(2));
 }
 
+// A link whose replies arrive only after the next instruction went out, as a late reply does.
+class LateReplyLink : public ByteLink {
+ public:
+  std::vector<std::vector<std::uint8_t>> replies;  // the bytes answering each write, in order
+  void Write(const std::uint8_t*, std::size_t) override {
+    if (writes_ < replies.size()) pending_ = replies[writes_];
+    ++writes_;
+  }
+  std::size_t Read(std::uint8_t* out, std::size_t max, double) override {
+    const std::size_t n = std::min(max, pending_.size());
+    std::copy(pending_.begin(), pending_.begin() + n, out);
+    pending_.erase(pending_.begin(), pending_.begin() + n);
+    return n;
+  }
+  void DiscardInput() override {}  // the late bytes are not there yet when the discard runs
+  std::string Name() const override { return "late link"; }
+
+ private:
+  std::vector<std::uint8_t> pending_;
+  std::size_t writes_ = 0;
+};
+
+TEST(BusLateReplies, ALateAnswerToARetriedPingIsNotTakenForTheNextRead) {
+  // The ping's first attempt got its answer too late: the retry is answered by it, and the
+  // retry's own answer arrives while the next instruction (a read of one byte) waits.
+  LateReplyLink link;
+  const auto ping_reply = dxl::Encode(dxl::StatusPacket(1, 0, {0xFC, 0x03, 45}));
+  auto read_replies = ping_reply;
+  const auto read_reply = dxl::Encode(dxl::StatusPacket(1, 0, {7}));
+  read_replies.insert(read_replies.end(), read_reply.begin(), read_reply.end());
+  link.replies = {ping_reply, read_replies};
+  dxl::BusOptions o;
+  o.retries = 0;
+  dxl::DynamixelBus bus(&link, o);
+  ASSERT_TRUE(bus.Ping(1).ok());
+  std::vector<std::uint8_t> d;
+  const dxl::BusResult r = bus.Read(1, kHardwareErrorStatus.address, 1, &d);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(d, std::vector<std::uint8_t>{7});
+  EXPECT_EQ(bus.Counters().stale, 1);
+}
+
 class DriverTest : public BusTest {
  protected:
   // A sync write has no reply: wait until the emulator has taken it before moving time on.
@@ -257,6 +299,9 @@ TEST(DynamixelDriverConnect, AnAdapterUnpluggedAndPluggedInAgainReconnectsWithou
   EXPECT_TRUE(driver.Reconnect()) << driver.LastError();
   EXPECT_EQ(driver.Status(), DriverStatus::kOk);
   driver.CommandPosition({0.1, 0, 0, 0});
+  // A sync write has no reply: a ping answered means the emulator has taken it (as Settle()).
+  dxl::DynamixelBus probe(&port, o.bus);
+  ASSERT_TRUE(probe.Ping(1).ok());
   clock.AdvanceTo(clock.NowSeconds() + 1.0);
   EXPECT_NEAR(driver.Read().position.pan_rad, 0.1, 0.002);
   emulator->Stop();

@@ -136,8 +136,8 @@ void DeviceDialog::Run(const QString& what, std::function<ProbeResult()> test) {
   QPointer<DeviceDialog> self(this);
   worker_ = std::thread([self, test = std::move(test)] {
     const ProbeResult result = test();
-    // The dialog waits for this thread in its destructor, so it is alive to receive the result
-    // unless it is being destroyed (then the QPointer is null and nothing is posted).
+    // The dialog waits for this thread in its destructor; a result posted while it is being
+    // destroyed is dropped by Qt with the object's pending events (and the QPointer checks).
     QMetaObject::invokeMethod(
         self.data(),
         [self, result] {
@@ -154,8 +154,11 @@ void DeviceDialog::Finish(const ProbeResult& result) {
   result_->appendPlainText(result.ok ? tr("OK") : tr("FAILED"));
   if (!result.image.empty()) {
     cv::Mat rgb;
-    cv::cvtColor(result.image, rgb, result.image.channels() == 1 ? cv::COLOR_GRAY2RGB
-                                                                  : cv::COLOR_BGR2RGB);
+    const int channels = result.image.channels();
+    cv::cvtColor(result.image, rgb,
+                 channels == 1   ? cv::COLOR_GRAY2RGB
+                 : channels == 4 ? cv::COLOR_BGRA2RGB
+                                 : cv::COLOR_BGR2RGB);
     const QImage image(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step),
                        QImage::Format_RGB888);
     preview_->setPixmap(QPixmap::fromImage(image.copy()).scaled(

@@ -204,12 +204,22 @@ QString SessionController::StartRecording(const QString& dir, bool overwrite) {
   if (dynamic_cast<ReplaySession*>(session_.get()))
     return tr("a replay is already a recording; record the scenario or the head itself");
   try {
+    // Inputs first: the folder's old recording is removed when the writer is made, and the
+    // scenario must not be one of its files.
+    const sim::World* world = session_->GroundTruth();
+    std::string scenario_text;
+    if (world && !scenario_path_.isEmpty()) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(scenario_path_.toStdString(),
+                                      dir.toStdString() + "/scenario.json", ec))
+        return tr("%1 is the scenario of this run; record into another folder").arg(scenario_path_);
+      scenario_text = ReadBoundedText(scenario_path_.toStdString(), "scenario file");
+    }
     auto writer = std::make_unique<RecordingWriter>(dir.toStdString(), overwrite);
     const ZoomCameraModel& camera = session_->Camera();
-    if (const sim::World* world = session_->GroundTruth(); world && !scenario_path_.isEmpty()) {
+    if (!scenario_text.empty()) {
       // The truth the replay scores against: the scenario file this run was opened from.
-      writer->WriteScenario(ReadBoundedText(scenario_path_.toStdString(), "scenario file"),
-                            world->GetScenario().seed, camera.width, camera.height);
+      writer->WriteScenario(scenario_text, world->GetScenario().seed, camera.width, camera.height);
     } else {
       writer->WriteCameraModel(ZoomCameraToYamlString(camera), camera.width, camera.height);
     }

@@ -29,7 +29,8 @@ const char kLiveUsage[] =
     "  --gaze-source vision|none  gaze from the images (default) or none\n"
     "  --search stepping|fast the gaze-line search (default fast)\n"
     "  --reconnect-s S        while the motors are disconnected, try to connect them again\n"
-    "                         every S seconds (default 2; 0: never)\n";
+    "                         every S seconds and give the head back to the behaviour\n"
+    "                         (default 0: never)\n";
 
 int LiveCommand(const std::vector<std::string>& args) {
   const CommandLine cl(
@@ -41,7 +42,7 @@ int LiveCommand(const std::vector<std::string>& args) {
   const double duration = cl.Number("duration", -1.0);
   if (cl.Has("duration") && !(duration > 0 && duration <= 1e6))
     throw std::invalid_argument("--duration needs 0 < S <= 1e6 seconds");
-  const double reconnect_s = cl.Number("reconnect-s", 2.0);
+  const double reconnect_s = cl.Number("reconnect-s", 0.0);
   if (!(reconnect_s == 0 || (reconnect_s >= 0.1 && reconnect_s <= 3600)))
     throw std::invalid_argument("--reconnect-s needs 0 (never) or 0.1 to 3600 seconds");
   // Outputs are checked before anything opens: the head file and every file it names are inputs.
@@ -56,8 +57,12 @@ int LiveCommand(const std::vector<std::string>& args) {
   engine.behaviour.search = search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   engine.behaviour.skin_chart_path = ResourceDir() + "/skin/skin_chart.yml";
   std::unique_ptr<RecordingWriter> recorder;
-  if (const auto dir = cl.Value("record"))
+  if (const auto dir = cl.Value("record")) {
+    // The recording's files never replace an input (the calibration as DIR/camera.yml).
+    for (const char* f : {"/camera.yml", "/telemetry.csv", "/events.json", "/recording.json"})
+      CheckOutputPath(*dir + f, "--record", plan.inputs);
     recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
+  }
   // Signals end the session: block them before the engine's threads start, wait with sigtimedwait.
   sigset_t set;
   sigemptyset(&set);
@@ -83,7 +88,12 @@ int LiveCommand(const std::vector<std::string>& args) {
     if (reconnect_s > 0 && engine.Safety().Status() == DriverStatus::kDisconnected &&
         session.NowSeconds() - last_reconnect >= reconnect_s) {
       last_reconnect = session.NowSeconds();
-      if (engine.ReconnectMotors()) std::fprintf(stderr, "motors reconnected\n");
+      // Reconnecting holds the head where it stands (manual); unattended, as asked, the
+      // behaviour takes it again.
+      if (engine.ReconnectMotors()) {
+        engine.SetManualTarget(std::nullopt);
+        std::fprintf(stderr, "motors reconnected\n");
+      }
     }
     const timespec ts{0, 50000000};
     if (sigtimedwait(&set, nullptr, &ts) > 0) {

@@ -136,6 +136,8 @@ void DynamixelMotorDriver::Connect() {
     check(bus_.WriteValue(id, kVelocityLimit.address, v_units, 4), i, "velocity limit");
     check(bus_.WriteValue(id, kProfileAcceleration.address, 0, 4), i, "profile acceleration");
     check(bus_.WriteValue(id, kProfileVelocity.address, 0, 4), i, "profile velocity");
+    const std::string hold = HoldHereLocked(i);
+    if (!hold.empty()) throw std::runtime_error(hold);
     check(bus_.WriteValue(id, kTorqueEnable.address, 1, 1), i, "torque on");
   }
   mode_ = kPositionMode;
@@ -155,6 +157,32 @@ void DynamixelMotorDriver::Connect() {
     last_error_.clear();
   }
   failures_ = 0;
+}
+
+void DynamixelMotorDriver::SetTorqueErrorLocked(const std::string& message) {
+  std::lock_guard<std::mutex> state(state_mutex_);
+  last_torque_error_ = message;
+}
+
+std::string DynamixelMotorDriver::HoldHereLocked(int i) {
+  // The servo goes to its Goal Position when the torque comes on, wherever it was turned to in the
+  // meantime: make the goal where it stands first (with the torque still off).
+  const std::uint8_t id = options_.joints[i].id;
+  const std::string who = std::string(JointName(kJoints[i])) + " (servo " + std::to_string(id) +
+                          " on " + bus_.LinkName() + ")";
+  std::vector<std::uint8_t> d;
+  const dxl::BusResult r = bus_.Read(id, kPresentPosition.address, 4, &d);
+  if (!r.ok()) return who + ": reading its position before the torque goes on: " + r.message;
+  const std::int64_t here = dxl::FromLittleEndian(d.data(), 4, true);
+  const dxl::BusResult w = bus_.WriteValue(id, kGoalPosition.address, here, 4);
+  if (!w.ok()) {
+    const JointLimit lim = LimitOf(i);
+    return who + ": stands at " + std::to_string(AngleOf(kJoints[i], here) * 180.0 / M_PI) +
+           " deg, outside its limits " + std::to_string(lim.min_rad * 180.0 / M_PI) + " to " +
+           std::to_string(lim.max_rad * 180.0 / M_PI) +
+           " deg: turn it back by hand before the torque goes on (" + w.message + ")";
+  }
+  return "";
 }
 
 bool DynamixelMotorDriver::Reconnect() {
@@ -332,34 +360,51 @@ DriverStatus DynamixelMotorDriver::Status() const {
 
 std::string DynamixelMotorDriver::LastError() const {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  return last_error_;
+  return last_error_.empty() ? last_torque_error_ : last_error_;
 }
 
 bool DynamixelMotorDriver::SetTorque(bool on) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (status_ == DriverStatus::kDisconnected) return false;
-  bool ok = true;
-  for (std::uint8_t id : Ids()) {
-    // Back on in position mode (with the torque still off, as the servos require), never in the
-    // velocity mode left from before: enabling the torque then holds where the servo stands.
-    if (on && mode_ != kPositionMode) {
-      const dxl::BusResult m = bus_.WriteValue(id, kOperatingMode.address, kPositionMode, 1);
-      if (!m.ok()) {
-        FailLocked(DriverStatus::kFault,
-                   "torque on: position mode: " + m.message + " (" + JointOf(id) + ")");
-        return false;
+  try {
+    if (on) {
+      // Back on in position mode (with the torque still off, as the servos require), never in the
+      // velocity mode left from before, each goal where the servo stands: no joint moves. One
+      // joint turned beyond its limits by hand refuses the whole head (it stays limp).
+      for (int i = 0; i < kNumJoints; ++i) {
+        const std::uint8_t id = options_.joints[i].id;
+        if (mode_ != kPositionMode) {
+          const dxl::BusResult m = bus_.WriteValue(id, kOperatingMode.address, kPositionMode, 1);
+          if (!m.ok()) {
+            SetTorqueErrorLocked("torque on: position mode: " + m.message + " (" + JointOf(id) +
+                                 ")");
+            return false;
+          }
+        }
+        const std::string hold = HoldHereLocked(i);
+        if (!hold.empty()) {
+          SetTorqueErrorLocked("torque on: " + hold);
+          return false;
+        }
+      }
+      mode_ = kPositionMode;
+    }
+    bool ok = true;
+    for (std::uint8_t id : Ids()) {
+      const dxl::BusResult r = bus_.WriteValue(id, kTorqueEnable.address, on ? 1 : 0, 1);
+      if (!r.ok()) {
+        FailLocked(DriverStatus::kFault, "torque " + std::string(on ? "on" : "off") + ": " +
+                                             r.message + " (" + JointOf(id) + ")");
+        ok = false;
       }
     }
-    const dxl::BusResult r = bus_.WriteValue(id, kTorqueEnable.address, on ? 1 : 0, 1);
-    if (!r.ok()) {
-      FailLocked(DriverStatus::kFault, "torque " + std::string(on ? "on" : "off") + ": " +
-                                           r.message + " (" + JointOf(id) + ")");
-      ok = false;
-    }
+    torque_on_ = on;
+    SetTorqueErrorLocked("");
+    return ok;
+  } catch (const LinkError& e) {  // the adapter went away during the switch
+    FailLocked(DriverStatus::kDisconnected, e.what());
+    return false;
   }
-  if (on) mode_ = kPositionMode;
-  torque_on_ = on;
-  return ok;
 }
 
 dxl::BusCounters DynamixelMotorDriver::Counters() const {

@@ -73,6 +73,9 @@ class DynamixelMotorDriver : public MotorDriver {
  private:
   void Connect();  // throws
   void SetModeLocked(std::uint8_t mode);
+  // Writes joint i's goal where its servo stands (before the torque goes on); "" or why not.
+  std::string HoldHereLocked(int i);
+  void SetTorqueErrorLocked(const std::string& message);
   std::vector<std::uint8_t> Ids() const;
   void FailLocked(DriverStatus status, const std::string& message);
   std::string JointOf(std::uint8_t id) const;
@@ -91,6 +94,7 @@ class DynamixelMotorDriver : public MotorDriver {
   mutable std::mutex state_mutex_;
   DriverStatus status_ = DriverStatus::kDisconnected;
   std::string last_error_;
+  std::string last_torque_error_;  // why the last torque switch was refused (the head still ok)
   int failures_ = 0;
   std::atomic<long> mode_switches_{0};
   EncoderReading last_;

@@ -92,6 +92,17 @@ void ServoEmulator::Place(std::uint8_t id, double position_rad) {
       std::lround(position_rad / kRadPerTick) + kCentreTick + Get(it->second, kHomingOffset));
 }
 
+void ServoEmulator::MoveByHand(std::uint8_t id, double position_rad) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  AdvanceLocked(clock_->NowSeconds());
+  auto it = servos_.find(id);
+  THROW_CHECK_MSG(it != servos_.end(), "servo emulator: no servo " << int(id));
+  THROW_CHECK_MSG(Get(it->second, kTorqueEnable) == 0,
+                  "servo emulator: servo " << int(id) << " holds its position (torque on)");
+  it->second.q = position_rad;
+  it->second.v = 0.0;
+}
+
 void ServoEmulator::AdvanceLocked(double t_s) {
   while (t_s_ + kStepS <= t_s + 1e-12) {
     for (auto& [id, s] : servos_) StepLocked(&s, kStepS);
@@ -184,9 +195,9 @@ std::optional<Packet> ServoEmulator::WriteLocked(std::uint8_t id, Servo* s, std:
     return status(StatusError::kDataLimitError);
   if (torque == 1 && Get(*s, kTorqueEnable) == 0) {
     if (Get(next, kHardwareErrorStatus) != 0) return status(StatusError::kResultFail);
-    // Enabling the torque makes the present position the goal: the servo does not jump.
-    Set(&next, kGoalPosition, Get(next, kPresentPosition));
-    Set(&next, kGoalVelocity, 0);
+    // Enabling the torque keeps the goal: a servo turned by hand while limp goes back to its old
+    // goal, as X-series servos do (pollen-robotics/reachy_mini#1136); a driver writes the goal
+    // first.
   }
   *s = next;
   return status(StatusError::kNone);

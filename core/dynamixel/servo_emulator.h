@@ -66,6 +66,8 @@ class ServoEmulator {
   ServoTruth Truth(std::uint8_t id);
   // Puts a servo at a position (ticks from the centre), at rest: the head as it was powered up.
   void Place(std::uint8_t id, double position_rad);
+  // Turns a limp servo by hand (torque off; CheckError otherwise): its goal stays what it was.
+  void MoveByHand(std::uint8_t id, double position_rad);
   long PacketsHandled() const { return packets_; }
 
  private:

@@ -65,6 +65,8 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
+static ProbeResult GrabFrameOrThrow(const std::string& device);  // below
+
 std::vector<std::string> ListSerialPorts(const std::vector<std::string>& extra) {
   std::set<std::string> found;
   std::error_code ec;
@@ -173,6 +175,16 @@ ProbeResult TestZoom(const std::string& port, int baud, double to_zoom) {
 }
 
 ProbeResult GrabFrame(const std::string& device) {
+  try {
+    return GrabFrameOrThrow(device);
+  } catch (const std::exception& e) {  // OpenCV's own errors (a broken stream, a driver)
+    ProbeResult result;
+    result.message = device + ": " + e.what();
+    return result;
+  }
+}
+
+static ProbeResult GrabFrameOrThrow(const std::string& device) {
   ProbeResult result;
   const bool index =
       !device.empty() && device.size() < 6 && device.find_first_not_of("0123456789") == std::string::npos;

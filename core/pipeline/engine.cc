@@ -120,6 +120,14 @@ Engine::Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
 
 Engine::~Engine() { Stop(); }
 
+void Engine::RecordingFailed(const std::string& why) {
+  // A full disk or a removed folder ends the recording, not the run (recorder_mutex_ is held).
+  AG_LOG(ERROR) << "recording stopped: " << why;
+  recorder_ = nullptr;
+  std::lock_guard<std::mutex> lock(behaviour_mutex_);
+  behaviour_.AddEvent(clock_->NowSeconds(), "recording_failed", why);
+}
+
 void Engine::SourceStopped() {
   if (source_->Live()) {
     const std::string why = source_->Error().value_or(source_->Describe() + ": no more frames");
@@ -143,6 +151,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   auto snap = std::make_shared<Snapshot>();
   std::optional<JointTarget> target;
   std::optional<JointState> manual;
+  std::string record_error;
   {
     std::lock_guard<std::mutex> lock(manual_mutex_);
     manual = manual_target_;
@@ -161,7 +170,13 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     snap->behaviour_ms = std::chrono::duration<double, std::milli>(
                              std::chrono::steady_clock::now() - behaviour_start)
                              .count();
-    if (recorder_) recorder_->WriteGaze(gaze);
+    if (recorder_) {
+      try {
+        recorder_->WriteGaze(gaze);
+      } catch (const std::exception& e) {
+        record_error = e.what();  // reported below, outside behaviour_mutex_
+      }
+    }
     if (!gaze.empty()) snap->gaze = gaze.back();
     snap->state = behaviour_.State();
     snap->sigma = behaviour_.Sigma();
@@ -176,6 +191,13 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
     for (const auto& s : behaviour_.Searches())
       if (s.completed) snap->found_points_m.push_back(s.found_point_m);
     if (const PersonTrack* p = behaviour_.Person()) snap->person = *p;
+  }
+  if (!record_error.empty()) RecordingFailed(record_error);
+  if (target && !manual) {
+    // The operator may have taken the head (stop, torque on, a reconnect) while this frame ran:
+    // the manual target then stands, not this frame's behaviour target.
+    std::lock_guard<std::mutex> lock(manual_mutex_);
+    if (manual_target_) target.reset();
   }
   if (target) {
     target->t_s = frame.t_s;
@@ -218,7 +240,11 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
         a.person_m = {{p->filtered_m->x(), p->filtered_m->y(), p->filtered_m->z()}};
       extras.attention = a;
     }
-    recorder_->WriteFrame(frame, extras);
+    try {
+      recorder_->WriteFrame(frame, extras);
+    } catch (const std::exception& e) {
+      RecordingFailed(e.what());
+    }
   }
   if (snapshot_observer_) snapshot_observer_(*published);
   if (frame_callback_) frame_callback_(frame, *published);
@@ -261,14 +287,18 @@ void Engine::EmergencyStop() {
 }
 
 bool Engine::ReconnectMotors() {
+  controller_.Restart();  // from where the head stands, not from the setpoint before the fault
   const bool ok = safe_.Reconnect();
   if (ok) {
-    torque_on_ = true;       // connecting torques the servos on where they stand
-    controller_.Restart();  // from there, not from the setpoint before the fault
+    torque_on_ = true;  // connecting torques the servos on, each goal where it stands
+    // Hold there, in manual mode, until the operator (or an unattended front end) hands the head
+    // back: the fault may have left it anywhere, and the operator may have had the torque off.
+    const JointState here = safe_.Read().position;
+    if (here.AllFinite()) SetManualTarget(here);
   }
   std::lock_guard<std::mutex> lock(behaviour_mutex_);
   behaviour_.AddEvent(clock_->NowSeconds(), ok ? "motors_reconnected" : "motors_reconnect_failed",
-                      ok ? "" : safe_.StatusMessage());
+                      ok ? "holding where the head stands (manual)" : safe_.StatusMessage());
   return ok;
 }
 
@@ -310,6 +340,8 @@ void Engine::ControlTick(double t) {
                         safe_.StatusMessage());
     // Leaving OK: stop what still listens (a servo in velocity mode keeps no limits of its own).
     if (status != DriverStatus::kOk && motor_status_ == DriverStatus::kOk) safe_.Stop();
+    // Back to OK (reconnected, or answering again): start from the encoders, not the old setpoint.
+    if (status == DriverStatus::kOk) controller_.Restart();
     motor_status_ = status;
   }
   if (status == DriverStatus::kOk && torque_on_.load()) controller_.Tick(t, dt);

@@ -130,6 +130,7 @@ class Engine {
   // The source gave no frame: the run's frames end. A live camera's end is a fault, logged as
   // cameras_lost with the source's error; the control loop goes on and its watchdog holds the head.
   void SourceStopped();
+  void RecordingFailed(const std::string& why);  // with recorder_mutex_ held
 
   HeadKinematics kinematics_;
   ZoomCameraModel camera_;

@@ -54,6 +54,8 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
   }
   source_ = std::make_unique<RecordingSource>(dir, cv::Size(camera_.width, camera_.height));
   gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
+  // A recording started during a run (the GUI's Record) begins late: the replay starts there.
+  clock_.AdvanceTo(source_->StartTimeS());
   duration_s_ = source_->EndTimeS();  // frames at their recorded times (a live session's irregular)
   engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), &motors_, gaze_.get(),
                                      &clock_, options_);

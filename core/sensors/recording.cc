@@ -95,7 +95,7 @@ bool WriteImageAtomically(const std::string& path, const cv::Mat& image) {
 
 bool IsRecordingFile(const std::string& name) {
   static const char* kFiles[] = {"telemetry.csv", "gaze.csv", "scenario.json", "events.json",
-                                 "recording.json", "camera.yml"};
+                                 "recording.json"};
   for (const char* f : kFiles)
     if (name == f) return true;
   const bool frame = (name.rfind("left_", 0) == 0 || name.rfind("right_", 0) == 0) &&
@@ -132,8 +132,13 @@ RecordingWriter::RecordingWriter(const std::string& dir, bool overwrite) : dir_(
   if (HoldsRecording(dir_)) {
     THROW_CHECK_MSG(overwrite, dir_ << ": already holds a recording; choose another folder (or "
                                        "--overwrite to replace it)");
-    for (const auto& e : fs::directory_iterator(dir_, ec))
-      if (IsRecordingFile(e.path().filename().string())) fs::remove(e.path(), ec);
+    // A live recording's camera.yml goes with it (its manifest says it is a recording's); a
+    // camera.yml beside other files only is left alone (WriteCameraModel then refuses).
+    const bool own_camera = fs::exists(dir_ + "/recording.json", ec);
+    for (const auto& e : fs::directory_iterator(dir_, ec)) {
+      const std::string name = e.path().filename().string();
+      if (IsRecordingFile(name) || (own_camera && name == "camera.yml")) fs::remove(e.path(), ec);
+    }
   }
   fs::create_directories(dir_, ec);
   telemetry_.open(dir_ + "/telemetry.csv", std::ios::trunc);
@@ -158,6 +163,10 @@ void RecordingWriter::WriteScenario(const std::string& scenario_json, std::uint3
 
 void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image_width,
                                        int image_height) {
+  // A camera.yml still here was not an old recording's (that was removed): a calibration, say.
+  THROW_CHECK_MSG(!std::filesystem::exists(dir_ + "/camera.yml"),
+                  dir_ << "/camera.yml is not a recording's (a calibration?); record into "
+                          "another folder");
   ReplaceTextFile(dir_ + "/camera.yml", camera_yaml, "camera model");
   RecordingManifest m;
   m.image_width = image_width;
@@ -246,12 +255,13 @@ std::vector<TelemetryRow> ParseTelemetry(const std::string& text, const std::str
                                                       << " s outside 0 to 1e7 s");
     THROW_CHECK_MSG(rows.empty() || r.t_s > rows.back().t_s, where << ": times must increase");
     // The bound beside kMaxTelemetryGapS says why: a replay steps the control loop through a gap.
-    const double gap = r.t_s - (rows.empty() ? 0.0 : rows.back().t_s);
+    // The first frame may come at any time (a recording started during a run); the replay's
+    // clock starts there.
+    const double gap = rows.empty() ? 0.0 : r.t_s - rows.back().t_s;
     THROW_CHECK_MSG(gap <= kMaxTelemetryGapS,
-                    where << ": frame " << r.frame << " comes " << gap << " s after "
-                          << (rows.empty() ? "the start" : "the previous frame")
-                          << "; a recording's frames are at most " << kMaxTelemetryGapS
-                          << " s apart (a camera silent that long has failed)");
+                    where << ": frame " << r.frame << " comes " << gap
+                          << " s after the previous frame; a recording's frames are at most "
+                          << kMaxTelemetryGapS << " s apart (a camera silent that long has failed)");
     double joint_deg[4];
     for (int j = 0; j < 4; ++j) {
       joint_deg[j] = ParseNumber(cells[2 + j], where);

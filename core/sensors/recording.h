@@ -81,8 +81,8 @@ struct TelemetryRow {
   double zoom;
 };
 
-// The longest a recording's clock may go without a frame: from the start to the first frame and
-// between two frames. The replay steps the control loop through a gap (100 ticks per second), so
+// The longest a recording's clock may go without a frame, between two frames (the first frame may
+// come at any time up to 1e7 s: a recording started during a run; the replay starts there). The replay steps the control loop through a gap (100 ticks per second), so
 // the bound keeps a replay's work proportional to its rows (a corrupt time of 1e7 s made it run
 // for ever); a live session's slow vision takes well under a second per frame, and a camera
 // silent for a minute has failed.
@@ -90,7 +90,7 @@ constexpr double kMaxTelemetryGapS = 60.0;
 
 // Parses telemetry.csv's text (`origin` names it in errors). Strict: the header, every column,
 // numbers (no hex, no junk), frame numbers and times strictly increasing, joints within +-180
-// deg, zoom 0.5-100, times 0..1e7 s, the first frame and every gap within kMaxTelemetryGapS, a
+// deg, zoom 0.5-100, times 0..1e7 s, every gap between frames within kMaxTelemetryGapS, a
 // median frame period of 1 ms to 10 s. The frame times may be irregular (a live session's vision
 // is slower than its cameras): the replay plays each frame at its own time. A last row without
 // its line end (a run killed while writing) is dropped with a warning. Throws CheckError naming
@@ -116,6 +116,7 @@ class RecordingSource : public CameraSource {
   // When the recording ends: its last frame's time plus one median frame period (where a
   // fixed-rate replay of a steady recording ends too).
   double EndTimeS() const { return rows_.back().t_s + 1.0 / frame_rate_hz_; }
+  double StartTimeS() const { return rows_.front().t_s; }  // the first frame's time
   std::string Describe() const override { return "recording: " + dir_; }
   std::optional<std::string> Error() const override { return error_; }
   std::size_t FrameCount() const { return rows_.size(); }

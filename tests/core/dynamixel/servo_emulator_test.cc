@@ -78,7 +78,7 @@ TEST_F(ServoEmulatorTest, MovesAlongItsProfile) {
   EXPECT_EQ(WriteError(1, kProfileVelocity, 50), 0);
   EXPECT_EQ(WriteError(1, kProfileAcceleration, 20), 0);
   EXPECT_EQ(WriteError(1, kTorqueEnable, 1), 0);
-  EXPECT_EQ(ReadValue(1, kGoalPosition), kCentreTick);  // torque on: the goal is where it stands
+  EXPECT_EQ(ReadValue(1, kGoalPosition), kCentreTick);  // torque on keeps the goal (here: centre)
   const double goal_rad = 1.0;
   EXPECT_EQ(WriteError(1, kGoalPosition, kCentreTick + std::lround(goal_rad / kRadPerTick)), 0);
   const double v = 50 * kRadPerSPerUnit, a = 20 * kRadPerS2PerUnit;

@@ -75,6 +75,8 @@ TEST(HardwareInTheLoopTest, ASilentServoStopsTheHeadAndTheSessionReconnects) {
   EXPECT_NEAR(emulator->Truth(1).position_rad, pan_at_fault, 0.05);
   emulator->SetFaults({});
   EXPECT_TRUE(session.GetEngine().ReconnectMotors());
+  EXPECT_TRUE(session.GetEngine().Manual());  // holding where it stands until handed back
+  session.GetEngine().SetManualTarget(std::nullopt);
   session.Advance(1.0);
   r = session.Report();
   EXPECT_EQ(r.motor_status, "ok");
@@ -92,17 +94,24 @@ TEST(HardwareInTheLoopTest, TorqueOffFreesTheServosAndTorqueOnHoldsWhereTheHandL
   ASSERT_TRUE(engine.SetTorque(false));
   EXPECT_FALSE(engine.TorqueOn());
   for (std::uint8_t id = 1; id <= 4; ++id) EXPECT_FALSE(emulator->Truth(id).torque) << int(id);
-  // The operator turns the pan by hand while the behaviour goes on: nothing drives it back.
-  emulator->Place(1, 0.30);
+  // The operator turns the pan by hand while the behaviour goes on: nothing drives it back. The
+  // servo's goal stays the old one (a real X-series goes back to it when the torque comes on).
+  emulator->MoveByHand(1, 0.30);
   session.Advance(1.0);
   EXPECT_NEAR(emulator->Truth(1).position_rad, 0.30, 1e-9);
   ASSERT_TRUE(engine.SetTorque(true));
   EXPECT_TRUE(engine.TorqueOn());
   EXPECT_TRUE(engine.Manual());  // holding there until the operator hands the head back
   for (std::uint8_t id = 1; id <= 4; ++id) EXPECT_TRUE(emulator->Truth(id).torque) << int(id);
-  session.Advance(1.0);
-  // One encoder tick (0.088 deg) and the controller's settling: it starts from the encoders.
-  EXPECT_NEAR(emulator->Truth(1).position_rad, 0.30, 0.003);
+  // No jump at any moment: within one encoder tick (0.088 deg) and the controller's settling of
+  // where the hand left it, sampled every 10 ms (a return to the old goal at 4.8 rad/s would be
+  // 0.05 rad off within 10 ms).
+  double worst = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    session.Advance(0.01);
+    worst = std::max(worst, std::abs(emulator->Truth(1).position_rad - 0.30));
+  }
+  EXPECT_LT(worst, 0.003);
   const RunReport r = session.Report();
   std::vector<std::string> names;
   for (const auto& e : r.events)

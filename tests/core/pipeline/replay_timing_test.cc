@@ -74,7 +74,9 @@ TEST(ReplayTimingTest, EachFrameOfAnIrregularRecordingAtItsOwnTime) {
     EXPECT_EQ(seen[i].index, kFrames[i]);
     EXPECT_DOUBLE_EQ(seen[i].t_s, kTimes[i]);
     EXPECT_NEAR(seen[i].clock_s, kTimes[i], 1e-9);           // the virtual clock counts whole ns
-    EXPECT_EQ(seen[i].ticks, TicksBefore(kTimes[i], rate));  // between the right control ticks
+    // Between the right control ticks, counted from the first frame's time (where the replay
+    // starts: a recording may begin during a run).
+    EXPECT_EQ(seen[i].ticks, TicksBefore(kTimes[i], rate) - TicksBefore(kTimes[0], rate));
   }
   // The recording ends one median period (0.17 s) after its last frame.
   EXPECT_NEAR(replay.DurationSeconds(), 1.64 + 0.17, 1e-9);

@@ -177,8 +177,40 @@ TEST(RecordingTest, FrameTimesMustIncreaseWithinTheGapBound) {
       << late;
   EXPECT_EQ(message("0,0,0,0,0,0,1\n1,0.25,0,0,0,0,1\n2,0.5,0,0,0,0,1\n3,60.5,0,0,0,0,1\n"),
             "accepted");  // the bound itself
-  const std::string first = message("0,60.5,0,0,0,0,1\n1,60.6,0,0,0,0,1\n");
-  EXPECT_NE(first.find("line 2: frame 0 comes 60.5 s after the start"), std::string::npos) << first;
+  // A recording started during a run: its first frame comes late, the replay starts there.
+  EXPECT_EQ(message("0,60.5,0,0,0,0,1\n1,60.6,0,0,0,0,1\n"), "accepted");
+}
+
+TEST(RecordingTest, ALiveRecordingsCameraModelNeverReplacesACalibration) {
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "/ag_recording_calibration";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  { std::ofstream(dir + "/camera.yml") << "%YAML:1.0\n---\nfx: 1\n"; }  // someone's calibration
+  EXPECT_FALSE(RecordingWriter::HoldsRecording(dir));  // a camera.yml alone is not a recording
+  {
+    RecordingWriter writer(dir);
+    try {
+      writer.WriteCameraModel("%YAML:1.0\n---\nfx: 2\n", 320, 240);
+      ADD_FAILURE() << "replaced the calibration";
+    } catch (const CheckError& e) {
+      EXPECT_NE(std::string(e.what()).find("camera.yml is not a recording's"), std::string::npos)
+          << e.what();
+    }
+  }
+  std::ifstream in(dir + "/camera.yml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "%YAML:1.0\n---\nfx: 1\n");
+  // A live recording's own camera.yml goes with it when the recording is replaced.
+  const std::string live = ::testing::TempDir() + "/ag_recording_live_camera";
+  fs::remove_all(live);
+  {
+    RecordingWriter writer(live);
+    writer.WriteCameraModel("%YAML:1.0\n---\nfx: 3\n", 320, 240);
+  }
+  EXPECT_TRUE(RecordingWriter::HoldsRecording(live));
+  EXPECT_THROW(RecordingWriter(live, false), CheckError);  // never replaced unasked
+  RecordingWriter again(live, true);
+  EXPECT_NO_THROW(again.WriteCameraModel("%YAML:1.0\n---\nfx: 4\n", 320, 240));
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ class ReplaySession : public Session {
   double NowSeconds() const override { return clock_.NowSeconds(); }
   double DurationSeconds() const override { return duration_s_; }
   double FrameRateHz() const override { return source_->FrameRateHz(); }
+  std::optional<double> NextFrameTime() const override { return source_->NextFrameTime(); }
   const HeadKinematics& Kinematics() const override { return kinematics_; }
   const ZoomCameraModel& Camera() const override { return camera_; }
   const sim::World* GroundTruth() const override { return world_.get(); }

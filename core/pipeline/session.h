@@ -8,6 +8,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "core/geometry/camera_model.h"
@@ -33,6 +34,9 @@ class Session {
   virtual double NowSeconds() const = 0;
   virtual double DurationSeconds() const { return std::numeric_limits<double>::infinity(); }
   virtual double FrameRateHz() const = 0;
+  // Stepped sessions whose frames come at their own times (a recording of a live session): when
+  // the next frame comes, or the run's end after the last; nullopt: every 1 / FrameRateHz().
+  virtual std::optional<double> NextFrameTime() const { return std::nullopt; }
   virtual const HeadKinematics& Kinematics() const = 0;
   virtual const ZoomCameraModel& Camera() const = 0;
   // The joints the head homes to (the run's initial pose).

@@ -1,5 +1,6 @@
 #include "core/pipeline/session_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -112,7 +113,11 @@ void SessionRunner::RunOneFrame(std::unique_lock<std::mutex>* lock) {
   bool more = false;
   std::string error;
   try {
-    more = session_->Advance(1.0 / session_->FrameRateHz());
+    // Frames at their own times (a live recording's, irregular): on to just past the next one,
+    // so that a step is one frame however long the gap before it.
+    const std::optional<double> next = session_->NextFrameTime();
+    more = session_->Advance(next ? std::max(*next - session_->NowSeconds(), 0.0) + 1e-6
+                                  : 1.0 / session_->FrameRateHz());
   } catch (const std::exception& e) {
     error = e.what();
   }

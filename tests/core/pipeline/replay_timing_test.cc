@@ -10,6 +10,7 @@
 #include "core/control/held_motor_driver.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/replay_session.h"
+#include "core/pipeline/session_runner.h"
 #include "core/sensors/recording.h"
 #include "core/util/check.h"
 #include "core/util/logging.h"
@@ -104,6 +105,27 @@ TEST(ReplayTimingTest, OneRunAndARunInPiecesProcessTheSameFrameTimes) {
   }
   ASSERT_EQ(times[0].size(), kTimes.size());
   EXPECT_EQ(times[0], times[1]);
+}
+
+TEST(ReplayTimingTest, ARunnerStepIsOneFrameWhateverTheGap) {
+  // The GUI's single step: exactly one frame, across the 0.37 s and 0.73 s gaps too (a step of
+  // one median period, 0.17 s, would show nothing there, or two frames where they come closer).
+  const std::string dir = WriteLiveRecording("runner");
+  ReplaySession replay(dir, kFace, EngineOptions());
+  SessionRunner runner(&replay, 0.0);
+  for (std::size_t i = 0; i < kTimes.size(); ++i) {
+    SCOPED_TRACE(i);
+    runner.Step();
+    ASSERT_TRUE(runner.WaitUntilIdle(30.0));
+    EXPECT_EQ(replay.GetEngine().Frames(), i + 1);
+    ASSERT_TRUE(replay.GetEngine().Latest());
+    EXPECT_DOUBLE_EQ(replay.GetEngine().Latest()->t_s, kTimes[i]);
+    EXPECT_EQ(runner.GetMode(), SessionRunner::Mode::kPaused);
+  }
+  runner.Step();  // past the last frame: the run ends
+  ASSERT_TRUE(runner.WaitUntilIdle(30.0));
+  EXPECT_EQ(runner.GetMode(), SessionRunner::Mode::kEnded);
+  EXPECT_EQ(replay.GetEngine().Frames(), kTimes.size());
 }
 
 // A source that says when each frame comes: `times`, then the end a period later.

@@ -300,7 +300,7 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
       const double t_tick = n * tick, t_frame = timed ? *timed : k * frame_period;
       if (timed) {
         // The clock never runs back: a source's times must increase, and a first call must not
-        // start after its first frame (a few ns of slack for the clock's rounding of until_s).
+        // start after its first frame (a microsecond of slack: the clock rounds until_s to ns).
         THROW_CHECK_MSG(std::isfinite(t_frame) && (!last_frame_s_ || t_frame > *last_frame_s_) &&
                             t_frame >= clock->NowSeconds() - 1e-6,
                         source_->Describe() << ": a frame at " << t_frame

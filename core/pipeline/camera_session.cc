@@ -31,6 +31,7 @@ CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& ca
   } else {
     gaze_ = std::make_unique<NoGazeSource>();
   }
+  exposure_latency_s_ = spec.exposure_latency_s;
   OpenCvStereoSpec s = spec;
   s.output_width = camera_.width;
   s.output_height = camera_.height;
@@ -43,6 +44,13 @@ CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& ca
 }
 
 CameraSession::~CameraSession() { engine_->Stop(); }
+
+void CameraSession::StartLive() {
+  // A frame's time is its grab's less the latency; a grab in the clock's first latency_s (a
+  // session that opens its devices quickly) would be stamped before 0.
+  clock_.SleepUntil(exposure_latency_s_);
+  engine_->Start();
+}
 
 RunReport CameraSession::Report() const {
   RunReport report;

@@ -50,7 +50,9 @@ class CameraSession : public Session {
   std::string Describe() const override { return source_->Describe(); }
   bool Stepped() const override { return false; }
   bool Advance(double) override { return false; }
-  void StartLive() override { engine_->Start(); }
+  // Starts the engine once the clock has passed the cameras' latency, so that no frame is stamped
+  // before 0 (a recording's times are 0 to 1e7 s; its replay's clock starts at 0).
+  void StartLive() override;
   void StopLive() override { engine_->Stop(); }
   double NowSeconds() const override { return clock_.NowSeconds(); }
   double FrameRateHz() const override { return source_->FrameRateHz(); }
@@ -69,6 +71,7 @@ class CameraSession : public Session {
   std::unique_ptr<DynamixelHead> dynamixel_;
   std::unique_ptr<ViscaZoomHead> visca_;
   MotorDriver* motors_ = &held_;
+  double exposure_latency_s_ = 0.0;
   std::unique_ptr<GazeSource> gaze_;
   std::unique_ptr<OpenCvCameraSource> source_;
   std::unique_ptr<Engine> engine_;

@@ -2,12 +2,15 @@
 // cameras) replays each frame at its own recorded time, in order, between the control ticks; its
 // report is unscored. Checked by the order of events (the clock and the tick count at each
 // frame), not by wall-clock time.
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/control/held_motor_driver.h"
+#include "core/pipeline/camera_session.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/replay_session.h"
 #include "core/pipeline/session_runner.h"
@@ -126,6 +129,29 @@ TEST(ReplayTimingTest, ARunnerStepIsOneFrameWhateverTheGap) {
   ASSERT_TRUE(runner.WaitUntilIdle(30.0));
   EXPECT_EQ(runner.GetMode(), SessionRunner::Mode::kEnded);
   EXPECT_EQ(replay.GetEngine().Frames(), kTimes.size());
+}
+
+TEST(ReplayTimingTest, ALiveSessionStampsNoFrameBeforeTimeZero) {
+  // A frame is stamped at its grab less the cameras' latency: a grab in the clock's first
+  // latency_s (the session's devices opened quickly) was stamped before 0, and its recording
+  // could not be replayed (times 0 to 1e7 s).
+  OpenCvStereoSpec spec;
+  spec.kind = OpenCvStereoSpec::Kind::kTwoFiles;
+  spec.left_file = spec.right_file = std::string(AG_TEST_DATA_DIR) + "/video/vtest_384x288.avi";
+  spec.exposure_latency_s = 0.5;  // longer than opening a video file takes
+  LiveDevices devices;
+  devices.gaze_source = "none";
+  CameraSession session(spec, "", EngineOptions(), devices);
+  session.StartLive();
+  // By events, not by time: the first frame processed (a guard for a hung camera).
+  const auto guard = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (session.GetEngine().Frames() == 0 && std::chrono::steady_clock::now() < guard)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  session.StopLive();
+  ASSERT_GT(session.GetEngine().Frames(), 0u) << session.SourceError().value_or("");
+  const auto history = session.GetEngine().History();
+  ASSERT_FALSE(history.empty());
+  EXPECT_GE(history.front()->t_s, 0.0);
 }
 
 // A source that says when each frame comes: `times`, then the end a period later.

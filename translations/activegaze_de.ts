@@ -928,6 +928,10 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>a replay is already a recording; record the scenario or the head itself</source>
         <translation>eine Wiedergabe ist bereits eine Aufzeichnung; das Szenario oder den Kopf selbst aufzeichnen</translation>
     </message>
+    <message>
+        <source>%1 is the scenario of this run; record into another folder</source>
+        <translation>%1 ist das Szenario dieses Laufs; in einen anderen Ordner aufzeichnen</translation>
+    </message>
 </context>
 <context>
     <name>ag::SigmaPlot</name>

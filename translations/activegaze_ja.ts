@@ -925,6 +925,10 @@ or one side-by-side stream (a file or a device number):</source>
         <source>a replay is already a recording; record the scenario or the head itself</source>
         <translation>再生は既に記録です；シナリオかヘッド自体を記録してください</translation>
     </message>
+    <message>
+        <source>%1 is the scenario of this run; record into another folder</source>
+        <translation>%1 はこの実行のシナリオです；別のフォルダーに記録してください</translation>
+    </message>
 </context>
 <context>
     <name>ag::SigmaPlot</name>

@@ -928,6 +928,10 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>a replay is already a recording; record the scenario or the head itself</source>
         <translation>en uppspelning är redan en inspelning; spela in scenariot eller huvudet självt</translation>
     </message>
+    <message>
+        <source>%1 is the scenario of this run; record into another folder</source>
+        <translation>%1 är körningens scenario; spela in i en annan mapp</translation>
+    </message>
 </context>
 <context>
     <name>ag::SigmaPlot</name>

@@ -6,6 +6,7 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <ctime>
 #include <stdexcept>
 
@@ -60,7 +61,12 @@ int LiveCommand(const std::vector<std::string>& args) {
   if (const auto dir = cl.Value("record")) {
     // The recording's files never replace an input (the calibration as DIR/camera.yml).
     for (const char* f : {"/camera.yml", "/telemetry.csv", "/events.json", "/recording.json"})
-      CheckOutputPath(*dir + f, "--record", plan.inputs);
+      for (const std::string& input : plan.inputs) {
+        std::error_code ec;
+        if (std::filesystem::equivalent(*dir + f, input, ec))
+          throw std::invalid_argument("--record " + *dir + ": its " + std::string(f + 1) +
+                                      " would replace " + input + ", an input");
+      }
     recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
   }
   // Signals end the session: block them before the engine's threads start, wait with sigtimedwait.

@@ -23,6 +23,19 @@ TEST(YamlSubsetTest, WhatOpenCvWritesPasses) {
 
 // The inputs on which OpenCV 4.6's own YAML parser hung or threw std::length_error (found by
 // fuzz/fuzz_camera_yaml, fuzz_face_model and fuzz_skin_chart): refused before it sees them.
+TEST(YamlSubsetTest, TheRootMayBeIndentedIfEveryLineKeepsUpWithIt) {
+  EXPECT_NO_THROW(CheckYamlSubset("%YAML:1.0\n---\n  a: 1\n  b:\n    - 2\n", "f.yml", "file"));
+  try {
+    CheckYamlSubset("%YAML:1.0\n---\n  a: 1\nb: 2\n", "f.yml", "file");
+    ADD_FAILURE();
+  } catch (const CheckError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 4: file has a line indented less than the "
+                                         "document's first"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(YamlSubsetTest, ANewDocumentAfterTheEndPasses) {
   EXPECT_NO_THROW(CheckYamlSubset("%YAML:1.0\n---\na: 1\n...\n---\nb: 2\n", "f.yml", "file"));
   EXPECT_NO_THROW(CheckYamlSubset("%YAML:1.0\n---\na: 1\n...\n\n# done\n", "f.yml", "file"));
@@ -38,6 +51,8 @@ TEST(YamlSubsetTest, TheInputsThatBrokeOpenCvAreRefused) {
            "%YAML:1.0\n - 1\n- \n- 2\n",  // a hang that passed the first version of the check
            "%YAML:1.0\n---\n...\n-",       // a hang (fuzz_head_yaml): content after "..."
            "%YAML:1.0\n---\na: [1]\n...\n#x\n- 1\n",
+           "%YAML:1.0\n---\n  ight: aaaa\n- a\n- b",  // a hang (fuzz_head_yaml): below the root
+           "%YAML:1.0\n---\n#eA\n  ight: \xff\xff\xff\xff\n- X-se.0\n- VIS-o",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 20000\n   cols: 20000\n   dt: d\n",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 3\n   cols: x\n   dt: d\n",
            "a: [ 1, 2\n",         // never closed

@@ -38,18 +38,17 @@ class Checker {
       return;
     }
     if (i == 0 && (line == "---" || line == "...")) {
-      ended_ = line == "...";
-      root_indent_ = -1;
+      ended_ = line == "...";  // root_indent_ carries on: OpenCV reads one stream of documents
       return;
     }
     // Content after a document end "..." without a new "---": OpenCV 4.6's parser loops for ever
     // on "...\n-" (found by fuzz_head_yaml); OpenCV never writes it.
     Expect(!ended_, "content after the document end '...' (a new document needs '---')");
-    // A line indented less than the document's first content line: not YAML (it would leave the
-    // root node), and OpenCV 4.6's parser loops for ever on "  a: 1\n- x\n- y" (found by
-    // fuzz_head_yaml). OpenCV writes the root at column 0.
+    // A line indented less than the file's first content line: not YAML (it would leave the root
+    // node), and OpenCV 4.6's parser loops for ever on "  a: 1\n- x\n- y", also with a "---"
+    // between them (found by fuzz_head_yaml). OpenCV writes the root at column 0.
     if (root_indent_ < 0) root_indent_ = static_cast<int>(i);
-    Expect(static_cast<int>(i) >= root_indent_, "a line indented less than the document's first");
+    Expect(static_cast<int>(i) >= root_indent_, "a line indented less than the file's first");
     if (line[i] == '-') {  // a sequence entry
       ++i;
       if (i == line.size()) return;
@@ -88,7 +87,7 @@ class Checker {
 
  private:
   bool ended_ = false;  // after a "..." line, until a "---"
-  int root_indent_ = -1;  // the indentation of the document's first content line
+  int root_indent_ = -1;  // the indentation of the file's first content line
   void Expect(bool ok, const char* problem) const {
     THROW_CHECK_MSG(ok, origin_ << ": line " << n_ << ": " << what_ << " has " << problem
                                 << " (only the YAML that OpenCV writes is read)");

@@ -30,7 +30,7 @@ TEST(YamlSubsetTest, TheRootMayBeIndentedIfEveryLineKeepsUpWithIt) {
     ADD_FAILURE();
   } catch (const CheckError& e) {
     EXPECT_NE(std::string(e.what()).find("line 4: file has a line indented less than the "
-                                         "document's first"),
+                                         "file's first"),
               std::string::npos)
         << e.what();
   }
@@ -53,6 +53,7 @@ TEST(YamlSubsetTest, TheInputsThatBrokeOpenCvAreRefused) {
            "%YAML:1.0\n---\na: [1]\n...\n#x\n- 1\n",
            "%YAML:1.0\n---\n  ight: aaaa\n- a\n- b",  // a hang (fuzz_head_yaml): below the root
            "%YAML:1.0\n---\n#eA\n  ight: \xff\xff\xff\xff\n- X-se.0\n- VIS-o",
+           "%YAML:1.0\n---\n  a: 1\n---\n- x\n- y\n",  // the same across a new document
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 20000\n   cols: 20000\n   dt: d\n",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 3\n   cols: x\n   dt: d\n",
            "a: [ 1, 2\n",         // never closed

@@ -57,11 +57,7 @@ EngineOptions SessionController::LiveOptions() const {
   // Attention on live images needs the shipped skin chart (resources/skin/, beside the faces), as
   // the simulator finds it.
   EngineOptions o = options_;
-  if (o.behaviour.skin_chart_path.empty() && !face_photo_.empty()) {
-    const auto chart =
-        std::filesystem::path(face_photo_).parent_path().parent_path() / "skin/skin_chart.yml";
-    if (std::filesystem::exists(chart)) o.behaviour.skin_chart_path = chart.string();
-  }
+  UseShippedSkinChart(&o.behaviour, face_photo_);
   return o;
 }
 

@@ -39,13 +39,7 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     const std::string camera_path = dir + "/camera.yml";
     if (std::filesystem::exists(camera_path)) camera_ = ReadZoomCameraYaml(camera_path);
   }
-  // Attention as the run had it: the shipped skin chart beside the face photo's folder
-  // (resources/skin/), as SimSession and the live sessions find it.
-  if (options_.behaviour.skin_chart_path.empty()) {
-    const auto chart =
-        std::filesystem::path(face_photo_path).parent_path().parent_path() / "skin/skin_chart.yml";
-    if (std::filesystem::exists(chart)) options_.behaviour.skin_chart_path = chart.string();
-  }
+  UseShippedSkinChart(&options_.behaviour, face_photo_path);  // attention as the run had it
   if (manifest) {
     THROW_CHECK_MSG(manifest->image_width == camera_.width && manifest->image_height == camera_.height,
                     dir << ": recorded at " << manifest->image_width << "x"

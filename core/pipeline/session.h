@@ -7,6 +7,7 @@
 // Not thread-safe: one thread drives a session; the engine's snapshots are safe to read anywhere.
 #pragma once
 
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -19,6 +20,15 @@
 namespace ag {
 namespace sim {
 class World;
+}
+
+// Attention's skin chart when none is set: the shipped one beside the face photo's folder
+// (resources/skin/ beside resources/faces/), as every session finds it.
+inline void UseShippedSkinChart(BehaviourOptions* behaviour, const std::string& face_photo_path) {
+  if (!behaviour->skin_chart_path.empty()) return;
+  const auto chart =
+      std::filesystem::path(face_photo_path).parent_path().parent_path() / "skin/skin_chart.yml";
+  if (std::filesystem::exists(chart)) behaviour->skin_chart_path = chart.string();
 }
 
 // One device of a session as a front end shows it (the GUI's status bar) and the report records it.

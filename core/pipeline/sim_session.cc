@@ -15,12 +15,7 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
       options_(options),
       kinematics_(sim::ScenarioKinematics(world_.GetScenario())),
       camera_(sim::ScenarioCamera(world_.GetScenario())) {
-  // Attention uses the shipped skin chart beside the face photo's folder (resources/skin/).
-  if (options_.engine.behaviour.skin_chart_path.empty()) {
-    const auto chart =
-        std::filesystem::path(face_photo_path).parent_path().parent_path() / "skin/skin_chart.yml";
-    if (std::filesystem::exists(chart)) options_.engine.behaviour.skin_chart_path = chart.string();
-  }
+  UseShippedSkinChart(&options_.engine.behaviour, face_photo_path);
   if (options_.realtime) {
     clock_ = std::make_unique<RealTimeClock>();
   } else {

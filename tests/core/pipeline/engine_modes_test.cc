@@ -96,18 +96,29 @@ class RecordingDriver : public MotorDriver {
   std::vector<JointState> commands_;
 };
 
-TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
-  Logger::Instance().SetStderrEnabled(false);
-  // The person walks across: the head is moving when the frames stop.
+// walk_3kmh in real time on the simulated head: the person walks across, so the head is moving
+// when the frames stop.
+struct RealTimeWalk {
   const sim::Scenario s =
       sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/walk_3kmh.json");
-  const sim::World world(s, kFace);
+  const sim::World world{s, kFace};
   const HeadKinematics kin = sim::ScenarioKinematics(s);
   const ZoomCameraModel camera = sim::ScenarioCamera(s);
   RealTimeClock clock;
-  SimulatedMotorDriver motors(kin, MotorLimits(), &clock, sim::InitialJoints(world, kin));
-  SimulatedZoomDriver zoom(1.0, 9.5, &clock);
-  sim::SimCameraSource sim_source(world, kin, camera, &motors, &zoom, &clock);
+  SimulatedMotorDriver motors{kin, MotorLimits(), &clock, sim::InitialJoints(world, kin)};
+  SimulatedZoomDriver zoom{1.0, 9.5, &clock};
+  sim::SimCameraSource sim_source{world, kin, camera, &motors, &zoom, &clock};
+};
+
+TEST(EngineModesTest, WatchdogHoldsTheHeadWhenVisionStalls) {
+  Logger::Instance().SetStderrEnabled(false);
+  RealTimeWalk walk;
+  const sim::World& world = walk.world;
+  const HeadKinematics& kin = walk.kin;
+  const ZoomCameraModel& camera = walk.camera;
+  RealTimeClock& clock = walk.clock;
+  SimulatedMotorDriver& motors = walk.motors;
+  sim::SimCameraSource& sim_source = walk.sim_source;
   StallingSource source(&sim_source, 45);  // 1.5 s of frames, then nothing
   SimulatedGazeSource gaze(world);
   RecordingDriver recorder(&motors);
@@ -262,15 +273,13 @@ TEST(EngineModesTest, ACameraUnpluggedMidRunIsNamedTheHeadHoldsAndTheRecordingKe
   Logger::Instance().SetStderrEnabled(false);
   const std::string dir = ::testing::TempDir() + "/ag_engine_unplugged";
   std::filesystem::remove_all(dir);
-  const sim::Scenario s =
-      sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/walk_3kmh.json");
-  const sim::World world(s, kFace);
-  const HeadKinematics kin = sim::ScenarioKinematics(s);
-  const ZoomCameraModel camera = sim::ScenarioCamera(s);
-  RealTimeClock clock;
-  SimulatedMotorDriver motors(kin, MotorLimits(), &clock, sim::InitialJoints(world, kin));
-  SimulatedZoomDriver zoom(1.0, 9.5, &clock);
-  sim::SimCameraSource sim_source(world, kin, camera, &motors, &zoom, &clock);
+  RealTimeWalk walk;
+  const sim::World& world = walk.world;
+  const HeadKinematics& kin = walk.kin;
+  const ZoomCameraModel& camera = walk.camera;
+  RealTimeClock& clock = walk.clock;
+  SimulatedMotorDriver& motors = walk.motors;
+  sim::SimCameraSource& sim_source = walk.sim_source;
   UnpluggedCamera source(&sim_source, 45);
   SimulatedGazeSource gaze(world);
   std::uint64_t frames = 0;

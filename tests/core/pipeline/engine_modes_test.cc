@@ -314,7 +314,8 @@ TEST(EngineModesTest, ACameraUnpluggedMidRunIsNamedTheHeadHoldsAndTheRecordingKe
       lost = i;
       EXPECT_EQ(events[i].detail, "cameras 0 and 1: no frame: a camera was unplugged or failed");
     }
-    if (events[i].name == "watchdog_hold" && lost < events.size() && hold == events.size()) hold = i;
+    if (events[i].name == "watchdog_hold" && lost < events.size() && hold == events.size())
+      hold = i;
   }
   ASSERT_LT(lost, events.size()) << "no cameras_lost event";
   EXPECT_LT(hold, events.size()) << "the watchdog did not hold the head after the loss";

@@ -29,6 +29,8 @@ void PrintUsage() {
             << ag::cli::kKinematicsUsage << "\n"
             << ag::cli::kLandmarksUsage << "\n"
             << ag::cli::kRenderUsage << "\n"
+            << ag::cli::kRunUsage << "\n"
+            << ag::cli::kReplayUsage << "\n"
             << ag::cli::kAttendUsage << "\n"
             << ag::cli::kTrackFaceUsage << "\n"
             << ag::cli::kSkinChartUsage << "\n"

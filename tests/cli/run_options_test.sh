@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # activegaze-cli run: --telemetry writes the per-frame CSV with the attention columns and no
 # images; --set applies an engine parameter and rejects an unknown key, a bad number and a value
-# out of range with a message naming it (exit code 2).
+# out of range with a message naming it (exit code 2); --help lists every command's options.
 set -euo pipefail
 cli=${1:?usage: run_options_test.sh ACTIVEGAZE_CLI RESOURCE_DIR}
 resources=${2:?}
@@ -31,4 +31,8 @@ expect_error "unknown parameter" --set no.such.key=1
 expect_error "not a number" --set behaviour.lost_hold_s=abc
 expect_error "outside" --set behaviour.lost_hold_s=99
 expect_error "KEY=VALUE" --set behaviour.lost_hold_s
+help=$("$cli" --help)
+for command in kinematics landmarks render run replay attend track-face skin-chart live emulate; do
+  echo "$help" | grep -qE "^$command( DIR)? options" || { echo "--help has no '$command options'"; exit 1; }
+done
 echo "run options: ok"

@@ -367,11 +367,32 @@ void ServoEmulator::ServeLoop(ByteLink* link) {
         if (late_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(late_s));
         link->Write(reply);
       }
+      {
+        std::lock_guard<std::mutex> lock(handled_mutex_);
+        bytes_handled_ += n;
+      }
+      handled_cv_.notify_all();
     }
   } catch (const LinkError&) {
     // The port went away: nothing left to serve.
   }
-  serving_ = false;
+  {
+    std::lock_guard<std::mutex> lock(handled_mutex_);
+    serving_ = false;
+  }
+  handled_cv_.notify_all();
+}
+
+std::uint64_t ServoEmulator::BytesHandled() const {
+  std::lock_guard<std::mutex> lock(handled_mutex_);
+  return bytes_handled_;
+}
+
+bool ServoEmulator::WaitHandled(std::uint64_t bytes, double timeout_s) const {
+  std::unique_lock<std::mutex> lock(handled_mutex_);
+  handled_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                       [&] { return bytes_handled_ >= bytes || !serving_; });
+  return bytes_handled_ >= bytes;
 }
 
 }  // namespace ag::dxl

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -69,6 +70,13 @@ class ServoEmulator {
   // Turns a limp servo by hand (torque off; CheckError otherwise): its goal stays what it was.
   void MoveByHand(std::uint8_t id, double position_rad);
   long PacketsHandled() const { return packets_; }
+  // Bytes read from the link and handled (every complete packet among them answered). A driver
+  // on a virtual clock waits for its bytes here after each write: a real servo acts on a packet
+  // within microseconds, so in virtual time it acts at once, however the threads are scheduled.
+  std::uint64_t BytesHandled() const;
+  // Waits until BytesHandled() >= bytes, or serving ends, or timeout_s passes (wall clock);
+  // true when the bytes were handled.
+  bool WaitHandled(std::uint64_t bytes, double timeout_s) const;
 
  private:
   struct Servo {
@@ -99,6 +107,9 @@ class ServoEmulator {
   std::thread thread_;
   std::atomic<bool> stop_{false}, serving_{false};
   std::atomic<long> packets_{0};
+  mutable std::mutex handled_mutex_;
+  mutable std::condition_variable handled_cv_;
+  std::uint64_t bytes_handled_ = 0;  // under handled_mutex_
 };
 
 }  // namespace ag::dxl

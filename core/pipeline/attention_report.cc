@@ -46,6 +46,7 @@ std::optional<AttentionSample> AttentionSampleOf(const Snapshot& s) {
   a.right_px = s.person->right.centroid_px;
   a.raw_m = s.person->raw_m;
   a.filtered_m = s.person->filtered_m;
+  a.tentative_m = s.person->tentative_m;
   return a;
 }
 
@@ -61,8 +62,7 @@ void AttentionAccumulator::Add(const AttentionSample& a) {
   ++with_person_;
   if (a.state != BehaviourState::kTrackPerson) return;
   ++tracking_;
-  const CameraIntrinsics k =
-      camera_.AtZoom(std::clamp(a.zoom, camera_.zoom_min, camera_.zoom_max));
+  const CameraIntrinsics k = camera_.AtZoom(std::clamp(a.zoom, camera_.zoom_min, camera_.zoom_max));
   if (err_left_.Count() == 0) fx_first_ = k.fx;
   err_left_.Add(a.left_px.x() - k.cx);
   err_right_.Add(a.right_px.x() - k.cx);
@@ -75,6 +75,7 @@ void AttentionAccumulator::Add(const AttentionSample& a) {
   const Eigen::Vector3d origin = kinematics_.WorldFromTilt(a.joints).translation();
   const double true_range = (head - origin).norm();
   if (a.filtered_m) depth_.Add((*a.filtered_m - origin).norm() - true_range);
+  if (a.tentative_m) depth_tentative_.Add((*a.tentative_m - origin).norm() - true_range);
   if (a.raw_m) depth_raw_.Add((*a.raw_m - origin).norm() - true_range);
 }
 
@@ -100,6 +101,7 @@ AttentionReport AttentionAccumulator::Report(const std::vector<EngineEvent>& eve
   r.truth_err_right_px = Stats(truth_right_);
   r.depth_rmse_m = depth_.Rms();
   r.depth_raw_rmse_m = depth_raw_.Rms();
+  r.depth_tentative_rmse_m = depth_tentative_.Rms();
   if (err_left_.Count() > 0 && sc.frame_rate_hz > 0) {
     const double dt = 1.0 / sc.frame_rate_hz;
     const int n = err_left_.Count();

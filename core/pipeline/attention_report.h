@@ -1,8 +1,9 @@
 // The attention part of the run report (docs/report.md): per frame what the attention pipeline
 // measured, and the scores against ground truth: t_attention_s, tracking_err_px per camera (the
 // paper's measure: the tracked centroid's x against the image centre while tracking; and the
-// truth's: the person's true head projected), false_attention, depth_rmse_m (Kalman) and
-// depth_raw_rmse_m (triangulated, unfiltered).
+// truth's: the person's true head projected), false_attention, depth_rmse_m (the confirmed Kalman
+// estimate), depth_tentative_rmse_m (the Kalman estimate before confirmation) and depth_raw_rmse_m
+// (triangulated, unfiltered).
 #pragma once
 
 #include <optional>
@@ -24,7 +25,7 @@ struct AttentionSample {
   double zoom = 1.0;
   double p_o_left = 0.0, p_o_right = 0.0;
   Eigen::Vector2d left_px = Eigen::Vector2d::Zero(), right_px = Eigen::Vector2d::Zero();
-  std::optional<Eigen::Vector3d> raw_m, filtered_m;
+  std::optional<Eigen::Vector3d> raw_m, filtered_m, tentative_m;
 };
 
 std::optional<AttentionSample> AttentionSampleOf(const Snapshot& snapshot);
@@ -40,7 +41,8 @@ struct AttentionReport {
   MeanStd tracking_err_left_px, tracking_err_right_px;  // centroid x - cx while tracking
   MeanStd truth_err_left_px, truth_err_right_px;        // true head x - cx while tracking
   int false_attention = 0;     // attention events with no person in the world
-  double depth_rmse_m = -1.0;  // Kalman range to the head vs the true head range
+  double depth_rmse_m = -1.0;  // confirmed Kalman range to the head vs the true head range
+  double depth_tentative_rmse_m = -1.0;  // the same before the filter is confirmed
   double depth_raw_rmse_m = -1.0;
   double tracking_fraction = 0.0;  // of the frames with a person, the share in TrackPerson
   // The smallest RMS tracking error, sqrt(mean^2 + std^2), any head with these pan motors could
@@ -78,7 +80,8 @@ class AttentionAccumulator {
   const ZoomCameraModel& camera_;
   int samples_ = 0, with_person_ = 0, tracking_ = 0;
   double fx_first_ = 0.0;  // at the first tracked frame
-  RunningMeanStd err_left_, err_right_, truth_left_, truth_right_, depth_, depth_raw_;
+  RunningMeanStd err_left_, err_right_, truth_left_, truth_right_, depth_, depth_raw_,
+      depth_tentative_;
 };
 
 // The same over a list of samples.

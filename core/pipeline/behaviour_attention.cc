@@ -143,7 +143,8 @@ std::optional<JointTarget> Behaviour::AttentionStep(const StereoFrame& frame) {
       if (command && state_ == BehaviourState::kAttention) Enter(BehaviourState::kTrackPerson, t);
       if (command) {
         command->t_s = t;
-        fixation_ = person_->Track().filtered_m;
+        const PersonTrack& track = person_->Track();
+        fixation_ = track.filtered_m ? track.filtered_m : track.tentative_m;
         return command;
       }
       // No 3-D estimate yet: hold still (a fresh target keeps the watchdog quiet).

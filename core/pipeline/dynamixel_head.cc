@@ -7,6 +7,34 @@
 
 namespace ag {
 
+// The driver's port to the in-process emulator: each write returns once the emulator has handled
+// its bytes. On a stepped session's virtual clock a goal written at t then acts from t, as on a
+// real bus (the servo acts within microseconds), and never from whenever the emulator's thread
+// happens to run: the run is the same every time.
+class EmulatorPacedLink : public ByteLink {
+ public:
+  EmulatorPacedLink(ByteLink* link, const dxl::ServoEmulator* emulator)
+      : link_(link), emulator_(emulator) {}
+  void Write(const std::uint8_t* data, std::size_t n) override {
+    link_->Write(data, n);
+    written_ += n;
+    // Bytes the emulator never sees (the port gone, a fault) would stall every later write: on a
+    // time-out the count starts again from what it has handled.
+    if (!emulator_->WaitHandled(written_, 0.5)) written_ = emulator_->BytesHandled();
+  }
+  std::size_t Read(std::uint8_t* out, std::size_t max, double timeout_s) override {
+    return link_->Read(out, max, timeout_s);
+  }
+  void DiscardInput() override { link_->DiscardInput(); }
+  std::string Name() const override { return link_->Name(); }
+  void Reopen() override { link_->Reopen(); }
+
+ private:
+  ByteLink* link_;
+  const dxl::ServoEmulator* emulator_;
+  std::uint64_t written_ = 0;
+};
+
 MotorSpec ParseMotorSpec(const std::string& text) {
   MotorSpec spec;
   if (text == "simulated") return spec;
@@ -19,8 +47,7 @@ MotorSpec ParseMotorSpec(const std::string& text) {
   std::stringstream in(text.substr(prefix.size()));
   std::string token, key;
   bool first = true, ids_given = false, baud_given = false;
-  if (!text.empty() && text.back() == ',')
-    throw std::invalid_argument("--motors: a trailing ','");
+  if (!text.empty() && text.back() == ',') throw std::invalid_argument("--motors: a trailing ','");
   while (std::getline(in, token, ',')) {
     if (first) {
       if (token.empty()) throw std::invalid_argument("--motors dynamixel: needs a port");
@@ -84,11 +111,17 @@ DynamixelHead::DynamixelHead(const MotorSpec& spec, const HeadKinematics& kinema
   }
   port_ = std::make_unique<SerialPort>(path, SerialOptions{spec.baud});
   port_name_ = path;
-  driver_ = std::make_unique<DynamixelMotorDriver>(port_.get(), kinematics, clock, o);
+  ByteLink* link = port_.get();
+  if (emulator_) {
+    paced_ = std::make_unique<EmulatorPacedLink>(port_.get(), emulator_.get());
+    link = paced_.get();
+  }
+  driver_ = std::make_unique<DynamixelMotorDriver>(link, kinematics, clock, o);
 }
 
 DynamixelHead::~DynamixelHead() {
   driver_.reset();
+  paced_.reset();
   port_.reset();
   if (emulator_) emulator_->Stop();
 }

@@ -30,6 +30,8 @@ struct MotorSpec {
 // std::invalid_argument naming what is wrong.
 MotorSpec ParseMotorSpec(const std::string& text);
 
+class EmulatorPacedLink;
+
 class DynamixelHead {
  public:
   // Throws std::runtime_error (from the driver: the servo, joint and port) when the bus does not
@@ -47,6 +49,7 @@ class DynamixelHead {
   std::unique_ptr<PtyDevice> pty_;
   std::unique_ptr<dxl::ServoEmulator> emulator_;
   std::unique_ptr<SerialPort> port_;
+  std::unique_ptr<EmulatorPacedLink> paced_;  // port_ paced by the emulator (port "emulated")
   std::unique_ptr<DynamixelMotorDriver> driver_;
   std::string port_name_;
 };

@@ -38,6 +38,7 @@ void PersonTracker::ResetTracking() {
   track_.raw_m.reset();
   weakly_seen_ = false;
   track_.filtered_m.reset();
+  track_.tentative_m.reset();
   track_.bearing_m.reset();
   bearing_t_s_ = -1e9;
 }
@@ -163,6 +164,8 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
                             : options_.attention.filter.presence_threshold;
   const double weak = options_.keep_threshold;
   weakly_seen_ = false;
+  track_.filtered_m.reset();
+  track_.tentative_m.reset();
   if (track_.left.p_o > needed && track_.right.p_o > needed) {
     track_.raw_m = Triangulate(frame, k);
   } else if (kalman_.Initialised() && track_.left.p_o > weak && track_.right.p_o > weak) {
@@ -223,7 +226,9 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
       bearing_t_s_ = frame.t_s;
     }
   }
-  if (kalman_.Initialised()) track_.filtered_m = kalman_.Position();
+  if (kalman_.Initialised())
+    (updates_ >= options_.confirm_updates ? track_.filtered_m : track_.tentative_m) =
+        kalman_.Position();
 }
 
 std::optional<JointTarget> PersonTracker::Command(const StereoFrame& frame) const {

@@ -62,9 +62,14 @@ struct PersonTrackerOptions {
 // What the tracker measured on a frame (for the snapshot, the report and the GUI).
 struct PersonTrack {
   AttentionEstimate left, right;
-  std::optional<Eigen::Vector3d> raw_m;       // triangulated from the centroids, world
-  std::optional<Eigen::Vector3d> filtered_m;  // Kalman
-  std::optional<Eigen::Vector3d> bearing_m;   // before a 3-D fix: one camera's ray, assumed depth
+  std::optional<Eigen::Vector3d> raw_m;  // triangulated from the centroids, world
+  // The Kalman estimate once the filter is confirmed (confirm_updates measurements agreed): what
+  // the tracker reports as the person's position. Before that it is tentative: a first fix on two
+  // centroids that lie on different things is common (4.5 m off on wave_and_walk seed 1), and the
+  // head steers by it but nothing reports it as the person.
+  std::optional<Eigen::Vector3d> filtered_m;
+  std::optional<Eigen::Vector3d> tentative_m;  // the Kalman estimate before it is confirmed
+  std::optional<Eigen::Vector3d> bearing_m;    // before a 3-D fix: one camera's ray, assumed depth
   std::vector<Eigen::Vector2d> left_particles, right_particles;
   // The evidence grids of the last frame (CV_32F, the flow grid: 80x60 at 320x240): p_s and p_m.
   cv::Mat left_skin, right_skin, left_motion, right_motion;

@@ -134,6 +134,7 @@ std::string ReportToJson(const RunReport& r) {
     j["false_attention"] = a.false_attention;
     j["depth_rmse_m"] = num(a.depth_rmse_m);
     j["depth_raw_rmse_m"] = num(a.depth_raw_rmse_m);
+    j["depth_tentative_rmse_m"] = num(a.depth_tentative_rmse_m);
     j["tracking_fraction"] = a.tracking_fraction;
   }
   if (r.face.evaluated) {

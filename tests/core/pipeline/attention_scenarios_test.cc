@@ -4,6 +4,7 @@
 // moving or skin-coloured things that are not people gain none.
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,10 +14,14 @@
 namespace ag {
 namespace {
 
-RunReport RunScenario(const std::string& name) {
+RunReport RunScenario(const std::string& name, std::optional<unsigned> seed = std::nullopt,
+                      const std::string& motors = "simulated") {
   const std::string face = std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png";
-  SimSession session(sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name), face,
-                     SimRunOptions());
+  sim::Scenario scenario = sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name);
+  if (seed) scenario.seed = *seed;
+  SimRunOptions options;
+  options.motors = ParseMotorSpec(motors);
+  SimSession session(scenario, face, options);
   return session.Run();
 }
 
@@ -82,6 +87,45 @@ TEST(AttentionScenariosTest, AWaveGainsAttentionWithinASecond) {
   // went home at 3.5 s and gained attention again at 4.0 s until weak evidence near the filter
   // counted as the person still there.
   for (const EngineEvent& e : report.events) EXPECT_NE(e.name, "person_lost") << e.t_s;
+  // The person's reported estimate (the confirmed Kalman filter) beats the raw triangulation.
+  // 0.1 m: 1.4 disparity pixels at the walk's far end (2.45 m; 0.30 m baseline, fx 277 px);
+  // measured 0.072 m (raw 0.081).
+  EXPECT_GT(a.depth_rmse_m, 0.0);
+  EXPECT_LT(a.depth_rmse_m, a.depth_raw_rmse_m);
+  EXPECT_LE(a.depth_rmse_m, 0.1);
+}
+
+// Issue 20: through the Dynamixel driver, the Protocol 2.0 byte stream and the servo emulator
+// (the X-series' 0.088 deg encoder and 0.229 rpm velocity unit) the wave gains attention as fast
+// and the person is tracked as well as with the simulated motors, seed for seed. Seed 1 is the
+// one whose first 3-D fix lay 4.5 m behind the person (two centroids on different things): it
+// stays tentative until confirmed, and only the confirmed estimate is scored as depth.
+TEST(AttentionScenariosTest, AWaveThroughTheDynamixelDriverMatchesTheSimulatedMotors) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const RunReport sim = RunScenario("wave_and_walk.json", seed);
+    const RunReport dxl = RunScenario("wave_and_walk.json", seed, "dynamixel:emulated");
+    EXPECT_EQ(dxl.motors, "dynamixel:emulated");
+    EXPECT_EQ(dxl.motor_status, "ok");
+    for (const RunReport* r : {&sim, &dxl}) {
+      const AttentionReport& a = r->attention;
+      ASSERT_TRUE(a.evaluated);
+      Print("wave_and_walk seed " + std::to_string(seed) + " " + r->motors, a);
+      // Measured on seeds 1-8 (2026-12-17): attention 0.67-0.80 s with both; depth RMSE
+      // 0.063-0.085 m simulated, 0.056-0.078 m through the servos (raw 0.081-0.106); tracked on
+      // 80-81 % of the frames. The bounds: the issue's 1 s, the filter no worse than its input and
+      // 1.4 disparity pixels at 2.45 m (above), and the single-seed test's tracking share.
+      EXPECT_LE(a.t_attention_s, 1.0) << seed << " " << r->motors;
+      EXPECT_GE(a.t_attention_s, 0.0) << seed << " " << r->motors;
+      EXPECT_LT(a.depth_rmse_m, a.depth_raw_rmse_m) << seed << " " << r->motors;
+      EXPECT_LE(a.depth_rmse_m, 0.1) << seed << " " << r->motors;
+      EXPECT_GT(a.tracking_fraction, 0.78) << seed << " " << r->motors;
+      EXPECT_EQ(a.false_attention, 0) << seed << " " << r->motors;
+      for (const EngineEvent& e : r->events)
+        EXPECT_NE(e.name, "person_lost") << seed << " " << r->motors << " " << e.t_s;
+    }
+    // Attention is gained on the same frames: the servos have not been commanded yet.
+    EXPECT_NEAR(dxl.attention.t_attention_s, sim.attention.t_attention_s, 0.05) << seed;
+  }
 }
 
 TEST(AttentionScenariosTest, ASwingingBallAndASkinPosterGainNoAttention) {

@@ -135,5 +135,30 @@ TEST(HardwareInTheLoopTest, TorqueOnTheSimulatedMotorsToo) {
   EXPECT_NE(after.AsVector(), session.Motors().Read().position.AsVector());
 }
 
+// A stepped run through the emulator is the same every time: each write to the in-process
+// emulator returns once the emulator has handled it, so a goal written at virtual time t acts from
+// t, wherever the emulator's thread is scheduled. Before, the same wave_and_walk run gave a depth
+// RMSE of 0.06-0.15 m (0.85 m once) from run to run.
+TEST(HardwareInTheLoopTest, ASteppedRunThroughTheServosIsTheSameEveryTime) {
+  std::vector<Eigen::Vector4d> joints;
+  std::vector<std::vector<std::pair<std::string, double>>> events;
+  for (int run = 0; run < 2; ++run) {
+    SimSession session(Scenario("wave_and_walk"), kFace, ThroughTheServos());
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (int i = 0; i < 30; ++i) {  // 3 s: the wave, attention and the first 3-D fixes
+      session.Advance(0.1);
+      sum += session.Motors().Read().position.AsVector();
+    }
+    joints.push_back(sum);
+    events.emplace_back();
+    for (const EngineEvent& e : session.Report().events) events.back().emplace_back(e.name, e.t_s);
+  }
+  EXPECT_EQ(joints[0], joints[1]);  // bit for bit
+  EXPECT_EQ(events[0], events[1]);
+  bool attention = false;
+  for (const auto& [name, t] : events[0]) attention = attention || name == "attention";
+  EXPECT_TRUE(attention);  // the head moved: the comparison means something
+}
+
 }  // namespace
 }  // namespace ag

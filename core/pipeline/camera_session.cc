@@ -81,8 +81,9 @@ RunReport CameraSession::Report() const {
 std::vector<DeviceState> CameraSession::Devices() const {
   std::vector<DeviceState> d;
   if (dynamixel_)
-    d.push_back({"motors", "dynamixel:" + devices_.motors.port,
-                 DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
+    d.push_back(
+        {"motors", "dynamixel:" + devices_.motors.port,
+         DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
   else
     d.push_back({"motors", "none", "ok"});
   if (visca_)
@@ -92,7 +93,7 @@ std::vector<DeviceState> CameraSession::Devices() const {
     d.push_back({"zoom", "none", "ok"});
   const auto error = source_->Error();
   d.push_back({"cameras", source_->Describe(),
-               !error              ? "ok"
+               !error            ? "ok"
                : source_->Live() ? "disconnected: " + *error
                                  : "ended: " + *error});
   return d;

@@ -186,15 +186,15 @@ ProbeResult GrabFrame(const std::string& device) {
 
 static ProbeResult GrabFrameOrThrow(const std::string& device) {
   ProbeResult result;
-  const bool index =
-      !device.empty() && device.size() < 6 && device.find_first_not_of("0123456789") == std::string::npos;
+  const bool index = !device.empty() && device.size() < 6 &&
+                     device.find_first_not_of("0123456789") == std::string::npos;
   std::error_code ec;
   if (!index) {
     const auto type = fs::status(device, ec).type();
     if (type != fs::file_type::regular && type != fs::file_type::character) {
-      result.message = device + (type == fs::file_type::not_found
-                                     ? ": not found"
-                                     : ": not a camera device or a video file");
+      result.message =
+          device + (type == fs::file_type::not_found ? ": not found"
+                                                     : ": not a camera device or a video file");
       return result;
     }
   }

@@ -45,7 +45,7 @@ class FaceAccumulator {
 
  private:
   const sim::World& world_;
-  FaceReport counts_;  // the counters, updated as observations come
+  FaceReport counts_;                                 // the counters, updated as observations come
   std::map<int, Eigen::Isometry3d> head_from_model_;  // per model generation (a few per run)
   double sum_t2_ = 0, sum_r2_ = 0;
   int posed_ = 0, after_first_ = 0, tracked_ = 0;

@@ -83,6 +83,41 @@ std::optional<HeadCameraConfig> ReadCamera(const Reader& r, const cv::FileNode& 
   return c;
 }
 
+// zoom.magnifications and zoom.positions: the lens's own table (its manual, or measured), both
+// strictly increasing, the first magnification 1 (the wide end, where the camera model is).
+std::vector<visca::ZoomTablePoint> ReadZoomTable(const Reader& r, const cv::FileNode& zoom) {
+  const cv::FileNode m = zoom["magnifications"], p = zoom["positions"];
+  if (m.empty() && p.empty()) return {};
+  THROW_CHECK_MSG(!m.empty() && !p.empty(),
+                  r.Origin() << ": fields 'zoom.magnifications' and 'zoom.positions' go together");
+  THROW_CHECK_MSG(m.isSeq() && p.isSeq(), r.Origin()
+                                              << ": fields 'zoom.magnifications' and "
+                                                 "'zoom.positions' must be lists of numbers");
+  THROW_CHECK_MSG(m.size() == p.size() && m.size() >= 2 && m.size() <= 64,
+                  r.Origin() << ": fields 'zoom.magnifications' and 'zoom.positions' need the "
+                                "same number of entries, 2 to 64 (got "
+                             << m.size() << " and " << p.size() << ")");
+  std::vector<visca::ZoomTablePoint> table;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    visca::ZoomTablePoint point;
+    point.magnification = r.Number(m[static_cast<int>(i)], "zoom.magnifications" + at, 1, 1000);
+    point.position = static_cast<std::uint16_t>(
+        r.Whole(p[static_cast<int>(i)], "zoom.positions" + at, 0, 0xFFFF));
+    if (i == 0)
+      THROW_CHECK_MSG(point.magnification == 1.0,
+                      r.Origin() << ": field 'zoom.magnifications[0]' must be 1 (the wide end)");
+    else
+      THROW_CHECK_MSG(point.magnification > table.back().magnification &&
+                          point.position > table.back().position,
+                      r.Origin() << ": zoom table entry " << i
+                                 << " must be above the one before in both magnification and "
+                                    "position");
+    table.push_back(point);
+  }
+  return table;
+}
+
 std::string ResolvePath(const std::string& base_dir, const std::string& p) {
   if (p.empty()) return p;
   const std::filesystem::path path(p);
@@ -144,7 +179,7 @@ HeadConfig ReadHead(const cv::FileNode& root, const Reader& r, const std::string
   }
   const cv::FileNode zoom = root["zoom"];
   if (!zoom.empty()) {
-    r.Map(zoom, "zoom", {"driver", "port", "baud"});
+    r.Map(zoom, "zoom", {"driver", "port", "baud", "magnifications", "positions"});
     const std::string driver = r.Text(zoom["driver"], "zoom.driver");
     THROW_CHECK_MSG(
         driver == "simulated" || driver == "visca",
@@ -157,6 +192,7 @@ HeadConfig ReadHead(const cv::FileNode& root, const Reader& r, const std::string
       THROW_CHECK_MSG(
           SerialSpeedConstant(h.zoom.baud) != 0,
           r.Origin() << ": field 'zoom.baud' = " << h.zoom.baud << " is not a standard rate");
+      h.zoom.table = ReadZoomTable(r, zoom);
     }
   }
   const cv::FileNode cameras = root["cameras"];

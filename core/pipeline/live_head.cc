@@ -31,6 +31,14 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
   if (!head.left || !head.right)
     throw std::invalid_argument(head_path +
                                 ": a live session needs cameras.left and cameras.right");
+  // No file format for a calibrated head geometry exists yet (the kinematic calibration will
+  // define and write it): running on the default kinematics while the file names another would
+  // aim every fixation wrong without a word.
+  if (!head.kinematics_calibration.empty())
+    throw std::invalid_argument(
+        head_path + ": field 'calibration.kinematics' (" + head.kinematics_calibration +
+        ") cannot be applied yet: no kinematic calibration format exists. Remove the field to "
+        "run on the default head kinematics");
   OpenCvStereoSpec& spec = plan.cameras;
   if (DeviceIndex(head.left->device) && DeviceIndex(head.right->device)) {
     spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;

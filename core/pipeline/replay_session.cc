@@ -4,10 +4,10 @@
 
 #include "core/geometry/camera_io.h"
 #include "core/sim/stereo_rig.h"
+#include "core/sim/world.h"
 #include "core/util/bounded_text.h"
 #include "core/util/check.h"
 #include "core/util/logging.h"
-#include "core/sim/world.h"
 
 namespace ag {
 
@@ -26,8 +26,8 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     THROW_CHECK_MSG(Fnv1a64Hex(text) == manifest->scenario_fnv1a64,
                     scenario_path << ": not the scenario this recording was made from (its "
                                      "fingerprint "
-                                  << Fnv1a64Hex(text) << ", recorded "
-                                  << manifest->scenario_fnv1a64 << ")");
+                                  << Fnv1a64Hex(text) << ", recorded " << manifest->scenario_fnv1a64
+                                  << ")");
     sim::Scenario scenario = sim::ParseScenario(text, scenario_path);
     if (manifest->seed) scenario.seed = *manifest->seed;
     world_ = std::make_unique<sim::World>(scenario, face_photo_path);
@@ -41,10 +41,10 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
   }
   UseShippedSkinChart(&options_.behaviour, face_photo_path);  // attention as the run had it
   if (manifest) {
-    THROW_CHECK_MSG(manifest->image_width == camera_.width && manifest->image_height == camera_.height,
-                    dir << ": recorded at " << manifest->image_width << "x"
-                        << manifest->image_height << ", but the camera model is " << camera_.width
-                        << "x" << camera_.height);
+    THROW_CHECK_MSG(
+        manifest->image_width == camera_.width && manifest->image_height == camera_.height,
+        dir << ": recorded at " << manifest->image_width << "x" << manifest->image_height
+            << ", but the camera model is " << camera_.width << "x" << camera_.height);
   }
   source_ = std::make_unique<RecordingSource>(dir, cv::Size(camera_.width, camera_.height));
   gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));

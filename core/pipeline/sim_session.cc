@@ -40,19 +40,20 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     pan_limits_ = {MotorLimits().max_velocity_rad_s[0], MotorLimits().max_acceleration_rad_s2[0]};
   }
   if (options_.zoom.driver == "visca") {
-    THROW_CHECK_MSG(options_.realtime, "a VISCA zoom (its driver answers on wall-clock time) "
-                                       "needs a real-time session");
-    visca_ = std::make_unique<ViscaZoomHead>(options_.zoom, clock_.get(), camera_.zoom_min,
-                                             camera_.zoom_max,
-                                             world_.GetScenario().head.initial_zoom);
+    THROW_CHECK_MSG(options_.realtime,
+                    "a VISCA zoom (its driver answers on wall-clock time) "
+                    "needs a real-time session");
+    visca_ =
+        std::make_unique<ViscaZoomHead>(options_.zoom, clock_.get(), camera_.zoom_min,
+                                        camera_.zoom_max, world_.GetScenario().head.initial_zoom);
     zoom_ = &visca_->Driver();
   } else {
     simulated_zoom_ = std::make_unique<SimulatedZoomDriver>(
         camera_.zoom_min, camera_.zoom_max, clock_.get(), world_.GetScenario().head.initial_zoom);
     zoom_ = simulated_zoom_.get();
   }
-  source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_,
-                                                   zoom_, clock_.get());
+  source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_, zoom_,
+                                                   clock_.get());
   THROW_CHECK_MSG(
       options_.gaze_source == "simulated" || options_.gaze_source == "vision",
       "gaze source must be 'simulated' or 'vision', got '" << options_.gaze_source << "'");
@@ -70,8 +71,8 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     gaze_ = std::make_unique<SimulatedGazeSource>(world_);
   }
   attention_ = std::make_unique<AttentionAccumulator>(world_, kinematics_, camera_);
-  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_,
-                                     gaze_.get(), clock_.get(), options_.engine);
+  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_, gaze_.get(),
+                                     clock_.get(), options_.engine);
   engine_->SetZoomDriver(zoom_);
   engine_->SetSnapshotObserver([this](const Snapshot& s) {
     if (auto a = AttentionSampleOf(s)) {
@@ -163,8 +164,9 @@ RunReport SimSession::Report() const {
 std::vector<DeviceState> SimSession::Devices() const {
   std::vector<DeviceState> d;
   if (dynamixel_)
-    d.push_back({"motors", "dynamixel:" + options_.motors.port,
-                 DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
+    d.push_back(
+        {"motors", "dynamixel:" + options_.motors.port,
+         DriverStatusText(dynamixel_->Driver().Status(), dynamixel_->Driver().StatusMessage())});
   else
     d.push_back({"motors", "simulated", "ok"});
   if (visca_)

@@ -11,11 +11,11 @@
 #include "core/control/simulated_motor_driver.h"
 #include "core/pipeline/attention_report.h"
 #include "core/pipeline/dynamixel_head.h"
-#include "core/pipeline/visca_zoom_head.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/face_report.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/session.h"
+#include "core/pipeline/visca_zoom_head.h"
 #include "core/pipeline/vision_gaze_source.h"
 #include "core/sim/sim_camera_source.h"
 

@@ -34,7 +34,8 @@ ZoomSpec ParseZoomSpec(const std::string& text) {
 
 ViscaZoomHead::ViscaZoomHead(const ZoomSpec& spec, Clock* clock, double zoom_min, double zoom_max,
                              double initial_zoom) {
-  const visca::ZoomTable& table = visca::ZoomTable::FcbIx11a();
+  const visca::ZoomTable table =
+      spec.table.empty() ? visca::ZoomTable::FcbIx11a() : visca::ZoomTable(spec.table);
   std::string path = spec.port;
   if (spec.Emulated()) {
     pty_ = std::make_unique<PtyDevice>();
@@ -45,8 +46,8 @@ ViscaZoomHead::ViscaZoomHead(const ZoomSpec& spec, Clock* clock, double zoom_min
     path = pty_->SlavePath();
   }
   ViscaZoomOptions options;
-  options.zoom_min = std::max(1.0, zoom_min);
-  options.zoom_max = std::min(10.0, zoom_max);
+  options.zoom_min = std::max(table.MinMagnification(), zoom_min);
+  options.zoom_max = std::min(table.MaxMagnification(), zoom_max);
   driver_ = std::make_unique<ViscaZoomDriver>(
       std::make_unique<SerialPort>(path, SerialOptions{spec.baud}), clock, options, table);
 }

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/serial/pty_device.h"
 #include "core/visca/visca_emulator.h"
@@ -17,6 +18,9 @@ struct ZoomSpec {
   std::string driver = "simulated";  // "simulated" or "visca"
   std::string port;                  // visca: a device path or "emulated"
   int baud = 9600;
+  // The lens's zoom position at each magnification (a head file's zoom.magnifications and
+  // zoom.positions); empty: the FCB-IX11A table of visca_zoom_table.h.
+  std::vector<visca::ZoomTablePoint> table;
   bool Emulated() const { return driver == "visca" && port == "emulated"; }
 };
 

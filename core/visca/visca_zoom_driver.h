@@ -130,7 +130,7 @@ class ViscaZoomDriver : public ZoomDriver, private Worker {
   const std::unique_ptr<ByteLink> link_;
   Clock* const clock_;
   const ViscaZoomOptions options_;
-  const visca::ZoomTable& table_;
+  const visca::ZoomTable table_;
   const std::string port_name_;
   const int baud_;  // 0 when the link is not a SerialPort
 

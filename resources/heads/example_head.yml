@@ -24,6 +24,10 @@ zoom:
   driver: visca
   port: "/tmp/ttyVISCA"
   baud: 9600
+  # The lens's own zoom table, if its manual gives one or it was measured (decimal positions;
+  # without these two lines the FCB-IX11A table, docs/devices.md):
+  # magnifications: [1, 2, 4, 6, 8, 10]
+  # positions: [0, 8894, 13088, 14866, 15839, 16384]
 cameras:
   # latency_s: from the exposure to the frame's arrival (a USB camera: about one frame); the
   # frame gets the joint angles of that instant from the encoders' history.

@@ -83,9 +83,9 @@ TEST(HeadConfig, ErrorsNameTheField) {
   EXPECT_NE(ErrorOf(with("{ id: 1 }", "{ id: 1.5 }")).find("must be whole"), std::string::npos);
   EXPECT_NE(ErrorOf(with("{ id: 1 }", "{ id: 1, id: 7 }")).find("'motors.pan.id' given twice"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(with("{ id: 1 }", "{ id: 1, max_velocity_deg_s: 2000 }"))
-                .find("outside [1, 1405]"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(with("{ id: 1 }", "{ id: 1, max_velocity_deg_s: 2000 }")).find("outside [1, 1405]"),
+      std::string::npos);
   EXPECT_NE(ErrorOf(kMinimal + "cameras:\n  left: { device: \"0\" }\n").find("both left and right"),
             std::string::npos);
   // Not YAML an OpenCV-written or hand-written head file holds: refused before OpenCV parses it.
@@ -111,6 +111,54 @@ std::string Replaced(std::string text, const std::string& from, const std::strin
 std::string ExampleText() {
   std::ifstream in(kExample);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+const std::string kZoomTable =
+    "zoom:\n  driver: visca\n  port: emulated\n"
+    "  magnifications: [1, 2, 5.5, 12]\n  positions: [0, 9000, 14000, 16384]\n";
+
+TEST(HeadConfig, TheLensOwnZoomTable) {
+  const HeadConfig h = HeadConfigFromYaml(kMinimal + kZoomTable, "head.yml", "/base");
+  ASSERT_EQ(h.zoom.table.size(), 4u);
+  EXPECT_EQ(h.zoom.table[2].magnification, 5.5);
+  EXPECT_EQ(h.zoom.table[2].position, 14000);
+  EXPECT_EQ(h.zoom.table[3].magnification, 12.0);
+  // Without the fields: the FCB-IX11A table (empty here).
+  EXPECT_TRUE(HeadConfigFromYaml(kMinimal, "head.yml", "/base").zoom.table.empty());
+  auto error = [](const std::string& from, const std::string& to) {
+    return ErrorOf(Replaced(kMinimal + kZoomTable, from, to));
+  };
+  EXPECT_NE(error("[1, 2, 5.5, 12]", "[1, 2, 5.5]").find("same number of entries"),
+            std::string::npos);
+  EXPECT_NE(error("[1, 2, 5.5, 12]", "[1, 5.5, 2, 12]").find("zoom table entry 2"),
+            std::string::npos);
+  EXPECT_NE(error("[0, 9000, 14000, 16384]", "[0, 9000, 9000, 16384]").find("entry 2"),
+            std::string::npos);
+  EXPECT_NE(
+      error("[1, 2, 5.5, 12]", "[1.5, 2, 5.5, 12]").find("'zoom.magnifications[0]' must be 1"),
+      std::string::npos);
+  EXPECT_NE(error("16384]", "70000]").find("'zoom.positions[3]' = 70000 is outside"),
+            std::string::npos);
+  EXPECT_NE(error("  positions: [0, 9000, 14000, 16384]\n", "").find("go together"),
+            std::string::npos);
+  EXPECT_NE(error("[1, 2, 5.5, 12]", "3").find("lists of numbers"), std::string::npos);
+}
+
+// The driver converts by the head file's table: 5.5x goes to the lens as position 14000.
+TEST(HeadConfig, TheZoomDriverUsesTheHeadFilesTable) {
+  const HeadConfig h = HeadConfigFromYaml(kMinimal + kZoomTable, "head.yml", "/base");
+  RealTimeClock clock;
+  ViscaZoomHead zoom(h.zoom, &clock, 1.0, 20.0, 1.0);
+  ASSERT_NE(zoom.Emulator(), nullptr);
+  zoom.Driver().CommandZoom(5.5);
+  ASSERT_TRUE(zoom.Emulator()->WaitFor(
+      [](const ViscaEmulatorStats& s) { return s.completions >= 1; }, 5.0));
+  EXPECT_EQ(zoom.Emulator()->ZoomPosition(), 14000);
+  // The range is the table's (12x), not the FCB-IX11A's 10x: 12x is reachable.
+  zoom.Driver().CommandZoom(12.0);
+  ASSERT_TRUE(zoom.Emulator()->WaitFor(
+      [](const ViscaEmulatorStats& s) { return s.completions >= 2; }, 5.0));
+  EXPECT_EQ(zoom.Emulator()->ZoomPosition(), 16384);
 }
 
 TEST(LiveHeadPlan, TheHeadFilesCamerasDevicesAndInputs) {
@@ -150,20 +198,26 @@ TEST(LiveHeadPlan, DeviceIndicesAndTheStereoPairsOneRateAndLatency) {
     }
     return std::string();
   };
-  const std::string rate = WriteHead(
-      "rates.yml", Replaced(text, "device: \"2\", width: 320, height: 240, fps: 30",
-                            "device: \"2\", width: 320, height: 240, fps: 25"));
+  const std::string rate =
+      WriteHead("rates.yml", Replaced(text, "device: \"2\", width: 320, height: 240, fps: 30",
+                                      "device: \"2\", width: 320, height: 240, fps: 25"));
   EXPECT_NE(error(rate).find("cameras.left.fps 30 and cameras.right.fps 25 differ"),
             std::string::npos)
       << error(rate);
-  const std::string late = WriteHead(
-      "latency.yml", Replaced(text, "exposure: -1, latency_s: 0.033 }\n  right",
-                              "exposure: -1, latency_s: 0.05 }\n  right"));
+  const std::string late =
+      WriteHead("latency.yml", Replaced(text, "exposure: -1, latency_s: 0.033 }\n  right",
+                                        "exposure: -1, latency_s: 0.05 }\n  right"));
   EXPECT_NE(error(late).find("latency_s 0.05 and cameras.right.latency_s 0.033 differ"),
             std::string::npos)
       << error(late);
   EXPECT_NE(error(kExample + ".missing").find("missing"), std::string::npos);
   EXPECT_THROW(PlanLiveHead(kExample, "simulated"), std::invalid_argument);
+  // A kinematics file cannot be applied yet: refused by name, never silently ignored.
+  const std::string kinematics = WriteHead(
+      "kinematics.yml",
+      Replaced(text, "calibration:\n", "calibration:\n  kinematics: \"head_geometry.yml\"\n"));
+  EXPECT_NE(error(kinematics).find("'calibration.kinematics'"), std::string::npos)
+      << error(kinematics);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                      std::to_string(i));
       AG_FUZZ_ASSERT(i == 0 || (r.frame > rows[i - 1].frame && r.t_s > rows[i - 1].t_s),
                      std::to_string(i));
-      AG_FUZZ_ASSERT(r.t_s - (i == 0 ? 0.0 : rows[i - 1].t_s) <= ag::kMaxTelemetryGapS,
+      // The first frame may come at any time (a recording started mid-run); gaps are bounded.
+      AG_FUZZ_ASSERT(i == 0 || r.t_s - rows[i - 1].t_s <= ag::kMaxTelemetryGapS,
                      std::to_string(i));
     }
     const double hz = ag::TelemetryFrameRateHz(rows);

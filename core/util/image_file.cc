@@ -55,18 +55,27 @@ std::optional<cv::Size> JpegSize(const std::string& b) {
   return std::nullopt;
 }
 
-// PNM: "P1".."P6", then width and height as decimal numbers, with '#' comments between.
+// PNM: "P1".."P6", then width and height as decimal numbers, with whitespace and '#' comments
+// (to the end of the line) before each. Read exactly as OpenCV's reader reads them (ReadNumber in
+// grfmt_pxm.cpp), which also swallows the one character after a number's digits: in "948#999999\n
+// 49" the height is 999999, not 49 (fuzz finding 6: a 41-byte file that OpenCV decoded into a
+// 2.8 GB image while this check read 948x49). Anything else before a number is refused.
 std::optional<cv::Size> PnmSize(const std::string& b) {
   std::size_t i = 2;
   long long v[2] = {0, 0};
   for (long long& x : v) {
     for (;;) {
-      while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
-      if (i < b.size() && b[i] == '#') {
-        while (i < b.size() && b[i] != '\n') ++i;
-        continue;
+      if (i >= b.size()) return std::nullopt;
+      const unsigned char c = static_cast<unsigned char>(b[i]);
+      if (c >= '0' && c <= '9') break;
+      if (c == '#') {
+        while (i < b.size() && b[i] != '\n' && b[i] != '\r') ++i;
+        ++i;  // the end of the comment's line
+      } else if (std::isspace(c)) {
+        while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+      } else {
+        return std::nullopt;
       }
-      break;
     }
     int digits = 0;
     while (i < b.size() && b[i] >= '0' && b[i] <= '9' && digits < 10) {
@@ -74,6 +83,7 @@ std::optional<cv::Size> PnmSize(const std::string& b) {
       ++digits;
     }
     if (digits == 0 || digits >= 10) return std::nullopt;
+    ++i;  // the character that ended the number, whatever it is
   }
   return Checked(v[0], v[1]);
 }

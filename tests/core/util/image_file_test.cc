@@ -48,6 +48,31 @@ TEST(ImageFileTest, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
   }
 }
 
+// Fuzz finding 6: the PNM header is read as OpenCV reads it. OpenCV swallows the character after a
+// number, so a '#' right after the width is no comment: the height comes from what follows.
+TEST(ImageFileTest, APnmHeaderReadsAsOpenCvReadsIt) {
+  const std::string finding6("P4\t948#999999\n 49\x06\0IF\0\0" "99", 29);
+  const auto size = ImageHeaderSize(finding6);
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(*size, cv::Size(948, 999999));
+  EXPECT_THROW(DecodeImageBytes(finding6, "f.pbm", "image"), CheckError);  // before decoding
+  // Comments on their own (after whitespace) and \r line ends are still comments.
+  EXPECT_EQ(ImageHeaderSize("P5 # a comment\r\n12 # another\n34\n255\n"), cv::Size(12, 34));
+  // Something OpenCV refuses before a number is refused here too.
+  EXPECT_FALSE(ImageHeaderSize("P5 12 x34\n255\n").has_value());
+  // Every header agrees with what OpenCV decodes.
+  for (const std::string& text :
+       {std::string("P5\n3 2\n255\n") + std::string(6, '\x7f'),
+        std::string("P5 #c\n3#\n2\n255\n") + std::string(6, '\x7f'),
+        std::string("P5\t3\t#x\n2 255\n") + std::string(6, '\x7f')}) {
+    const auto header = ImageHeaderSize(text);
+    const cv::Mat decoded = cv::imdecode(std::vector<uchar>(text.begin(), text.end()),
+                                         cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(header.has_value(), !decoded.empty()) << text;
+    if (header) EXPECT_EQ(*header, decoded.size()) << text;
+  }
+}
+
 TEST(ImageFileTest, ReadsRealFilesAndNamesBadOnes) {
   const std::string path = ::testing::TempDir() + "/ag_image_file.png";
   ASSERT_TRUE(cv::imwrite(path, cv::Mat(5, 7, CV_8UC1, cv::Scalar(9))));

@@ -350,28 +350,29 @@ void ServoEmulator::ServeLoop(ByteLink* link) {
       const std::size_t n = link->Read(buf, sizeof buf, 0.02);
       if (n == 0) continue;
       decoder.Feed(buf, n);
+      std::vector<std::pair<std::vector<std::uint8_t>, double>> replies;  // bytes, late by (s)
       while (auto p = decoder.Next()) {
         std::vector<std::uint8_t> reply;
-        double late_s = 0.0;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          AdvanceLocked(clock_->NowSeconds());
-          ++packets_;
-          for (const Packet& r : ProcessLocked(*p)) {
-            const auto b = Garble(Encode(r));
-            reply.insert(reply.end(), b.begin(), b.end());
-          }
-          late_s = faults_.late_reply_s;
+        std::lock_guard<std::mutex> lock(mutex_);
+        AdvanceLocked(clock_->NowSeconds());
+        ++packets_;
+        for (const Packet& r : ProcessLocked(*p)) {
+          const auto b = Garble(Encode(r));
+          reply.insert(reply.end(), b.begin(), b.end());
         }
-        if (reply.empty()) continue;
-        if (late_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(late_s));
-        link->Write(reply);
+        if (!reply.empty()) replies.emplace_back(std::move(reply), faults_.late_reply_s);
       }
+      // Handled before any reply goes out: a late reply keeps the driver's reader waiting, as a
+      // slow servo would, never the writer (EmulatorPacedLink waits here).
       {
         std::lock_guard<std::mutex> lock(handled_mutex_);
         bytes_handled_ += n;
       }
       handled_cv_.notify_all();
+      for (const auto& [reply, late_s] : replies) {
+        if (late_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(late_s));
+        link->Write(reply);
+      }
     }
   } catch (const LinkError&) {
     // The port went away: nothing left to serve.

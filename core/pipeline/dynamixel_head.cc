@@ -18,16 +18,22 @@ class EmulatorPacedLink : public ByteLink {
   void Write(const std::uint8_t* data, std::size_t n) override {
     link_->Write(data, n);
     written_ += n;
-    // Bytes the emulator never sees (the port gone, a fault) would stall every later write: on a
-    // time-out the count starts again from what it has handled.
-    if (!emulator_->WaitHandled(written_, 0.5)) written_ = emulator_->BytesHandled();
+    // A time-out (a stalled emulator thread on a loaded machine) keeps the count: the bytes are
+    // still on their way, and the next write waits for them too. Only an emulator that stopped
+    // serving loses bytes for good.
+    if (!emulator_->WaitHandled(written_, 0.5) && !emulator_->Serving())
+      written_ = emulator_->BytesHandled();
   }
   std::size_t Read(std::uint8_t* out, std::size_t max, double timeout_s) override {
     return link_->Read(out, max, timeout_s);
   }
   void DiscardInput() override { link_->DiscardInput(); }
   std::string Name() const override { return link_->Name(); }
-  void Reopen() override { link_->Reopen(); }
+  // Opening the port again flushes what the emulator had not read yet: count from here.
+  void Reopen() override {
+    link_->Reopen();
+    written_ = emulator_->BytesHandled();
+  }
 
  private:
   ByteLink* link_;

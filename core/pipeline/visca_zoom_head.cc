@@ -41,6 +41,7 @@ ViscaZoomHead::ViscaZoomHead(const ZoomSpec& spec, Clock* clock, double zoom_min
     pty_ = std::make_unique<PtyDevice>();
     ViscaEmulatorOptions o;
     o.initial_position = table.PositionFor(std::max(1.0, initial_zoom)).position;
+    o.max_position = table.MaxPosition();  // the lens the head file describes
     emulator_ = std::make_unique<ViscaEmulator>(*pty_, clock, o);
     emulator_->Start();
     path = pty_->SlavePath();

@@ -33,6 +33,6 @@ expect_error "outside" --set behaviour.lost_hold_s=99
 expect_error "KEY=VALUE" --set behaviour.lost_hold_s
 help=$("$cli" --help)
 for command in kinematics landmarks render run replay attend track-face skin-chart live emulate; do
-  echo "$help" | grep -qE "^$command( DIR)? options" || { echo "--help has no '$command options'"; exit 1; }
+  grep -qE "^$command( DIR)? options" <<<"$help" || { echo "--help has no '$command options'"; exit 1; }
 done
 echo "run options: ok"

@@ -58,7 +58,7 @@ std::optional<cv::Size> JpegSize(const std::string& b) {
 // PNM: "P1".."P6", then width and height as decimal numbers, with whitespace and '#' comments
 // (to the end of the line) before each. Read exactly as OpenCV's reader reads them (ReadNumber in
 // grfmt_pxm.cpp), which also swallows the one character after a number's digits: in "948#999999\n
-// 49" the height is 999999, not 49 (fuzz finding 6: a 41-byte file that OpenCV decoded into a
+// 49" the height is 999999, not 49 (fuzz finding 6: a 25-byte file that OpenCV decoded into a
 // 2.8 GB image while this check read 948x49). Anything else before a number is refused.
 std::optional<cv::Size> PnmSize(const std::string& b) {
   std::size_t i = 2;

@@ -51,7 +51,11 @@ TEST(ImageFileTest, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
 // Fuzz finding 6: the PNM header is read as OpenCV reads it. OpenCV swallows the character after a
 // number, so a '#' right after the width is no comment: the height comes from what follows.
 TEST(ImageFileTest, APnmHeaderReadsAsOpenCvReadsIt) {
-  const std::string finding6("P4\t948#999999\n 49\x06\0IF\0\0" "99", 29);
+  // The fuzzer's 25-byte reproducer (fuzz/corpus/fuzz_image_header/finding6_*).
+  static const char kFinding6[] =
+      "P4\t948#999999\n 49\x06\0IF\0\0"
+      "99";
+  const std::string finding6(kFinding6, sizeof kFinding6 - 1);
   const auto size = ImageHeaderSize(finding6);
   ASSERT_TRUE(size.has_value());
   EXPECT_EQ(*size, cv::Size(948, 999999));
@@ -61,13 +65,12 @@ TEST(ImageFileTest, APnmHeaderReadsAsOpenCvReadsIt) {
   // Something OpenCV refuses before a number is refused here too.
   EXPECT_FALSE(ImageHeaderSize("P5 12 x34\n255\n").has_value());
   // Every header agrees with what OpenCV decodes.
-  for (const std::string& text :
-       {std::string("P5\n3 2\n255\n") + std::string(6, '\x7f'),
-        std::string("P5 #c\n3#\n2\n255\n") + std::string(6, '\x7f'),
-        std::string("P5\t3\t#x\n2 255\n") + std::string(6, '\x7f')}) {
+  for (const std::string& text : {std::string("P5\n3 2\n255\n") + std::string(6, '\x7f'),
+                                  std::string("P5 #c\n3#\n2\n255\n") + std::string(6, '\x7f'),
+                                  std::string("P5\t3\t#x\n2 255\n") + std::string(6, '\x7f')}) {
     const auto header = ImageHeaderSize(text);
-    const cv::Mat decoded = cv::imdecode(std::vector<uchar>(text.begin(), text.end()),
-                                         cv::IMREAD_UNCHANGED);
+    const cv::Mat decoded =
+        cv::imdecode(std::vector<uchar>(text.begin(), text.end()), cv::IMREAD_UNCHANGED);
     ASSERT_EQ(header.has_value(), !decoded.empty()) << text;
     if (header) EXPECT_EQ(*header, decoded.size()) << text;
   }

@@ -1,6 +1,6 @@
 # All dependencies come from Debian 12 packages (scripts/deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d features2d video)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d features2d video aruco)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(dlib REQUIRED)
 find_package(Threads REQUIRED)

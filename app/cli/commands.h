@@ -34,6 +34,9 @@ extern const char kTrackFaceUsage[];
 int LiveCommand(const std::vector<std::string>& args);
 extern const char kLiveUsage[];
 
+int CalibrateCommand(const std::vector<std::string>& args);
+extern const char kCalibrateUsage[];
+
 int EmulateCommand(const std::vector<std::string>& args);
 extern const char kEmulateUsage[];
 

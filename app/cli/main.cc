@@ -23,6 +23,7 @@ void PrintUsage() {
             << "  attend       motion + skin attention on one camera's images or video\n"
             << "  track-face   monocular face tracking and head pose on images or a video\n"
             << "  skin-chart   build the skin chrominance chart from labelled pixels\n"
+            << "  calibrate    calibrate cameras and zoom from views of a board\n"
             << "  live         a live session on a real head (its head file)\n"
             << "  emulate      a Dynamixel or VISCA device emulator on a pseudo-terminal\n\n"
             << "  --help, --version\n\n"
@@ -34,6 +35,7 @@ void PrintUsage() {
             << ag::cli::kAttendUsage << "\n"
             << ag::cli::kTrackFaceUsage << "\n"
             << ag::cli::kSkinChartUsage << "\n"
+            << ag::cli::kCalibrateUsage << "\n"
             << ag::cli::kLiveUsage << "\n"
             << ag::cli::kEmulateUsage;
 }
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
     if (command == "track-face") return ag::cli::TrackFaceCommand(args);
     if (command == "skin-chart") return ag::cli::SkinChartCommand(args);
     if (command == "emulate") return ag::cli::EmulateCommand(args);
+    if (command == "calibrate") return ag::cli::CalibrateCommand(args);
     if (command == "live") return ag::cli::LiveCommand(args);
     std::cerr << "activegaze-cli: unknown command '" << command << "' (try --help)\n";
     return 2;

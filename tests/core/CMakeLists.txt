@@ -1,6 +1,7 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(sim)
+add_subdirectory(calibration)
 add_subdirectory(estimation)
 add_subdirectory(vision)
 add_subdirectory(pipeline)

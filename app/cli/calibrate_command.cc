@@ -14,9 +14,11 @@
 
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
-#include "core/calibration/stereo_calibration.h"
-#include "core/calibration/zoom_calibration.h"
+#include "app/cli/resources.h"
+#include "core/calibration/procedure.h"
 #include "core/geometry/camera_io.h"
+#include "core/sim/sim_calibration_capture.h"
+#include "core/sim/stereo_rig.h"
 #include "core/util/file_io.h"
 #include "core/util/image_file.h"
 #include "core/util/strict_number.h"
@@ -25,11 +27,17 @@ namespace ag::cli {
 
 const char kCalibrateUsage[] =
     "calibrate options:\n"
+    "  --scenario FILE        a scenario with a calibration_board: the simulated head takes the\n"
+    "                         views itself, and the report adds the errors against the truth\n"
+    "  --seed N               with --scenario: the sensor noise's seed\n"
+    "  --zooms LIST           with --scenario: the zooms, e.g. 1,2,4 (default the paper's ten)\n"
     "  --images DIR           the left (or only) camera's views: images, or one folder per zoom\n"
     "                         named zoom_FACTOR (zoom_1, zoom_1.26, ...) and a zoom_sweep folder\n"
     "  --right-images DIR     the right camera's views, laid out and named as the left's\n"
-    "  --board SPEC           chessboard:COLSxROWS:SQUARE_M (inner corners) or\n"
-    "                         charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares; DICT e.g. 4X4_50)\n"
+    "  --board SPEC           (default with --scenario: its board)\n"
+    "                         chessboard:COLSxROWS:SQUARE_M (inner corners) or\n"
+    "                         charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares; DICT e.g. "
+    "4X4_50)\n"
     "  --distortion MODEL     k1 (the engine's model, default) or opencv5 (k1 k2 p1 p2 k3)\n"
     "  --fix-aspect-ratio     hold fx = fy\n"
     "  --zoom-max Z           the lens's largest zoom factor (default: the largest calibrated)\n"
@@ -89,106 +97,65 @@ std::vector<Level> Levels(const std::string& dir, std::optional<std::string>* sw
   return levels;
 }
 
-struct Detected {
-  std::vector<std::optional<CalibrationView>> views;  // per file, nullopt when rejected
-  cv::Size size;
-};
-
-Detected DetectAll(const std::vector<std::string>& files, const BoardSpec& spec,
-                   const std::string& camera, nlohmann::json* rejected) {
-  Detected d;
-  for (const auto& file : files) {
+// One camera's views from its folder: per zoom level, the usable views; a view's station is its
+// file name's index among all names, so views named alike in different zoom folders share the
+// board's pose. Unusable views go to `rejected`.
+calib::CameraViews LoadCameraViews(const std::vector<Level>& levels,
+                                   const std::optional<std::string>& sweep, const BoardSpec& spec,
+                                   const std::string& camera,
+                                   std::vector<calib::Rejection>* rejected) {
+  calib::CameraViews views;
+  std::map<std::string, int> station_of_name;
+  auto detect = [&](const std::string& file) -> std::optional<BoardDetection> {
     const cv::Mat image = ReadImageFile(file, "calibration view", cv::IMREAD_GRAYSCALE);
-    if (d.size.area() == 0) d.size = image.size();
-    const std::string name = std::filesystem::path(file).filename().string();
-    if (image.size() != d.size) {
-      rejected->push_back({{"camera", camera}, {"view", file}, {"reason", "another image size"}});
-      d.views.emplace_back();
-      continue;
+    if (views.image_size.area() == 0) views.image_size = image.size();
+    if (image.size() != views.image_size) {
+      rejected->push_back({camera, file, "another image size than the first view's"});
+      return std::nullopt;
     }
-    const BoardDetection det = calib::DetectBoard(image, spec);
-    if (!det.Found()) {
-      rejected->push_back({{"camera", camera}, {"view", file}, {"reason", det.problem}});
-      d.views.emplace_back();
-      continue;
+    const BoardDetection d = calib::DetectBoard(image, spec);
+    if (!d.Found()) {
+      rejected->push_back({camera, file, d.problem});
+      return std::nullopt;
     }
-    d.views.emplace_back(calib::MakeView(file, det, spec));
-  }
-  return d;
-}
-
-std::vector<CalibrationView> Usable(const Detected& d) {
-  std::vector<CalibrationView> v;
-  for (const auto& view : d.views)
-    if (view) v.push_back(*view);
-  return v;
-}
-
-// Leave-one-in-four-out: the RMS of each quarter of the views under intrinsics fitted on the
-// other three quarters (nan with fewer than 8 views).
-double CrossValidatedRms(const std::vector<CalibrationView>& views, cv::Size size,
-                         const calib::MonoCalibrationOptions& options) {
-  if (views.size() < 8) return std::nan("");
-  double sum = 0;
-  std::size_t n = 0;
-  for (int fold = 0; fold < 4; ++fold) {
-    std::vector<CalibrationView> fit, held;
-    for (std::size_t i = 0; i < views.size(); ++i) (i % 4 == static_cast<std::size_t>(fold) ? held : fit).push_back(views[i]);
-    const double rms = calib::HeldOutRmsPx(calib::CalibrateMono(fit, size, options), held);
-    std::size_t points = 0;
-    for (const auto& v : held) points += v.image_points.size();
-    sum += rms * rms * points;
-    n += points;
-  }
-  return std::sqrt(sum / n);
-}
-
-struct CameraResult {
-  calib::ZoomCalibration zoom;
-  std::vector<std::vector<CalibrationView>> views;  // per level, usable
-  std::vector<Detected> detected;                   // per level
-  std::vector<double> held_out_rms_px;
-  calib::Coverage coverage;  // at the widest zoom
-};
-
-CameraResult CalibrateCamera(const std::vector<Level>& levels,
-                             const std::optional<std::string>& sweep, const BoardSpec& spec,
-                             const std::string& camera, const calib::MonoCalibrationOptions& o,
-                             double zoom_max, nlohmann::json* rejected) {
-  CameraResult r;
-  std::vector<calib::ZoomLevelViews> zoom_levels;
-  cv::Size size;
+    return d;
+  };
   for (const auto& level : levels) {
-    r.detected.push_back(DetectAll(level.files, spec, camera, rejected));
-    if (size.area() == 0) size = r.detected.back().size;
-    if (r.detected.back().size != size)
-      throw std::runtime_error(level.folder + ": images of another size than the first zoom's");
-    r.views.push_back(Usable(r.detected.back()));
-    zoom_levels.push_back({level.zoom, r.views.back()});
+    views.levels.push_back({level.zoom, {}});
+    for (const auto& file : level.files) {
+      const std::string name = std::filesystem::path(file).filename().string();
+      const int station =
+          station_of_name.emplace(name, static_cast<int>(station_of_name.size())).first->second;
+      if (const auto d = detect(file)) {
+        CalibrationView v = calib::MakeView(file, *d, spec);
+        v.station = station;
+        views.levels.back().views.push_back(std::move(v));
+      }
+    }
   }
-  std::optional<calib::ZoomCentreFit> centre;
   if (sweep) {
     std::optional<std::string> none;
-    const std::vector<Level> sweep_level = Levels(*sweep, &none);
-    const Detected d = DetectAll(sweep_level.front().files, spec, camera + " zoom sweep", rejected);
-    std::vector<BoardDetection> by_zoom;
-    for (const auto& v : d.views)
-      if (v) by_zoom.push_back({v->image_points, v->ids, ""});
-    centre = calib::FitZoomCentre(calib::OrbitsFromDetections(by_zoom));
+    for (const auto& file : Levels(*sweep, &none).front().files)
+      if (const auto d = detect(file)) views.sweep.push_back(*d);
   }
-  r.zoom = calib::CalibrateZoomCamera(zoom_levels, size, centre, zoom_max, o);
-  for (std::size_t i = 0; i < r.zoom.levels.size(); ++i) {
-    calib::MonoCalibrationOptions held = o;
-    const cv::Mat& k = r.zoom.levels[i].fit.camera_matrix;
-    if (levels.size() > 1 || centre)
-      held.fixed_principal_point_px = cv::Point2d(k.at<double>(0, 2), k.at<double>(1, 2));
-    r.held_out_rms_px.push_back(CrossValidatedRms(r.views[i], size, held));
+  return views;
+}
+
+// "1,1.26,1.58": increasing zoom factors 1-100.
+std::vector<double> ParseZoomList(const std::string& text) {
+  std::vector<double> zooms;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const auto z = ParseStrictDouble(text.substr(begin, end - begin));
+    if (!z || !(*z >= 1.0 && *z <= 100.0) || (!zooms.empty() && *z <= zooms.back()))
+      throw std::invalid_argument("--zooms " + QuoteForError(text) +
+                                  ": give increasing zoom factors 1-100, e.g. 1,2,4");
+    zooms.push_back(*z);
+    begin = end + 1;
   }
-  std::vector<calib::ViewPose> poses;
-  for (const auto& v : r.views.front())
-    if (const auto p = calib::MeasureViewPose(v, spec, size)) poses.push_back(*p);
-  r.coverage = calib::MeasureCoverage(poses);
-  return r;
+  if (zooms.size() > 64) throw std::invalid_argument("--zooms: at most 64 zooms");
+  return zooms;
 }
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
@@ -196,17 +163,41 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 }  // namespace
 
 int CalibrateCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args,
-                       {"images", "right-images", "board", "distortion", "zoom-max",
-                        "max-rms-px", "min-views", "out-camera", "out-right-camera", "ros-dir", "report"},
-                       {"fix-aspect-ratio"});
+  const CommandLine cl(
+      args,
+      {"images", "right-images", "scenario", "seed", "board", "zooms", "distortion", "zoom-max",
+       "max-rms-px", "min-views", "out-camera", "out-right-camera", "ros-dir", "report"},
+      {"fix-aspect-ratio"});
   const auto images = cl.Value("images"), right_images = cl.Value("right-images");
-  const auto board = cl.Value("board"), out_camera = cl.Value("out-camera");
-  const auto report_path = cl.Value("report");
-  if (!images || !board || !out_camera || !report_path)
+  const auto scenario_path = cl.Value("scenario");
+  const auto out_camera = cl.Value("out-camera"), report_path = cl.Value("report");
+  if (images.has_value() == scenario_path.has_value() || !out_camera || !report_path)
     throw std::invalid_argument(
-        "calibrate needs --images DIR --board SPEC --out-camera FILE.yml --report REPORT.json");
+        "calibrate needs (--images DIR | --scenario FILE) --out-camera FILE.yml "
+        "--report REPORT.json");
+  if (scenario_path && right_images)
+    throw std::invalid_argument("--right-images goes with --images (a scenario has both cameras)");
+  std::optional<sim::Scenario> scenario;
+  if (scenario_path) {
+    scenario = sim::LoadScenario(*scenario_path);
+    if (cl.Has("seed")) {
+      const double seed = cl.Number("seed", 0);
+      if (!(seed >= 0 && seed <= 4294967295.0 && seed == std::floor(seed)))
+        throw std::invalid_argument("--seed: give a whole number 0-4294967295");
+      scenario->seed = static_cast<unsigned>(seed);
+    }
+    if (!scenario->calibration_board)
+      throw std::runtime_error(*scenario_path + ": no calibration_board to calibrate with");
+  }
+  auto board = cl.Value("board");
+  if (!board && scenario) board = scenario->calibration_board->board;
+  if (!board) throw std::invalid_argument("calibrate --images needs --board SPEC");
   const BoardSpec spec = calib::ParseBoardSpec(*board);
+  if (cl.Has("seed") && !scenario) throw std::invalid_argument("--seed goes with --scenario");
+  if (cl.Has("zooms") && !scenario)
+    throw std::invalid_argument("--zooms goes with --scenario (with --images the folders say)");
+  calib::CapturePlan plan;
+  if (const auto zooms = cl.Value("zooms")) plan.zooms = ParseZoomList(*zooms);
   calib::MonoCalibrationOptions o;
   const std::string distortion = cl.Value("distortion").value_or("k1");
   if (distortion == "opencv5")
@@ -216,33 +207,37 @@ int CalibrateCommand(const std::vector<std::string>& args) {
                                 ": give k1 or opencv5");
   o.fix_aspect_ratio = cl.Has("fix-aspect-ratio");
   const double max_rms = cl.Number("max-rms-px", 1.0);
+  if (!(max_rms > 0 && max_rms <= 100)) throw std::invalid_argument("--max-rms-px: give 0-100 px");
   const double min_views = cl.Number("min-views", 8);
   if (!(min_views >= 3 && min_views <= 1000 && min_views == std::floor(min_views)))
     throw std::invalid_argument("--min-views: give a whole number 3-1000");
-  if (!(max_rms > 0 && max_rms <= 100))
-    throw std::invalid_argument("--max-rms-px: give 0-100 px");
   const double zoom_max = cl.Number("zoom-max", 0.0);
   if (cl.Has("zoom-max") && !(zoom_max >= 1 && zoom_max <= 100))
     throw std::invalid_argument("--zoom-max: give 1-100");
   const auto out_right = cl.Value("out-right-camera");
-  if (out_right && !right_images)
+  if (out_right && !right_images && !scenario)
     throw std::invalid_argument("--out-right-camera needs --right-images");
   std::optional<std::string> left_sweep, right_sweep;
-  const std::vector<Level> left_levels = Levels(*images, &left_sweep);
-  std::vector<Level> right_levels;
-  if (right_images) right_levels = Levels(*right_images, &right_sweep);
-  // Every image read is an input no output may replace.
-  std::vector<std::string> inputs = {*images};
-  if (right_images) inputs.push_back(*right_images);
-  for (const std::vector<Level>* levels :
-       std::initializer_list<const std::vector<Level>*>{&left_levels, &right_levels})
-    for (const auto& l : *levels) inputs.insert(inputs.end(), l.files.begin(), l.files.end());
-  for (const auto& sweep : {left_sweep, right_sweep})
-    if (sweep) {
-      std::optional<std::string> none;
-      for (const auto& l : Levels(*sweep, &none))
-        inputs.insert(inputs.end(), l.files.begin(), l.files.end());
-    }
+  std::vector<Level> left_levels, right_levels;
+  std::vector<std::string> inputs;
+  if (images) {
+    left_levels = Levels(*images, &left_sweep);
+    if (right_images) right_levels = Levels(*right_images, &right_sweep);
+    // Every image read is an input no output may replace.
+    inputs = {*images};
+    if (right_images) inputs.push_back(*right_images);
+    for (const std::vector<Level>* levels :
+         std::initializer_list<const std::vector<Level>*>{&left_levels, &right_levels})
+      for (const auto& l : *levels) inputs.insert(inputs.end(), l.files.begin(), l.files.end());
+    for (const auto& sweep : {left_sweep, right_sweep})
+      if (sweep) {
+        std::optional<std::string> none;
+        for (const auto& l : Levels(*sweep, &none))
+          inputs.insert(inputs.end(), l.files.begin(), l.files.end());
+      }
+  } else {
+    inputs = {*scenario_path};
+  }
   CheckOutputPath(*out_camera, "--out-camera", inputs);
   CheckOutputPath(*report_path, "--report", inputs);
   if (out_right) CheckOutputPath(*out_right, "--out-right-camera", inputs);
@@ -250,28 +245,57 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   if (ros_dir && !std::filesystem::is_directory(*ros_dir))
     throw std::invalid_argument("--ros-dir " + *ros_dir + ": not a folder");
 
-  nlohmann::json report, rejected = nlohmann::json::array();
+  nlohmann::json report;
   report["board"] = spec.ToString();
   report["distortion"] = distortion;
-  std::map<std::string, CameraResult> cameras;
-  cameras["left"] =
-      CalibrateCamera(left_levels, left_sweep, spec, "left", o, zoom_max, &rejected);
-  if (right_images) {
-    if (right_levels.size() != left_levels.size())
-      throw std::runtime_error(*right_images + ": " + std::to_string(right_levels.size()) +
-                               " zoom levels, the left camera has " +
-                               std::to_string(left_levels.size()));
-    for (std::size_t i = 0; i < left_levels.size(); ++i)
-      if (right_levels[i].zoom != left_levels[i].zoom ||
-          right_levels[i].files.size() != left_levels[i].files.size())
-        throw std::runtime_error(right_levels[i].folder + ": not the same zooms and number of " +
-                                 "views as " + left_levels[i].folder +
-                                 " (views are paired in name order)");
-    cameras["right"] =
-        CalibrateCamera(right_levels, right_sweep, spec, "right", o, zoom_max, &rejected);
+  std::vector<calib::Rejection> rejections;
+  std::map<std::string, calib::CameraViews> views;
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::SimCalibrationCapture> capture;
+  if (scenario) {
+    world = std::make_unique<sim::World>(*scenario, FaceTexturePath());
+    capture = std::make_unique<sim::SimCalibrationCapture>(
+        *world, sim::InitialJoints(*world, sim::ScenarioKinematics(*scenario)));
+    calib::Captured captured = calib::CaptureViews(*capture, spec, plan);
+    views["left"] = std::move(captured.left);
+    views["right"] = std::move(captured.right);
+    rejections = std::move(captured.rejected);
+    report["frames"] = captured.frames;
+  } else {
+    views["left"] = LoadCameraViews(left_levels, left_sweep, spec, "left", &rejections);
+    if (right_images) {
+      if (right_levels.size() != left_levels.size())
+        throw std::runtime_error(*right_images + ": " + std::to_string(right_levels.size()) +
+                                 " zoom levels, the left camera has " +
+                                 std::to_string(left_levels.size()));
+      for (std::size_t i = 0; i < left_levels.size(); ++i)
+        if (right_levels[i].zoom != left_levels[i].zoom ||
+            right_levels[i].files.size() != left_levels[i].files.size())
+          throw std::runtime_error(right_levels[i].folder + ": not the same zooms and number " +
+                                   "of views as " + left_levels[i].folder +
+                                   " (views are paired in name order)");
+      views["right"] = LoadCameraViews(right_levels, right_sweep, spec, "right", &rejections);
+    }
+  }
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const auto& r : rejections)
+    rejected.push_back({{"camera", r.camera}, {"view", r.view}, {"reason", r.reason}});
+  std::map<std::string, calib::CameraCalibrationResult> cameras;
+  std::vector<std::string> problems;
+  for (const auto& [name, v] : views) {
+    nlohmann::json detected;
+    for (const auto& level : v.levels) detected.push_back(level.views.size());
+    report["views_detected"][name] = detected;
+    report["sweep_views_detected"][name] = v.sweep.size();
+    try {
+      cameras[name] = calib::CalibrateCameraViews(v, spec, o, zoom_max, name);
+      for (const auto& d : cameras[name].dropped)
+        rejected.push_back({{"camera", d.camera}, {"view", d.view}, {"reason", d.reason}});
+    } catch (const std::exception& e) {
+      problems.push_back(name + " camera: " + e.what());
+    }
   }
 
-  std::vector<std::string> problems;
   for (const auto& [name, c] : cameras) {
     nlohmann::json zooms, rms, held, fx, fy, k1, used;
     for (std::size_t i = 0; i < c.zoom.levels.size(); ++i) {
@@ -290,8 +314,7 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       if (static_cast<double>(level.fit.view_names.size()) < min_views)
         problems.push_back(std::string(where) + ", but only " +
                            std::to_string(level.fit.view_names.size()) + " views (--min-views " +
-                           std::to_string(static_cast<int>(min_views)) +
-                           "): take more views" +
+                           std::to_string(static_cast<int>(min_views)) + "): take more views" +
                            (c.coverage.Advice().empty() ? "" : "; " + c.coverage.Advice()));
       if (level.fit.rms_px > max_rms)
         problems.push_back(std::string(where) + " is above --max-rms-px " +
@@ -315,45 +338,80 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       report["zoom_centre_rms_px"][name] = c.zoom.centre->rms_px;
     }
     report["focal_fit_rms_px"][name] = c.zoom.focal_fit_rms_px;
-    report["coverage"][name] = {{"x", c.coverage.x},       {"y", c.coverage.y},
-                                {"size", c.coverage.size}, {"skew", c.coverage.skew},
+    if (c.zoom.bundle)
+      report["bundle"][name] = {{"rms_before_px", c.zoom.bundle->rms_before_px},
+                                {"rms_after_px", c.zoom.bundle->rms_after_px},
+                                {"iterations", c.zoom.bundle->iterations},
+                                {"poses", c.zoom.bundle->stations},
+                                {"points", c.zoom.bundle->points}};
+    report["coverage"][name] = {{"x", c.coverage.x},
+                                {"y", c.coverage.y},
+                                {"size", c.coverage.size},
+                                {"skew", c.coverage.skew},
                                 {"advice", c.coverage.Advice()}};
     if (!c.coverage.Enough())
-      std::fprintf(stderr, "calibrate: %s camera: %s\n", name.c_str(),
-                   c.coverage.Advice().c_str());
+      std::fprintf(stderr, "calibrate: %s camera: %s\n", name.c_str(), c.coverage.Advice().c_str());
   }
   report["views_rejected"] = rejected;
 
   std::optional<calib::StereoCalibration> stereo;
-  if (right_images) {
-    std::vector<calib::StereoPair> pairs;
-    const auto& l = cameras["left"].detected.front().views;
-    const auto& r = cameras["right"].detected.front().views;
-    std::vector<CalibrationView> lv, rv;
-    for (std::size_t i = 0; i < l.size(); ++i)
-      if (l[i] && r[i]) {
-        lv.push_back(*l[i]);
-        rv.push_back(*r[i]);
-      }
-    pairs = calib::PairViews(lv, rv);
+  if (cameras.count("right") && cameras.count("left")) {
+    const std::vector<calib::StereoPair> pairs =
+        calib::WidestZoomPairs(cameras["left"].views, cameras["right"].views);
     const auto& lfit = cameras["left"].zoom.levels.front().fit;
     const auto& rfit = cameras["right"].zoom.levels.front().fit;
     stereo = calib::CalibrateStereo(pairs, lfit, rfit);
     const calib::StereoValidation v = calib::ValidateStereo(pairs, lfit, rfit, *stereo, spec);
-    report["stereo"] = {{"zoom", left_levels.front().zoom},
+    report["stereo"] = {{"zoom", cameras["left"].zoom.levels.front().zoom},
                         {"pairs", stereo->pairs},
+                        {"pairs_left_out", stereo->pairs_left_out},
+                        {"method", stereo->method},
                         {"rms_px", stereo->rms_px},
                         {"epipolar_rms_px", Finite(v.epipolar_rms_px)},
                         {"triangulation_rms_m", Finite(v.triangulation_rms_m)},
                         {"rotation", std::vector<double>(stereo->rotation.begin<double>(),
                                                          stereo->rotation.end<double>())},
-                        {"translation_m",
-                         std::vector<double>(stereo->translation.begin<double>(),
-                                             stereo->translation.end<double>())}};
+                        {"translation_m", std::vector<double>(stereo->translation.begin<double>(),
+                                                              stereo->translation.end<double>())}};
     report["baseline_m"] = stereo->baseline_m;
     if (stereo->rms_px > max_rms)
       problems.push_back("stereo RMS " + std::to_string(stereo->rms_px) +
                          " px is above --max-rms-px (are the left and right views paired?)");
+  }
+  if (capture && !cameras.empty()) {
+    // The simulator's truth: how far the calibration is from the camera that rendered the views.
+    const ZoomCameraModel& truth = capture->TrueCamera();
+    double centre = 0, focal = 0, k1 = 0, k1_to_5x = 0, pixels = 0;
+    for (const auto& [name, c] : cameras) {
+      const ZoomCameraModel& m = c.zoom.model;
+      centre = std::max(centre, std::hypot(m.zoom_centre_x - truth.zoom_centre_x,
+                                           m.zoom_centre_y - truth.zoom_centre_y));
+      nlohmann::json per_zoom = nlohmann::json::array();
+      for (double z : plan.zooms) {
+        const CameraIntrinsics got = m.AtZoom(std::clamp(z, m.zoom_min, m.zoom_max));
+        const CameraIntrinsics want = truth.AtZoom(z);
+        const double f = std::max(std::abs(got.fx / want.fx - 1), std::abs(got.fy / want.fy - 1));
+        const double px = calib::WorstPixelDifference(got, want);
+        focal = std::max(focal, f);
+        k1 = std::max(k1, std::abs(got.k1 - want.k1));
+        if (z <= 5.0 + 1e-9) k1_to_5x = std::max(k1_to_5x, std::abs(got.k1 - want.k1));
+        pixels = std::max(pixels, px);
+        per_zoom.push_back({{"zoom", z},
+                            {"focal_error_rel", f},
+                            {"k1_error", got.k1 - want.k1},
+                            {"model_error_px", px}});
+      }
+      report["truth_errors"][name] = per_zoom;
+    }
+    report["truth"] = {{"zoom_centre_px", {truth.zoom_centre_x, truth.zoom_centre_y}},
+                       {"baseline_m", capture->TrueBaselineM()}};
+    report["zoom_centre_error_px"] = centre;
+    report["focal_error_max_rel"] = focal;
+    report["k1_error_max"] = k1;
+    report["k1_error_max_to_5x"] = k1_to_5x;
+    report["model_error_max_px"] = pixels;
+    if (stereo)
+      report["baseline_error_m"] = std::abs(stereo->baseline_m - capture->TrueBaselineM());
   }
   report["saved"] = problems.empty();
   report["problems"] = problems;

@@ -25,16 +25,23 @@ std::vector<std::string> Split(const std::string& text, char sep) {
 }
 
 const std::map<std::string, int>& Dictionaries() {
-  static const std::map<std::string, int> d = {
-      {"4X4_50", cv::aruco::DICT_4X4_50},       {"4X4_100", cv::aruco::DICT_4X4_100},
-      {"4X4_250", cv::aruco::DICT_4X4_250},     {"4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"5X5_50", cv::aruco::DICT_5X5_50},       {"5X5_100", cv::aruco::DICT_5X5_100},
-      {"5X5_250", cv::aruco::DICT_5X5_250},     {"5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"6X6_50", cv::aruco::DICT_6X6_50},       {"6X6_100", cv::aruco::DICT_6X6_100},
-      {"6X6_250", cv::aruco::DICT_6X6_250},     {"6X6_1000", cv::aruco::DICT_6X6_1000},
-      {"7X7_50", cv::aruco::DICT_7X7_50},       {"7X7_100", cv::aruco::DICT_7X7_100},
-      {"7X7_250", cv::aruco::DICT_7X7_250},     {"7X7_1000", cv::aruco::DICT_7X7_1000},
-      {"ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL}};
+  static const std::map<std::string, int> d = {{"4X4_50", cv::aruco::DICT_4X4_50},
+                                               {"4X4_100", cv::aruco::DICT_4X4_100},
+                                               {"4X4_250", cv::aruco::DICT_4X4_250},
+                                               {"4X4_1000", cv::aruco::DICT_4X4_1000},
+                                               {"5X5_50", cv::aruco::DICT_5X5_50},
+                                               {"5X5_100", cv::aruco::DICT_5X5_100},
+                                               {"5X5_250", cv::aruco::DICT_5X5_250},
+                                               {"5X5_1000", cv::aruco::DICT_5X5_1000},
+                                               {"6X6_50", cv::aruco::DICT_6X6_50},
+                                               {"6X6_100", cv::aruco::DICT_6X6_100},
+                                               {"6X6_250", cv::aruco::DICT_6X6_250},
+                                               {"6X6_1000", cv::aruco::DICT_6X6_1000},
+                                               {"7X7_50", cv::aruco::DICT_7X7_50},
+                                               {"7X7_100", cv::aruco::DICT_7X7_100},
+                                               {"7X7_250", cv::aruco::DICT_7X7_250},
+                                               {"7X7_1000", cv::aruco::DICT_7X7_1000},
+                                               {"ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL}};
   return d;
 }
 
@@ -51,8 +58,9 @@ cv::Ptr<cv::aruco::CharucoBoard> MakeCharuco(const BoardSpec& s) {
 
 double ParsePart(const std::string& text, const std::string& what, const std::string& spec) {
   const auto v = ParseStrictDouble(text);
-  if (!v) throw std::invalid_argument("--board " + spec + ": " + what + " '" + text +
-                                      "' is not a number");
+  if (!v)
+    throw std::invalid_argument("--board " + spec + ": " + what + " '" + text +
+                                "' is not a number");
   return *v;
 }
 
@@ -95,7 +103,8 @@ void CanonicalOrder(const cv::Mat& grey, int cols, std::vector<cv::Point2f>* cor
   const std::size_t n = c.size();
   const cv::Point2f first_out = -(c[1] - c[0]) - (c[cols] - c[0]);
   const cv::Point2f last_out = (c[n - 1] - c[n - 2]) + (c[n - 1] - c[n - 1 - cols]);
-  const float spacing = static_cast<float>(std::min(cv::norm(c[1] - c[0]), cv::norm(c[cols] - c[0])));
+  const float spacing =
+      static_cast<float>(std::min(cv::norm(c[1] - c[0]), cv::norm(c[cols] - c[0])));
   const int half = std::max(1, static_cast<int>(spacing / 10));
   const double first = MeanAround(grey, c[0] + 0.25f * first_out, half);
   const double last = MeanAround(grey, c[n - 1] + 0.25f * last_out, half);
@@ -107,8 +116,8 @@ void CanonicalOrder(const cv::Mat& grey, int cols, std::vector<cv::Point2f>* cor
 // `cols` > 0: the corners are a full grid of that many per row (spacing along the rows);
 // otherwise the spacing is the smallest distance between any two corners. `reach` is the share of
 // the spacing the window may reach (a ChArUco marker's border comes within (1 - m/s)/2 of it).
-void RefineCorners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, int cols,
-                   int fixed_half, double reach = 1.0 / 3) {
+void RefineCorners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, int cols, int fixed_half,
+                   double reach = 1.0 / 3) {
   double spacing = 1e9;
   for (std::size_t i = 0; i < corners.size(); ++i) {
     if (cols > 0) {
@@ -123,6 +132,53 @@ void RefineCorners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, int c
       fixed_half > 0 ? fixed_half : std::clamp(static_cast<int>(spacing * reach), 2, 11);
   cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.01));
+}
+
+// A misread marker puts ChArUco corners at the wrong grid positions. Each corner must agree with
+// its detected grid neighbours: an affine map fitted to them (grid -> image; local, so the lens's
+// distortion does not matter) must predict it within a quarter of the local spacing. Corners with
+// fewer than three neighbours (on no grid at all) are dropped too.
+void KeepConsistentCorners(int cols, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
+  std::map<int, cv::Point2f> by_id;
+  for (std::size_t i = 0; i < ids->size(); ++i) by_id[(*ids)[i]] = (*corners)[i];
+  std::vector<cv::Point2f> kept_corners;
+  std::vector<int> kept_ids;
+  for (std::size_t i = 0; i < ids->size(); ++i) {
+    const int id = (*ids)[i], x = id % cols, y = id / cols;
+    std::vector<cv::Point2f> grid, image;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || x + dx < 0 || x + dx >= cols || y + dy < 0) continue;
+        const auto it = by_id.find((y + dy) * cols + x + dx);
+        if (it == by_id.end()) continue;
+        grid.emplace_back(static_cast<float>(dx), static_cast<float>(dy));
+        image.push_back(it->second);
+      }
+    if (grid.size() < 3) continue;
+    // Least-squares affine map grid offset -> image: p = c + A * g.
+    cv::Mat a(static_cast<int>(grid.size()), 3, CV_64F), bx(a.rows, 1, CV_64F),
+        by(a.rows, 1, CV_64F);
+    for (int r = 0; r < a.rows; ++r) {
+      a.at<double>(r, 0) = 1;
+      a.at<double>(r, 1) = grid[r].x;
+      a.at<double>(r, 2) = grid[r].y;
+      bx.at<double>(r) = image[r].x;
+      by.at<double>(r) = image[r].y;
+    }
+    cv::Mat sx, sy;
+    if (!cv::solve(a, bx, sx, cv::DECOMP_SVD) || !cv::solve(a, by, sy, cv::DECOMP_SVD)) continue;
+    const cv::Point2f predicted(static_cast<float>(sx.at<double>(0)),
+                                static_cast<float>(sy.at<double>(0)));
+    const double spacing = std::min(std::hypot(sx.at<double>(1), sy.at<double>(1)),
+                                    std::hypot(sx.at<double>(2), sy.at<double>(2)));
+    // Three neighbours in a line determine no affine map: the SVD solution is then arbitrary
+    // across the line, so such corners are judged along it only by the spacing test below.
+    if (!(spacing > 1.0) || cv::norm(predicted - (*corners)[i]) > 0.25 * spacing) continue;
+    kept_corners.push_back((*corners)[i]);
+    kept_ids.push_back(id);
+  }
+  *corners = std::move(kept_corners);
+  *ids = std::move(kept_ids);
 }
 
 }  // namespace
@@ -192,8 +248,8 @@ BoardSpec ParseBoardSpec(const std::string& text) {
     s.dictionary = d;
     const int markers = (s.cols * s.rows) / 2;
     if (markers > DictionarySize(d))
-      throw std::invalid_argument("--board " + text + ": the board has " +
-                                  std::to_string(markers) + " markers but " + d + " only " +
+      throw std::invalid_argument("--board " + text + ": the board has " + std::to_string(markers) +
+                                  " markers but " + d + " only " +
                                   std::to_string(DictionarySize(d)));
   }
   return s;
@@ -222,8 +278,8 @@ cv::Mat DrawBoard(const BoardSpec& spec, int px_per_square, int margin_px) {
   for (int y = 0; y < squares_y; ++y)
     for (int x = 0; x < squares_x; ++x)
       if ((x + y) % 2 == 0)
-        image(cv::Rect(margin_px + x * px_per_square, margin_px + y * px_per_square,
-                       px_per_square, px_per_square))
+        image(cv::Rect(margin_px + x * px_per_square, margin_px + y * px_per_square, px_per_square,
+                       px_per_square))
             .setTo(0);
   return image;
 }
@@ -279,7 +335,11 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
   const cv::Ptr<cv::aruco::CharucoBoard> board = MakeCharuco(spec);
   std::vector<std::vector<cv::Point2f>> marker_corners;
   std::vector<int> marker_ids;
-  cv::aruco::detectMarkers(grey, board->dictionary, marker_corners, marker_ids);
+  // Fewer bit errors corrected than OpenCV's default (0.6): a small, noisy marker is then missed
+  // rather than misread as another.
+  const cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
+  params->errorCorrectionRate = 0.3;
+  cv::aruco::detectMarkers(grey, board->dictionary, marker_corners, marker_ids, params);
   if (marker_ids.empty()) {
     d.problem = "no ArUco marker of " + spec.dictionary + " in view";
     return d;
@@ -287,6 +347,7 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
   std::vector<cv::Point2f> corners;
   std::vector<int> ids;
   cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, board, corners, ids);
+  KeepConsistentCorners(spec.CornerCols(), &corners, &ids);
   if (static_cast<int>(ids.size()) < options.min_charuco_corners) {
     d.problem = std::to_string(ids.size()) + " ChArUco corners in view (at least " +
                 std::to_string(options.min_charuco_corners) + " needed)";
@@ -294,7 +355,8 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
   }
   // interpolateCornersCharuco leaves its corners where the markers' homography puts them (half a
   // pixel off on a clean image); refine them as a chessboard's.
-  RefineCorners(grey, corners, 0, options.subpix_half_window_px, 0.9 * (1.0 - spec.marker_m / spec.square_m) / 2);
+  RefineCorners(grey, corners, 0, options.subpix_half_window_px,
+                0.9 * (1.0 - spec.marker_m / spec.square_m) / 2);
   d.image_points = corners;
   d.ids = ids;
   return d;

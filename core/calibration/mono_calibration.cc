@@ -157,9 +157,9 @@ MonoCalibration CalibrateMono(const std::vector<CalibrationView>& views, cv::Siz
   int flags = 0;
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
   if (options.initial_focal_px > 0 || options.fixed_principal_point_px) {
-    const double f = options.initial_focal_px > 0 ? options.initial_focal_px
-                                                   : 0.8 * std::max(image_size.width,
-                                                                    image_size.height);
+    const double f = options.initial_focal_px > 0
+                         ? options.initial_focal_px
+                         : 0.8 * std::max(image_size.width, image_size.height);
     k.at<double>(0, 0) = k.at<double>(1, 1) = f;
     k.at<double>(0, 2) = (image_size.width - 1) / 2.0;
     k.at<double>(1, 2) = (image_size.height - 1) / 2.0;

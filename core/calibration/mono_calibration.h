@@ -18,8 +18,8 @@ namespace ag::calib {
 
 // One usable view: the board's corners in one image.
 struct CalibrationView {
-  std::string name;                      // e.g. the image file, for messages and the report
-  std::vector<cv::Point2f> image_points;  // px
+  std::string name;                        // e.g. the image file, for messages and the report
+  std::vector<cv::Point2f> image_points;   // px
   std::vector<cv::Point3f> object_points;  // board frame, m
   std::vector<int> ids;                    // corner ids
   // Views with the same station (>= 0) were taken with the board and the head in the same place,
@@ -65,17 +65,17 @@ struct MonoCalibrationOptions {
   std::optional<cv::Point2d> fixed_principal_point_px;
   // Initial focal length, px (0: OpenCV's own initialisation from the views).
   double initial_focal_px = 0.0;
-  int min_views = 3;              // fewer views is an error
-  int min_points_per_view = 6;    // smaller views are not used
+  int min_views = 3;            // fewer views is an error
+  int min_points_per_view = 6;  // smaller views are not used
   bool Check() const;
 };
 
 struct MonoCalibration {
   cv::Size image_size;
-  cv::Mat camera_matrix;            // 3x3 CV_64F
-  cv::Mat distortion;               // 1x5 CV_64F (k1, k2, p1, p2, k3)
-  double rms_px = 0.0;              // over all points of all views
-  std::vector<double> view_rms_px;  // per view, in the order of `views`
+  cv::Mat camera_matrix;              // 3x3 CV_64F
+  cv::Mat distortion;                 // 1x5 CV_64F (k1, k2, p1, p2, k3)
+  double rms_px = 0.0;                // over all points of all views
+  std::vector<double> view_rms_px;    // per view, in the order of `views`
   std::vector<cv::Mat> rvecs, tvecs;  // board poses in the camera frame, per view
   std::vector<std::string> view_names;
   std::vector<int> view_stations;

@@ -25,20 +25,23 @@ std::vector<StereoPair> PairViews(const std::vector<CalibrationView>& left,
 struct StereoCalibration {
   cv::Mat rotation;     // 3x3: right_from_left rotation (OpenCV's R)
   cv::Mat translation;  // 3x1, m: right_from_left translation (OpenCV's T)
-  double rms_px = 0.0;  // reprojection RMS over both cameras
+  double rms_px = 0.0;  // reprojection RMS (both cameras; the right one's with `method` pnp)
+  std::string method = "cv::stereoCalibrate";
   double baseline_m = 0.0;
-  int pairs = 0;
+  int pairs = 0;           // pairs used
+  int pairs_left_out = 0;  // pairs that disagreed with the others
   std::vector<std::string> pair_names;
 };
 
-// Throws std::runtime_error when there are fewer than `min_pairs` pairs or OpenCV fails.
-StereoCalibration CalibrateStereo(const std::vector<StereoPair>& pairs,
-                                  const MonoCalibration& left, const MonoCalibration& right,
-                                  int min_pairs = 3);
+// Pairs that disagree with the others on the cameras' relative pose (judged from the board poses
+// in `left` and `right`, when they hold them) are left out. Throws std::runtime_error when fewer
+// than `min_pairs` pairs remain or OpenCV fails.
+StereoCalibration CalibrateStereo(const std::vector<StereoPair>& pairs, const MonoCalibration& left,
+                                  const MonoCalibration& right, int min_pairs = 3);
 
 struct StereoValidation {
-  double epipolar_rms_px = 0.0;       // distance of right corners to the left corners' epipolar lines
-  double triangulation_rms_m = 0.0;   // board corner distances to their true neighbours' distances
+  double epipolar_rms_px = 0.0;  // distance of right corners to the left corners' epipolar lines
+  double triangulation_rms_m = 0.0;  // board corner distances to their true neighbours' distances
   int points = 0;
 };
 // On `pairs` (normally ones not used in the fit): undistorts, measures the epipolar distances, and

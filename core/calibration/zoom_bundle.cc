@@ -2,14 +2,16 @@
 
 #include <cmath>
 #include <map>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Dense>
 #include <opencv2/calib3d.hpp>
 
 namespace ag::calib {
 namespace {
+
+constexpr int kMaxIterations = 400;
 
 struct Observation {
   int level = 0;
@@ -59,36 +61,52 @@ double Project(const Observation& o, const Parameters& p, const std::vector<cv::
   return sum;
 }
 
+// k1 changes slowly with zoom: neighbouring zooms' k1 are tied with this standard deviation (a
+// residual of (k1_l - k1_{l-1}) / kK1StepSigma, weighed like one pixel). Where the views measure
+// k1 (the wide zooms) the thousands of corners outweigh it; where they cannot (narrow zooms, where
+// k1 moves the image corner by a fraction of a pixel) it keeps k1 from wandering off.
+constexpr double kK1StepSigma = 0.05;
+
+double K1Prior(const Parameters& p) {
+  double sum = 0;
+  for (std::size_t l = 1; l < p.intrinsics.size(); ++l)
+    sum += std::pow((p.intrinsics[l](2) - p.intrinsics[l - 1](2)) / kK1StepSigma, 2);
+  return sum;
+}
+
 double Cost(const std::vector<Observation>& obs, const Parameters& p,
             const std::vector<cv::Mat>& k_ref) {
   double sum = 0;
   std::vector<double> r;
   for (const auto& o : obs) sum += Project(o, p, k_ref, &r, nullptr);
-  return sum;
+  return sum + K1Prior(p);
 }
 
 }  // namespace
 
 ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
-                                  const MonoCalibration& widest, bool fix_aspect_ratio) {
+                                  const StationPoses& stations, const MonoCalibration& widest,
+                                  bool fix_aspect_ratio) {
   ZoomBundleResult result;
   // Pose parameters: one per station (shared by every zoom's views there), and one per view of
   // the widest zoom taken on its own (station -1: a board position seen only at that zoom).
   std::map<int, int> station_index;
   std::map<std::string, int> free_index;
   Parameters p;
-  for (std::size_t i = 0; i < widest.view_stations.size(); ++i) {
-    const int s = widest.view_stations[i];
-    if (s >= 0 && station_index.count(s)) continue;
-    (s >= 0 ? station_index[s] : free_index[widest.view_names[i]]) =
-        static_cast<int>(p.poses.size());
+  auto add_pose = [&](const cv::Mat& rvec, const cv::Mat& tvec) {
     Eigen::Matrix<double, 6, 1> pose;
     for (int j = 0; j < 3; ++j) {
-      pose(j) = widest.rvecs[i].at<double>(j);
-      pose(3 + j) = widest.tvecs[i].at<double>(j);
+      pose(j) = rvec.at<double>(j);
+      pose(3 + j) = tvec.at<double>(j);
     }
     p.poses.push_back(pose);
-  }
+    return static_cast<int>(p.poses.size()) - 1;
+  };
+  for (const auto& [station, pose] : stations)
+    station_index[station] = add_pose(pose.rvec, pose.tvec);
+  for (std::size_t i = 0; i < widest.view_stations.size(); ++i)
+    if (widest.view_stations[i] < 0)
+      free_index[widest.view_names[i]] = add_pose(widest.rvecs[i], widest.tvecs[i]);
   std::vector<Observation> obs;
   std::vector<cv::Mat> k_ref;
   for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -112,10 +130,10 @@ ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
   const int n = 6 * result.stations + per_level * static_cast<int>(levels.size());
   auto level_offset = [&](int l) { return 6 * result.stations + per_level * l; };
   double cost = Cost(obs, p, k_ref);
-  result.rms_before_px = std::sqrt(cost / result.points);
+  result.rms_before_px = std::sqrt((cost - K1Prior(p)) / result.points);
   double lambda = 1e-3;
   std::vector<double> r;
-  for (int iteration = 0; iteration < 50; ++iteration) {
+  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
     Eigen::MatrixXd jtj = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd jtr = Eigen::VectorXd::Zero(n);
     for (const auto& o : obs) {
@@ -152,6 +170,19 @@ ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
         for (int b = 0; b < m; ++b) jtj(index[a], index[b]) += ltl(a, b);
       }
     }
+    // The k1 prior's terms: residual (k1_l - k1_{l-1}) / sigma.
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      const int a = level_offset(static_cast<int>(l)) + per_level - 1;
+      const int b = level_offset(static_cast<int>(l) - 1) + per_level - 1;
+      const double w = 1.0 / (kK1StepSigma * kK1StepSigma);
+      const double d = p.intrinsics[l](2) - p.intrinsics[l - 1](2);
+      jtj(a, a) += w;
+      jtj(b, b) += w;
+      jtj(a, b) -= w;
+      jtj(b, a) -= w;
+      jtr(a) += w * d;
+      jtr(b) -= w * d;
+    }
     bool improved = false;
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
       Eigen::MatrixXd damped = jtj;
@@ -172,7 +203,9 @@ ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
       const double new_cost = Cost(obs, q, k_ref);
       if (std::isfinite(new_cost) && new_cost < cost) {
         improved = true;
-        const bool converged = cost - new_cost < 1e-10 * cost;
+        // Converged: a step taken with little damping that barely lowers the cost (a heavily
+        // damped step is small because of the damping, not because the minimum is near).
+        const bool converged = cost - new_cost < 1e-10 * cost && lambda < 1e-2;
         p = q;
         cost = new_cost;
         lambda = std::max(1e-9, lambda / 10);
@@ -181,10 +214,10 @@ ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
         lambda *= 10;
       }
     }
-    result.iterations = std::min(iteration, 49) + 1;
+    result.iterations = std::min(iteration, kMaxIterations - 1) + 1;
     if (!improved) break;
   }
-  result.rms_after_px = std::sqrt(cost / result.points);
+  result.rms_after_px = std::sqrt((cost - K1Prior(p)) / result.points);
   // Write the refined values back, with each level's views, poses and errors.
   for (std::size_t l = 0; l < levels.size(); ++l) {
     MonoCalibration& fit = *levels[l].fit;

@@ -5,11 +5,20 @@
 // The narrow views pin the poses' rotations, the wide ones the distances. Thread-safe (no state).
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "core/calibration/mono_calibration.h"
 
 namespace ag::calib {
+
+// A board pose in the camera frame (OpenCV's rvec, tvec: 3x1 CV_64F each).
+struct BoardPose {
+  cv::Mat rvec, tvec;
+};
+// Station -> the board's pose there.
+using StationPoses = std::map<int, BoardPose>;
 
 struct ZoomBundleLevel {
   double zoom = 1.0;
@@ -22,11 +31,12 @@ struct ZoomBundleResult {
   int iterations = 0, stations = 0, points = 0;
 };
 
-// The initial board poses are `widest`'s (the widest zoom's fit: its view_stations, view_names,
-// rvecs and tvecs; levels[0] must be that zoom). Its views without a station keep a pose of their
-// own; other zooms' views whose station it has no pose for are left out. Fails (std::runtime_error) only on
+// `stations`: the initial pose of every station; `widest`: the widest zoom's fit (levels[0] must
+// be that zoom), whose views without a station keep poses of their own (from its rvecs, tvecs).
+// Views of stations without an initial pose are left out. Fails (std::runtime_error) only on
 // non-finite results; a refinement that does not lower the error keeps the initial values.
 ZoomBundleResult RefineZoomBundle(std::vector<ZoomBundleLevel>& levels,
-                                  const MonoCalibration& widest, bool fix_aspect_ratio);
+                                  const StationPoses& stations, const MonoCalibration& widest,
+                                  bool fix_aspect_ratio);
 
 }  // namespace ag::calib

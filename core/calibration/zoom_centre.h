@@ -17,8 +17,8 @@ namespace ag::calib {
 
 // One fixed point's image positions through the zoom sweep.
 struct ZoomOrbit {
-  int id = -1;                           // the board corner it follows
-  std::vector<Eigen::Vector2d> points;   // px, in zoom order
+  int id = -1;                          // the board corner it follows
+  std::vector<Eigen::Vector2d> points;  // px, in zoom order
 };
 
 struct ZoomCentreOptions {
@@ -30,7 +30,7 @@ struct ZoomCentreOptions {
 
 struct ZoomCentreFit {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
-  std::vector<int> orbit_ids;              // the orbits used
+  std::vector<int> orbit_ids;             // the orbits used
   std::vector<double> orbit_residual_px;  // RMS distance of each orbit's points to its line
   double rms_px = 0.0;                    // over all points
   int orbits_rejected = 0;                // too short or seen too rarely

@@ -171,10 +171,13 @@ ZoomCameraModel ZoomCameraModel::FitFromSamples(const std::vector<ZoomSample>& s
     THROW_CHECK_MSG(std::isfinite(sorted[i].zoom) && std::isfinite(sorted[i].fx) &&
                         std::isfinite(sorted[i].fy) && std::isfinite(sorted[i].k1),
                     "zoom sample " << i << " has a non-finite value");
-    a(i, 0) = 1.0;
-    a(i, 1) = sorted[i].zoom;
-    bx(i) = sorted[i].fx;
-    by(i) = sorted[i].fy;
+    // Weighted by 1/f: a calibrated focal length's error grows in proportion to it, so the fit
+    // minimises relative errors and the wide zooms are not swamped by the narrow ones.
+    const double w = 1.0 / std::max(1e-9, std::abs(sorted[i].fx));
+    a(i, 0) = w;
+    a(i, 1) = w * sorted[i].zoom;
+    bx(i) = w * sorted[i].fx;
+    by(i) = w * sorted[i].fy;
   }
   THROW_CHECK_MSG(sorted.back().zoom > sorted.front().zoom,
                   "zoom samples must span more than one zoom factor");

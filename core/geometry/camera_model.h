@@ -83,7 +83,8 @@ struct ZoomCameraModel {
   // Same model for images scaled by `factor` (e.g. 2 for 640x480 from 320x240).
   ZoomCameraModel Scaled(double factor) const;
 
-  // Least-squares fit of the linear focal lengths to calibrated samples; k1 samples are kept.
+  // Least-squares fit of the linear focal lengths to calibrated samples, each weighted by 1/fx
+  // (relative errors count alike at every zoom); k1 samples are kept.
   // The zoom centre, image size and range come from the arguments. Throws on fewer than 2 zooms.
   static ZoomCameraModel FitFromSamples(const std::vector<ZoomSample>& samples, int width,
                                         int height, double zoom_centre_x, double zoom_centre_y);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/calibration/board.h"
 #include "core/util/bounded_text.h"
 #include "core/util/check.h"
 
@@ -223,7 +224,90 @@ void ParseObject(Reader& r, ObjectSpec* o) {
          "must be > 0 when motion_amplitude_m is set");
 }
 
+void ParseK1Table(const json& v, Reader& r, CameraSpec* c);
+
+void ParseCamera(Reader& r, const Scenario& s, CameraSpec* c) {
+  if (r.Has("zoom_centre_px")) {
+    const auto v = r.Numbers("zoom_centre_px", 2, 2, 0.0, 4096.0);
+    c->zoom_centre_px = {v[0], v[1]};
+  } else {
+    c->zoom_centre_px = {s.width / 2.0, s.height / 2.0};
+  }
+  r.Fail(c->zoom_centre_px.x() >= s.width || c->zoom_centre_px.y() >= s.height, "zoom_centre_px",
+         "must lie in the image");
+  const double scale = s.width / 320.0;
+  c->fx_px = c->fy_px = Eigen::Vector2d(0, 277.128 * scale);
+  for (auto [key, field] : {std::pair{"fx_px", &c->fx_px}, std::pair{"fy_px", &c->fy_px}})
+    if (r.Has(key)) {
+      const auto v = r.Numbers(key, 2, 2, -1e5, 1e5);
+      *field = {v[0], v[1]};
+    }
+  c->zoom_max = r.Number("zoom_max", 9.5, 1.0, 100.0);
+  if (r.Has("k1_by_zoom")) {
+    const json& v = r.Raw("k1_by_zoom");
+    r.Fail(!v.is_array() || v.empty() || v.size() > 64, "k1_by_zoom",
+           "must be a list of 1 to 64 [zoom, k1] pairs");
+    ParseK1Table(v, r, c);
+  }
+  r.Fail(!CameraModelOf(*c, s.width, s.height).Check(), "",
+         "is not a physical camera (focal lengths 0.04-250 image widths over the zoom range, "
+         "fx/fy 0.5-2)");
+}
+
+void ParseK1Table(const json& v, Reader& r, CameraSpec* c) {
+  double last = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const json& e = v[i];
+    r.Fail(!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number(), "k1_by_zoom",
+           "must be a list of [zoom, k1] pairs");
+    const double z = e[0].get<double>(), k1 = e[1].get<double>();
+    r.Fail(!std::isfinite(z) || z < 1.0 || z > 100.0 || z <= last, "k1_by_zoom",
+           "zooms must be 1-100 and increase");
+    r.Fail(!std::isfinite(k1) || std::abs(k1) > 2.0, "k1_by_zoom", "k1 must be within [-2, 2]");
+    c->k1_by_zoom.emplace_back(z, k1);
+    last = z;
+  }
+}
+
+void ParseBoard(Reader& r, CalibrationBoardSpec* b) {
+  b->board = r.String("board", "");
+  r.Fail(b->board.empty(), "board", "is required (a board spec, docs/calibration.md)");
+  try {
+    calib::ParseBoardSpec(b->board);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(true, "board", e.what());
+  }
+  double last_t = -1;
+  r.List("stations", 1000, [&](Reader& k, std::size_t) {
+    BoardStation st;
+    st.t_s = k.RequiredNumber("t_s", 0.0, 1e6);
+    k.Fail(st.t_s <= last_t, "t_s", "must increase along the stations");
+    last_t = st.t_s;
+    k.Fail(!k.Has("position_m"), "position_m", "is required");
+    st.position_m = k.Vec3("position_m", st.position_m, -kRoom, kRoom);
+    st.rotation_deg = k.Vec3("rotation_deg", st.rotation_deg, -180.0, 180.0);
+    b->stations.push_back(st);
+  });
+  r.Fail(b->stations.empty(), "stations", "must hold at least one station");
+}
+
 }  // namespace
+
+ZoomCameraModel CameraModelOf(const CameraSpec& c, int width, int height) {
+  ZoomCameraModel m;
+  m.width = width;
+  m.height = height;
+  m.zoom_centre_x = c.zoom_centre_px.x();
+  m.zoom_centre_y = c.zoom_centre_px.y();
+  m.zoom_min = 1.0;
+  m.zoom_max = c.zoom_max;
+  m.fx_intercept_px = c.fx_px.x();
+  m.fx_slope_px = c.fx_px.y();
+  m.fy_intercept_px = c.fy_px.x();
+  m.fy_slope_px = c.fy_px.y();
+  m.k1_by_zoom = c.k1_by_zoom;
+  return m;
+}
 
 const char* ObjectTypeName(ObjectType type) {
   switch (type) {
@@ -292,6 +376,14 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
     });
     r.Object("wall", [&](Reader& w) {
       s.wall.brick_bgr = w.Vec3("brick_bgr", s.wall.brick_bgr, 0.0, 255.0);
+    });
+    r.Object("camera", [&](Reader& c) {
+      s.camera.emplace();
+      ParseCamera(c, s, &*s.camera);
+    });
+    r.Object("calibration_board", [&](Reader& b) {
+      s.calibration_board.emplace();
+      ParseBoard(b, &*s.calibration_board);
     });
     r.Object("noise", [&](Reader& n) {
       s.noise.image_sigma = n.Number("image_sigma", 2.0, 0.0, 50.0);

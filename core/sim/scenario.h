@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/camera_model.h"
+
 namespace ag::sim {
 
 // A keyframe of the person's path; positions between keyframes are linear in time.
@@ -102,6 +104,30 @@ struct NoiseSpec {
   double gaze_sensor_range_m = 1.6;
 };
 
+// A calibration board that an operator holds still at each station in turn (from its t_s until
+// the next station's): `board` is a board spec (core/calibration/board.h), position_m the board's
+// centre in the world, rotation_deg turns it from facing the head square-on and upright: about its
+// own x axis (tilting its top away), then its new y, then its new z (degrees).
+struct BoardStation {
+  double t_s = 0.0;
+  Eigen::Vector3d position_m = Eigen::Vector3d(0, 1.2, 0.8);
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
+};
+struct CalibrationBoardSpec {
+  std::string board;                   // e.g. "charuco:12x9:0.03:0.022:4X4_100"
+  std::vector<BoardStation> stations;  // at least one, t_s increasing
+};
+
+// The simulated head's true camera, when it is not the default one (for calibration: the engine
+// believes the default camera unless it is given a calibrated file). At the scenario's resolution.
+struct CameraSpec {
+  Eigen::Vector2d zoom_centre_px = Eigen::Vector2d(160, 120);
+  Eigen::Vector2d fx_px = Eigen::Vector2d(0, 277.128);  // intercept, slope: fx(z) = a + b z
+  Eigen::Vector2d fy_px = Eigen::Vector2d(0, 277.128);
+  std::vector<std::pair<double, double>> k1_by_zoom;  // (zoom, k1), zoom increasing
+  double zoom_max = 9.5;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -115,9 +141,14 @@ struct Scenario {
   TableSpec table;
   WallSpec wall;
   NoiseSpec noise;
+  std::optional<CameraSpec> camera;  // absent: the default camera
+  std::optional<CalibrationBoardSpec> calibration_board;
 
   const ObjectSpec* FindObject(const std::string& id) const;
 };
+
+// The camera model a CameraSpec describes, at the given resolution.
+ZoomCameraModel CameraModelOf(const CameraSpec& spec, int width, int height);
 
 // Parse and validate; `origin` (the file name) prefixes error messages.
 Scenario ParseScenario(const std::string& json_text, const std::string& origin = "<scenario>");

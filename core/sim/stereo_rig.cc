@@ -60,6 +60,7 @@ HeadKinematics ScenarioKinematics(const Scenario& s) {
 }
 
 ZoomCameraModel ScenarioCamera(const Scenario& s) {
+  if (s.camera) return CameraModelOf(*s.camera, s.width, s.height);
   return DefaultZoomCamera().Scaled(s.width / 320.0);
 }
 

@@ -37,7 +37,7 @@ class StereoRig {
 
 // The head's kinematics for a scenario: the default head geometry at the scenario's head position.
 HeadKinematics ScenarioKinematics(const Scenario& scenario);
-// The scenario's camera: the default camera at the scenario's resolution.
+// The scenario's camera: its `camera` section, or the default camera at its resolution.
 ZoomCameraModel ScenarioCamera(const Scenario& scenario);
 // The head's joints at t = 0: fixating the person's face or an object, or the given joint angles.
 JointState InitialJoints(const World& world, const HeadKinematics& kinematics);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/rotation.h"
+#include "core/sim/calibration_board.h"
 #include "core/util/check.h"
 
 namespace ag::sim {
@@ -177,6 +178,8 @@ World::World(Scenario scenario, const std::string& face_photo_path)
   for (auto& v : table_.vertices)
     v.position.y() -= static_cast<float>(scenario_.table.size_m.y() / 2);
   table_texture_ = WoodTexture(256, scenario_.seed + 11);
+  if (scenario_.calibration_board)
+    board_ = std::make_unique<CalibrationBoard>(*scenario_.calibration_board);
 }
 
 World::~World() = default;
@@ -202,6 +205,10 @@ WorldState World::StateAt(double t) const {
     s.objects.push_back(o);
   }
   s.person = PersonAt(t, s.objects);
+  if (board_) {
+    s.world_from_board = board_->WorldFromBoard(t);
+    s.board_station = board_->StationAt(t);
+  }
   return s;
 }
 
@@ -334,6 +341,8 @@ void World::Scene(const WorldState& s, std::vector<Instance>* out) const {
     out->push_back(Make(&objects_[i]->mesh, &objects_[i]->texture, s.objects[i].world_from_object,
                         static_cast<std::uint16_t>(kIdObjectBase + i)));
   }
+  if (board_ && s.world_from_board)
+    out->push_back(Make(&board_->Panel(), &board_->Face(), *s.world_from_board, kIdBoard));
   const PersonState& p = s.person;
   if (!p.present) return;
   const PersonModel& m = *person_;

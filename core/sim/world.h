@@ -27,6 +27,7 @@ enum : std::uint16_t {
   kIdPerson = 10,
   kIdEyes = 11,
   kIdHands = 12,
+  kIdBoard = 20,
   kIdObjectBase = 100
 };
 
@@ -61,6 +62,8 @@ struct WorldState {
   double t_s = 0.0;
   PersonState person;
   std::vector<ObjectState> objects;
+  std::optional<Eigen::Isometry3d> world_from_board;  // the calibration board, when there is one
+  std::size_t board_station = 0;                      // the station it stands at
 };
 
 struct RayHit {
@@ -68,6 +71,8 @@ struct RayHit {
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   std::string id;  // object id, "table", "wall", "floor", "person"
 };
+
+class CalibrationBoard;
 
 class World {
  public:
@@ -77,6 +82,7 @@ class World {
 
   const Scenario& GetScenario() const { return scenario_; }
   const PersonModel& Person() const { return *person_; }
+  const CalibrationBoard* Board() const { return board_.get(); }  // nullptr without one
   // Where people look when they look at the robot head (between the cameras).
   Eigen::Vector3d RobotHeadPoint() const;
 
@@ -102,6 +108,7 @@ class World {
   Scenario scenario_;
   std::shared_ptr<const PersonModel> person_;
   std::vector<std::unique_ptr<ObjectAsset>> objects_;
+  std::unique_ptr<CalibrationBoard> board_;
   Mesh wall_, floor_, table_;
   Texture wall_texture_, floor_texture_, table_texture_;
   double wall_z_m_ = 3.5;

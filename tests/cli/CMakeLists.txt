@@ -17,3 +17,6 @@ set_tests_properties(cli/devices_test PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME cli/calibrate_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh
                  $<TARGET_FILE:activegaze-cli> ${PROJECT_SOURCE_DIR}/tests/data)
+add_test(NAME cli/calibrate_scenario_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_scenario_test.sh
+                 $<TARGET_FILE:activegaze-cli> ${AG_RESOURCE_DIR})

@@ -25,18 +25,16 @@ TEST(BoardSpecTest, RefusesMalformedSpecsNamingThePart) {
     const char* spec;
     const char* says;
   };
-  for (const Case& c : {Case{"", "give chessboard"}, Case{"grid:9x6:0.02", "give chessboard"},
-                        Case{"chessboard:9x6", "takes COLSxROWS:SQUARE_M"},
-                        Case{"chessboard:9by6:0.02", "not COLSxROWS"},
-                        Case{"chessboard:9x6:0x10", "not a number"},
-                        Case{"chessboard:9x6:0.02 ", "not a number"},
-                        Case{"chessboard:9x6:nan", "not a number"},
-                        Case{"chessboard:9x6:5", "out of range"},
-                        Case{"chessboard:2x6:0.02", "at least 3x3"},
-                        Case{"chessboard:100x6:0.02", "out of range"},
-                        Case{"charuco:7x5:0.04:0.05:4X4_50", "20-100 %"},
-                        Case{"charuco:7x5:0.04:0.03:4X4_7", "unknown ArUco dictionary"},
-                        Case{"charuco:20x20:0.04:0.03:4X4_50", "only 50"}}) {
+  for (const Case& c :
+       {Case{"", "give chessboard"}, Case{"grid:9x6:0.02", "give chessboard"},
+        Case{"chessboard:9x6", "takes COLSxROWS:SQUARE_M"},
+        Case{"chessboard:9by6:0.02", "not COLSxROWS"}, Case{"chessboard:9x6:0x10", "not a number"},
+        Case{"chessboard:9x6:0.02 ", "not a number"}, Case{"chessboard:9x6:nan", "not a number"},
+        Case{"chessboard:9x6:5", "out of range"}, Case{"chessboard:2x6:0.02", "at least 3x3"},
+        Case{"chessboard:100x6:0.02", "out of range"},
+        Case{"charuco:7x5:0.04:0.05:4X4_50", "20-100 %"},
+        Case{"charuco:7x5:0.04:0.03:4X4_7", "unknown ArUco dictionary"},
+        Case{"charuco:20x20:0.04:0.03:4X4_50", "only 50"}}) {
     try {
       ParseBoardSpec(c.spec);
       ADD_FAILURE() << c.spec << " was accepted";
@@ -75,8 +73,9 @@ cv::Mat Homography(double scale, double angle_deg, double tilt, cv::Point2d shif
 
 // The drawn board and CornerPoints agree (corner ids and positions), for both kinds, whichever
 // way the board is turned: the detector finds every corner without bias (mean error below
-// 0.1 px, where a half-pixel convention slip shows as 0.4-0.6 px) and within 0.3 px (the warped image's bilinear aliasing of hard edges at a scale of
-// 0.55 moves single corners by up to about 0.2 px; a square is 22 px).
+// 0.1 px, where a half-pixel convention slip shows as 0.4-0.6 px) and within 0.3 px (the warped
+// image's bilinear aliasing of hard edges at a scale of 0.55 moves single corners by up to about
+// 0.2 px; a square is 22 px).
 TEST(BoardDetectionTest, FindsEveryCornerOfTheDrawnBoardWithItsId) {
   for (const char* text : {"chessboard:9x6:0.025", "charuco:7x5:0.04:0.03:4X4_50"}) {
     const BoardSpec spec = ParseBoardSpec(text);
@@ -84,10 +83,10 @@ TEST(BoardDetectionTest, FindsEveryCornerOfTheDrawnBoardWithItsId) {
       // ChArUco squares at 36 px: its refinement window must stay inside the gap between a
       // corner and the markers' borders (an eighth of a square), too small on smaller squares.
       const double scale = spec.kind == BoardKind::kCharuco ? 0.9 : 0.55;
-      const Warped w =
-          WarpBoard(spec, Homography(scale, angle, 1e-5, {angle > 90 ? 560.0 : 80.0,
-                                                          angle > 90 ? 400.0 : 90.0}),
-                    40, 20, {640, 480});
+      const Warped w = WarpBoard(
+          spec,
+          Homography(scale, angle, 1e-5, {angle > 90 ? 560.0 : 80.0, angle > 90 ? 400.0 : 90.0}),
+          40, 20, {640, 480});
       const BoardDetection d = DetectBoard(w.image, spec);
       ASSERT_TRUE(d.Found()) << text << " at " << angle << ": " << d.problem;
       ASSERT_EQ(d.ids.size(), static_cast<std::size_t>(spec.NumCorners())) << text;

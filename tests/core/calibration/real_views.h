@@ -21,12 +21,12 @@ struct RealViews {
 inline RealViews LoadRealViews(const std::string& side, const DetectOptions& options = {}) {
   const BoardSpec spec = ParseBoardSpec("chessboard:9x6:0.025");
   RealViews r;
-  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13",
-                        "14"}) {
+  for (const char* n :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"}) {
     const std::string name = side + n + ".jpg";
-    const cv::Mat image = ReadImageFile(std::string(AG_TEST_DATA_DIR) + "/stereo_calibration/" +
-                                            name,
-                                        "calibration image", cv::IMREAD_GRAYSCALE);
+    const cv::Mat image =
+        ReadImageFile(std::string(AG_TEST_DATA_DIR) + "/stereo_calibration/" + name,
+                      "calibration image", cv::IMREAD_GRAYSCALE);
     r.size = image.size();
     const BoardDetection d = DetectBoard(image, spec, options);
     if (d.Found())

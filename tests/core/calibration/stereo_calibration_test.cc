@@ -75,12 +75,13 @@ TEST(StereoCalibrationTest, WritesRosCameraInfo) {
   const RealViews left = LoadRealViews("left");
   const MonoCalibration l = Mono(left.views, left.size);
   const std::string yaml = RosCameraInfoYaml("left", l);
-  for (const char* key : {"image_width: 640\n", "image_height: 480\n", "camera_name: left\n",
-                          "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [",
-                          "distortion_model: plumb_bob\n", "distortion_coefficients:\n  rows: 1\n"
-                                                           "  cols: 5\n",
-                          "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1",
-                          "projection_matrix:\n  rows: 3\n  cols: 4\n"})
+  for (const char* key :
+       {"image_width: 640\n", "image_height: 480\n", "camera_name: left\n",
+        "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [", "distortion_model: plumb_bob\n",
+        "distortion_coefficients:\n  rows: 1\n"
+        "  cols: 5\n",
+        "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1",
+        "projection_matrix:\n  rows: 3\n  cols: 4\n"})
     EXPECT_NE(yaml.find(key), std::string::npos) << key << " missing in\n" << yaml;
   // It reads back as YAML with the same numbers.
   cv::FileStorage fs("%YAML:1.0\n" + yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 namespace ag::calib {
 namespace {
@@ -38,8 +38,8 @@ std::vector<Eigen::Isometry3d> Stations(int count, unsigned seed) {
                         .toRotationMatrix();
     // The board's centre (0.18, 0.135) near the axis, at the chosen depth.
     const Eigen::Vector3d centre(0.18, 0.135, 0.0);
-    pose.translation() = Eigen::Vector3d(offset(rng), offset(rng), depth(rng)) -
-                         pose.linear() * centre;
+    pose.translation() =
+        Eigen::Vector3d(offset(rng), offset(rng), depth(rng)) - pose.linear() * centre;
     stations.push_back(pose);
   }
   return stations;
@@ -75,7 +75,8 @@ std::vector<CalibrationView> ViewsAt(const CameraIntrinsics& k,
 
 // Views at the widest zoom alone, with the board nearer and off to the sides so that it reaches
 // the image corners, where the wide lens's distortion is largest.
-std::vector<CalibrationView> CornerViews(const CameraIntrinsics& k, double noise_px, unsigned seed) {
+std::vector<CalibrationView> CornerViews(const CameraIntrinsics& k, double noise_px,
+                                         unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> tilt(-0.4, 0.4), depth(0.45, 0.6);
   std::vector<Eigen::Isometry3d> poses;
@@ -87,7 +88,8 @@ std::vector<CalibrationView> CornerViews(const CameraIntrinsics& k, double noise
     const double z = depth(rng);
     // Centred toward one of the four corners in turn (the view frame at that depth).
     const double sx = (i % 2 ? 1 : -1) * 0.45 * z, sy = ((i / 2) % 2 ? 1 : -1) * 0.33 * z;
-    pose.translation() = Eigen::Vector3d(sx, sy, z) - pose.linear() * Eigen::Vector3d(0.18, 0.135, 0);
+    pose.translation() =
+        Eigen::Vector3d(sx, sy, z) - pose.linear() * Eigen::Vector3d(0.18, 0.135, 0);
     poses.push_back(pose);
   }
   std::vector<CalibrationView> views = ViewsAt(k, poses, noise_px, seed);
@@ -110,20 +112,6 @@ std::vector<ZoomLevelViews> Levels(const ZoomCameraModel& truth, int stations, d
   for (const auto& v : CornerViews(truth.AtZoom(1.0), noise_px, seed + 7))
     levels.front().views.push_back(v);
   return levels;
-}
-
-// Where the calibrated model puts the rays the true camera sees: the largest pixel difference
-// over a 9x7 grid of the image.
-double WorstPixelError(const CameraIntrinsics& got, const CameraIntrinsics& want) {
-  double worst = 0;
-  for (int i = 0; i <= 8; ++i)
-    for (int j = 0; j <= 6; ++j) {
-      const Eigen::Vector2d px(want.width * i / 8.0, want.height * j / 6.0);
-      const auto ray = want.Unproject(px);
-      const auto back = got.Project(*ray);
-      worst = std::max(worst, (*back - px).norm());
-    }
-  return worst;
 }
 
 // Ten zooms 10^(i/10), twenty board stations held while the zoom steps, 0.15 px corner noise
@@ -151,10 +139,10 @@ TEST(ZoomCalibrationTest, RecoversTheFocalLinesAndK1AtEveryZoom) {
     for (std::size_t i = 1; i < c.levels.size(); ++i) EXPECT_TRUE(c.levels[i].known_poses);
     for (const auto& level : c.levels) {
       const CameraIntrinsics got = level.fit.Intrinsics(), want = truth.AtZoom(level.zoom);
-      worst_focal = std::max({worst_focal, std::abs(got.fx / want.fx - 1),
-                              std::abs(got.fy / want.fy - 1)});
+      worst_focal =
+          std::max({worst_focal, std::abs(got.fx / want.fx - 1), std::abs(got.fy / want.fy - 1)});
       if (level.zoom <= 5.01) worst_k1 = std::max(worst_k1, std::abs(got.k1 - want.k1));
-      worst_px = std::max(worst_px, WorstPixelError(got, want));
+      worst_px = std::max(worst_px, WorstPixelDifference(got, want));
     }
     // The linear fit through them: the truth is linear, so it holds at every zoom too.
     for (double z : PaperZoomFactors(10))
@@ -191,13 +179,11 @@ std::vector<CalibrationView> Views(const CameraIntrinsics& k, double, double noi
 
 TEST(ZoomCalibrationTest, OneZoomIsAFixedCameraAndErrorsNameTheZoom) {
   const ZoomCameraModel truth = TrueCamera();
-  const ZoomCalibration fixed =
-      CalibrateZoomCamera({{1.0, Views(truth.AtZoom(1.0), 1.0, 0.1, 7)}}, {320, 240},
-                          std::nullopt, 1.0);
+  const ZoomCalibration fixed = CalibrateZoomCamera({{1.0, Views(truth.AtZoom(1.0), 1.0, 0.1, 7)}},
+                                                    {320, 240}, std::nullopt, 1.0);
   EXPECT_EQ(fixed.model.zoom_min, fixed.model.zoom_max);
   EXPECT_NEAR(fixed.model.AtZoom(1.0).fx, truth.AtZoom(1.0).fx, 0.01 * truth.AtZoom(1.0).fx);
-  std::vector<ZoomLevelViews> levels = {{1.0, Views(truth.AtZoom(1.0), 1.0, 0.1, 7)},
-                                        {2.0, {}}};
+  std::vector<ZoomLevelViews> levels = {{1.0, Views(truth.AtZoom(1.0), 1.0, 0.1, 7)}, {2.0, {}}};
   try {
     CalibrateZoomCamera(levels, {320, 240}, std::nullopt, 9.5);
     ADD_FAILURE();

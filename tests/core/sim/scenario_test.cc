@@ -24,7 +24,7 @@ void ExpectRejected(const std::string& json, const std::string& needle) {
 
 TEST(ScenarioTest, EveryShippedScenarioLoads) {
   const char* names[] = {"look_at_cup", "three_objects",    "cluttered_table", "wave_and_walk",
-                         "walk_3kmh",   "distractors_only", "walk_brick_wall"};
+                         "walk_3kmh",   "distractors_only", "walk_brick_wall", "calibration"};
   for (const char* name : names) {
     const std::string path = kScenarioDir + "/" + name + ".json";
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
@@ -51,6 +51,47 @@ TEST(ScenarioTest, TheWallColourIsAField) {
             Eigen::Vector3d(125, 108, 92));
   EXPECT_EQ(LoadScenario(kScenarioDir + "/walk_brick_wall.json").wall.brick_bgr,
             Eigen::Vector3d(70, 90, 150));
+}
+
+// The calibration scenario's sections: a true camera unlike the default, and a board's stations.
+TEST(ScenarioTest, TheCalibrationScenarioHasItsCameraAndBoard) {
+  const Scenario s = LoadScenario(kScenarioDir + "/calibration.json");
+  ASSERT_TRUE(s.camera.has_value());
+  ASSERT_TRUE(s.calibration_board.has_value());
+  EXPECT_EQ(s.calibration_board->stations.size(), 38u);
+  const ZoomCameraModel m = CameraModelOf(*s.camera, s.width, s.height);
+  EXPECT_TRUE(m.Check());
+  EXPECT_NE(m.zoom_centre_x, 160.0);
+  EXPECT_NE(m.K1AtZoom(1.0), m.K1AtZoom(9.5));
+}
+
+TEST(ScenarioTest, MalformedCameraAndBoardSectionsAreRejectedNamingTheField) {
+  const std::string head = "{\"name\": \"x\", ";
+  ExpectRejected(head + "\"camera\": {\"zoom_centre_px\": [400, 100]}}",
+                 "camera.zoom_centre_px: must lie in the image");
+  ExpectRejected(head + "\"camera\": {\"fx_px\": [0, -5]}}", "camera: is not a physical camera");
+  ExpectRejected(head + "\"camera\": {\"k1_by_zoom\": [[2, 0.1], [1, 0.1]]}}",
+                 "camera.k1_by_zoom: zooms must be 1-100 and increase");
+  ExpectRejected(head + "\"camera\": {\"k1_by_zoom\": [[1, 5]]}}", "k1 must be within");
+  ExpectRejected(head + "\"camera\": {\"k1_by_zoom\": [1, 2]}}", "[zoom, k1] pairs");
+  ExpectRejected(head + "\"calibration_board\": {\"stations\": []}}",
+                 "calibration_board.board: is required");
+  ExpectRejected(head +
+                     "\"calibration_board\": {\"board\": \"chessboard:2x2:0.1\", "
+                     "\"stations\": [{\"t_s\": 0, \"position_m\": [0, 1, 1]}]}}",
+                 "calibration_board.board: --board chessboard:2x2:0.1: at least 3x3");
+  ExpectRejected(head + "\"calibration_board\": {\"board\": \"chessboard:9x6:0.025\"}}",
+                 "calibration_board.stations: must hold at least one station");
+  ExpectRejected(head +
+                     "\"calibration_board\": {\"board\": \"chessboard:9x6:0.025\", "
+                     "\"stations\": [{\"t_s\": 1, \"position_m\": [0, 1, 1]}, "
+                     "{\"t_s\": 1, \"position_m\": [0, 1, 1]}]}}",
+                 "calibration_board.stations[1].t_s: must increase");
+  ExpectRejected(head +
+                     "\"calibration_board\": {\"board\": \"chessboard:9x6:0.025\", "
+                     "\"stations\": [{\"t_s\": 0, \"position_m\": [0, 1, 1], "
+                     "\"rotation_deg\": [0, 200, 0]}]}}",
+                 "rotation_deg: must be in");
 }
 
 TEST(ScenarioTest, MalformedFilesAreRejectedNamingTheField) {

@@ -1,0 +1,78 @@
+// The calibration procedure, shared by the CLI, the simulator and (later) the wizard: views of a
+// board gathered per camera, zoom and station (by a CalibrationCapture that moves the zoom and
+// grabs stereo frames, or from folders), then each camera's zoom calibration with its held-out
+// check and coverage, and the stereo extrinsics at the widest zoom. Not thread-safe per object;
+// the functions have no shared state.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/calibration/stereo_calibration.h"
+#include "core/calibration/zoom_calibration.h"
+
+namespace ag::calib {
+
+// One camera's views: usable views per zoom (stations set when the board stood still while the
+// zoom stepped), and the detections of a zoom sweep in zoom order (empty without one).
+struct CameraViews {
+  std::vector<ZoomLevelViews> levels;
+  std::vector<BoardDetection> sweep;
+  cv::Size image_size;
+};
+
+struct Rejection {
+  std::string camera, view, reason;
+};
+
+// Something that shows the board to the head: moves between board stations, sets the zoom and
+// grabs a stereo pair (the simulator; a live head with an operator).
+class CalibrationCapture {
+ public:
+  virtual ~CalibrationCapture() = default;
+  virtual int StationCount() const = 0;
+  virtual void GoToStation(int station) = 0;
+  virtual void SetZoom(double zoom) = 0;
+  virtual std::array<cv::Mat, 2> Grab() = 0;  // left, right
+};
+
+struct CapturePlan {
+  std::vector<double> zooms = PaperZoomFactors(10);  // the calibrated zooms, increasing
+  int sweep_station = 0;  // the station at which the zoom sweeps (-1: no sweep)
+  int sweep_steps = 16;   // zooms of the sweep, geometric from the first to the last of `zooms`
+  bool Check() const;
+};
+
+struct Captured {
+  CameraViews left, right;
+  std::vector<Rejection> rejected;
+  int frames = 0;
+};
+
+// Visits every station, takes a view at every zoom of the plan (and the sweep at its station),
+// detects the board in both images. Views without the board are listed in `rejected`.
+Captured CaptureViews(CalibrationCapture& capture, const BoardSpec& spec, const CapturePlan& plan,
+                      const DetectOptions& detect = {});
+
+struct CameraCalibrationResult {
+  ZoomCalibration zoom;
+  std::vector<Rejection> dropped;       // misdetected views and corners left out
+  CameraViews views;                    // the views used: the input without them
+  std::vector<double> held_out_rms_px;  // per zoom; nan with fewer than 8 views
+  Coverage coverage;                    // of the widest zoom's views
+};
+
+// The zoom centre from the sweep (when there is one), misdetected views and corners screened out
+// per zoom, the zoom calibration, and per zoom the RMS of views left out of the fit in four folds.
+CameraCalibrationResult CalibrateCameraViews(const CameraViews& views, const BoardSpec& spec,
+                                             const MonoCalibrationOptions& options, double zoom_max,
+                                             const std::string& camera = "");
+
+// Stereo pairs at the widest zoom: left and right views of the same station (or, without
+// stations, the same index).
+std::vector<StereoPair> WidestZoomPairs(const CameraViews& left, const CameraViews& right);
+
+}  // namespace ag::calib

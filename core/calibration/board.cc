@@ -198,6 +198,11 @@ std::vector<cv::Point3f> BoardSpec::OutlinePoints() const {
   return {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};
 }
 
+int BoardSpec::MarkerCells() const {
+  if (kind != BoardKind::kCharuco || dictionary.empty()) return 0;
+  return (dictionary == "ARUCO_ORIGINAL" ? 5 : dictionary[0] - '0') + 2;
+}
+
 std::string BoardSpec::ToString() const {
   std::ostringstream out;
   out.precision(10);

@@ -32,6 +32,8 @@ struct BoardSpec {
   int CornerCols() const { return kind == BoardKind::kChessboard ? cols : cols - 1; }
   int CornerRows() const { return kind == BoardKind::kChessboard ? rows : rows - 1; }
   int NumCorners() const { return CornerCols() * CornerRows(); }
+  // charuco: a marker's side in cells, its bits and a black border each side (4X4: 6); 0 else.
+  int MarkerCells() const;
   // Corner positions in the board frame, m, indexed by corner id.
   std::vector<cv::Point3f> CornerPoints() const;
   // The board's outer edge in the board frame (the squares' outline; for a chessboard one square

@@ -1,22 +1,25 @@
 #include "core/sim/calibration_board.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/rotation.h"
 
 namespace ag::sim {
-namespace {
 
 // Texels per square: fine enough for the narrowest zoom (a 30 mm square 0.6 m away at 9.5x on
-// a 320 px image is about 130 px), at most 4096 texels a side.
-int TexelsPerSquare(const calib::BoardSpec& b) {
+// a 320 px image is about 130 px) within about 3600 texels a side, and at least two texels per
+// marker cell (a small marker on a large board).
+int CalibrationBoard::TexelsPerSquare(const calib::BoardSpec& b) {
   const int squares = std::max(b.CornerCols(), b.CornerRows()) + 1;
-  return std::clamp(3600 / (squares + 1), 16, 160);
+  const int for_markers =
+      b.MarkerCells() > 0
+          ? static_cast<int>(std::ceil(2.0 * b.MarkerCells() * b.square_m / b.marker_m))
+          : 0;
+  return std::max(std::clamp(3600 / (squares + 1), 16, 160), for_markers);
 }
-
-}  // namespace
 
 CalibrationBoard::CalibrationBoard(const CalibrationBoardSpec& spec)
     : spec_(spec), board_(calib::ParseBoardSpec(spec.board)) {

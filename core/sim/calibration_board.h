@@ -28,6 +28,9 @@ class CalibrationBoard {
   // The station in force at t (index into the spec's stations).
   std::size_t StationAt(double t_s) const;
   const CalibrationBoardSpec& Spec() const { return spec_; }
+  // The texture's resolution, texels per square. The largest board a spec allows (44x44 squares
+  // of 7x7 markers a fifth of a square wide) gives a texture of about 4100 texels a side.
+  static int TexelsPerSquare(const calib::BoardSpec& board);
 
  private:
   CalibrationBoardSpec spec_;

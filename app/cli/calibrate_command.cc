@@ -107,7 +107,13 @@ calib::CameraViews LoadCameraViews(const std::vector<Level>& levels,
   calib::CameraViews views;
   std::map<std::string, int> station_of_name;
   auto detect = [&](const std::string& file) -> std::optional<BoardDetection> {
-    const cv::Mat image = ReadImageFile(file, "calibration view", cv::IMREAD_GRAYSCALE);
+    cv::Mat image;
+    try {
+      image = ReadImageFile(file, "calibration view", cv::IMREAD_GRAYSCALE);
+    } catch (const std::exception& e) {  // a damaged or foreign file costs one view, not the run
+      rejected->push_back({camera, file, e.what()});
+      return std::nullopt;
+    }
     if (views.image_size.area() == 0) views.image_size = image.size();
     if (image.size() != views.image_size) {
       rejected->push_back({camera, file, "another image size than the first view's"});

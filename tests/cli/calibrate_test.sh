@@ -68,6 +68,13 @@ expect_failure 1 "not saved" calibrate --images "$tmp/few" --board chessboard:9x
   --out-camera "$tmp/few.yml" --report "$tmp/few.json"
 [ ! -e "$tmp/few.yml" ] || { echo "a refused calibration was saved"; exit 1; }
 grep -q "only 4 views" "$tmp/few.json" && grep -q "coverage" "$tmp/few.json"
+# A damaged image among the views costs that view only, and says so.
+cp -r "$tmp/L" "$tmp/damaged"
+head -c 300 "$tmp/L/left05.jpg" > "$tmp/damaged/left05.jpg"
+"$cli" calibrate --images "$tmp/damaged" --board chessboard:9x6:0.025 --out-camera "$tmp/d.yml" \
+  --report "$tmp/d.json" 2>"$tmp/log" || { cat "$tmp/log"; exit 1; }
+tr -d ' \n' < "$tmp/d.json" | grep -q '"views_used":{"left":\[12\]' || { echo "damaged: views_used"; cat "$tmp/d.json"; exit 1; }
+grep -q "left05.jpg" "$tmp/d.json" || { echo "the damaged view is not named"; exit 1; }
 # The wrong board: no view is usable.
 expect_failure 1 "0 usable views" calibrate --images "$tmp/L" --board chessboard:7x5:0.025 \
   --out-camera "$tmp/w.yml" --report "$tmp/w.json"

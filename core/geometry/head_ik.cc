@@ -164,8 +164,15 @@ IkResult SolveFixationIk(const HeadKinematics& kin, const Eigen::Vector3d& targe
   result.iterations = it;
   result.max_error_rad = FixationErrorRad(kin, result.joints, target);
   std::string limit_joint;
+  const double horizontal = std::max(std::abs(r(0)), std::abs(r(2)));
   if (result.max_error_rad <= options.accept_error_rad) {
     result.status = IkStatus::kOk;
+  } else if (horizontal <= options.accept_error_rad &&
+             result.max_error_rad <= options.skew_accept_rad && !AtLimit(kin, x, &limit_joint)) {
+    result.status = IkStatus::kOk;  // the best fixation of a head whose axes cannot meet
+    std::ostringstream msg;
+    msg << "the optical axes cannot meet: vertical residual " << result.max_error_rad << " rad";
+    result.message = msg.str();
   } else if (AtLimit(kin, x, &limit_joint)) {
     result.status = IkStatus::kJointLimit;
     std::ostringstream msg;

@@ -30,7 +30,15 @@ struct IkOptions {
   int max_iterations = 100;        // LM iterations
   double accept_error_rad = 1e-5;  // max angle between an optical axis and the target; 1e-5 rad is
                                    // 0.03 px at 9.5x zoom on the default 320x240 camera
-  bool Check() const { return max_iterations > 0 && accept_error_rad > 0.0; }
+  // A calibrated head's optical axes seldom meet exactly (a relative pitch of the two cameras, a
+  // height difference of their centres): the best tilt then leaves each camera a vertical error.
+  // A solution is still accepted when its horizontal errors are within accept_error_rad and its
+  // largest error is within this; 2e-3 rad (0.11 deg) covers a relative pitch of 0.23 deg, and
+  // is 5 px at 9.5x zoom on the default camera, inside the ZDF's search window.
+  double skew_accept_rad = 2e-3;
+  bool Check() const {
+    return max_iterations > 0 && accept_error_rad > 0.0 && skew_accept_rad >= 0.0;
+  }
 };
 
 struct IkResult {

@@ -42,6 +42,8 @@ bool HeadGeometry::Check() const {
   if (!(baseline_m > 0.0) || !std::isfinite(baseline_m)) return false;
   if (!std::isfinite(tilt_above_pan_m) || !std::isfinite(vergence_forward_m)) return false;
   if (!left_camera_offset_m.allFinite() || !right_camera_offset_m.allFinite()) return false;
+  for (const Eigen::Vector3d& r : {left_camera_rotation, right_camera_rotation})
+    if (!r.allFinite() || r.norm() > kPi / 6.0) return false;
   for (const auto& l : limits) {
     if (!std::isfinite(l.min_rad) || !std::isfinite(l.max_rad) || l.min_rad > l.max_rad)
       return false;
@@ -52,7 +54,8 @@ bool HeadGeometry::Check() const {
 
 bool HeadGeometry::IsIdeal() const {
   return tilt_above_pan_m == 0.0 && vergence_forward_m == 0.0 && left_camera_offset_m.isZero(0) &&
-         right_camera_offset_m.isZero(0);
+         right_camera_offset_m.isZero(0) && left_camera_rotation.isZero(0) &&
+         right_camera_rotation.isZero(0);
 }
 
 HeadGeometry HeadGeometry::Ideal(double baseline_m) {
@@ -70,10 +73,22 @@ HeadGeometry HeadGeometry::Default() {
   return g;
 }
 
+Eigen::Isometry3d HeadGeometry::VergenceFromCamera(Eye eye) const {
+  Eigen::Isometry3d vergence_from_camera = Eigen::Isometry3d::Identity();
+  vergence_from_camera.translation() = CameraOffset(eye);
+  const Eigen::Vector3d& r = CameraRotation(eye);
+  const Eigen::Matrix3d mount =
+      r.norm() > 0.0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).matrix()
+                     : Eigen::Matrix3d::Identity();
+  // OpenCV optical frame (x right, y down) = joint frame (x left, y up) turned 180 deg about z.
+  vergence_from_camera.linear() = mount * Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal();
+  return vergence_from_camera;
+}
+
 HeadKinematics::HeadKinematics(HeadGeometry geometry, Eigen::Isometry3d world_from_base)
     : geometry_(std::move(geometry)), world_from_base_(world_from_base) {
   THROW_CHECK_MSG(geometry_.Check(),
-                  "invalid head geometry (baseline > 0, finite offsets, "
+                  "invalid head geometry (baseline > 0, finite offsets, camera rotations up to 30 deg, "
                   "min <= max joint limits within +-180 deg)");
 }
 
@@ -95,12 +110,7 @@ Eigen::Isometry3d HeadKinematics::WorldFromVergence(const JointState& q, Eye eye
 }
 
 Eigen::Isometry3d HeadKinematics::WorldFromCamera(const JointState& q, Eye eye) const {
-  Eigen::Isometry3d vergence_from_camera = Eigen::Isometry3d::Identity();
-  vergence_from_camera.translation() =
-      eye == Eye::kLeft ? geometry_.left_camera_offset_m : geometry_.right_camera_offset_m;
-  // OpenCV optical frame (x right, y down) = joint frame (x left, y up) turned 180 deg about z.
-  vergence_from_camera.linear() = Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal();
-  return WorldFromVergence(q, eye) * vergence_from_camera;
+  return WorldFromVergence(q, eye) * geometry_.VergenceFromCamera(eye);
 }
 
 Eigen::Vector3d HeadKinematics::CameraCentre(const JointState& q, Eye eye) const {

@@ -71,6 +71,12 @@ struct HeadGeometry {
   // m.
   Eigen::Vector3d left_camera_offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d right_camera_offset_m = Eigen::Vector3d::Zero();
+  // The camera's mounting rotation on its vergence joint: a rotation vector (axis times angle,
+  // rad) in the vergence frame, applied before the optical frame's flip. Zero: the optical axis
+  // along the vergence frame's z. At most 30 deg. A relative pitch between the two cameras makes
+  // their optical axes skew (SolveFixationIk then splits the vertical error between them).
+  Eigen::Vector3d left_camera_rotation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d right_camera_rotation = Eigen::Vector3d::Zero();
   // Joint limits (rad), indexed by Joint. Defaults: pan +-90 deg, tilt +-45 deg, each vergence
   // from 10 deg diverged to 45 deg converged.
   std::array<JointLimit, kNumJoints> limits = {
@@ -87,6 +93,15 @@ struct HeadGeometry {
   // ActiveGaze's default head (the simulator's): 0.30 m baseline, tilt axis 0.10 m above the pan
   // axis, optical centres 0.03 m ahead of the vergence axes.
   static HeadGeometry Default();
+
+  const Eigen::Vector3d& CameraOffset(Eye eye) const {
+    return eye == Eye::kLeft ? left_camera_offset_m : right_camera_offset_m;
+  }
+  const Eigen::Vector3d& CameraRotation(Eye eye) const {
+    return eye == Eye::kLeft ? left_camera_rotation : right_camera_rotation;
+  }
+  // vergence_from_camera: the optical (OpenCV) frame in its vergence frame.
+  Eigen::Isometry3d VergenceFromCamera(Eye eye) const;
 };
 
 // The closest approach of the two optical axes.

@@ -104,5 +104,29 @@ TEST(HeadIkTest, CamerasAtDifferentHeightsCannotFixateExactly) {
   EXPECT_LT(ik.max_error_rad, 1e-2);
 }
 
+// A calibrated head: the right camera pitched 0.1 deg against the left. Its axes meet nowhere
+// near 1 m, so the best fixation splits the vertical error between the cameras and is accepted.
+TEST(HeadIkTest, ASmallRelativePitchIsAcceptedAsTheHeadsSkew) {
+  HeadGeometry g = HeadGeometry::Default();
+  g.right_camera_rotation = Eigen::Vector3d(DegToRad(0.1), 0.0, 0.0);
+  const HeadKinematics kin(g);
+  const Eigen::Vector3d target(0.1, 1.1, 1.0);
+  const IkResult ik = SolveFixationIk(kin, target);
+  ASSERT_EQ(ik.status, IkStatus::kOk) << ik.message;
+  EXPECT_FALSE(ik.message.empty());  // says the axes cannot meet
+  // Each camera is off by about half the relative pitch (0.05 deg = 8.7e-4 rad), no more.
+  EXPECT_GT(ik.max_error_rad, 5e-4);
+  EXPECT_LT(ik.max_error_rad, 1.2e-3);
+  // Horizontally both cameras are on the target: it projects onto each image's centre column.
+  for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+    const Eigen::Vector3d p = kin.WorldFromCamera(ik.joints, eye).inverse() * target;
+    EXPECT_LT(std::abs(p.x() / p.z()), 1e-5);
+  }
+  // With skew not accepted the same head reports what it is.
+  IkOptions strict;
+  strict.skew_accept_rad = 0.0;
+  EXPECT_EQ(SolveFixationIk(kin, target, strict).status, IkStatus::kNotConverged);
+}
+
 }  // namespace
 }  // namespace ag

@@ -98,6 +98,30 @@ TEST(HeadKinematicsTest, OffsetsMoveTheOpticalCentres) {
   EXPECT_TRUE(NearVec(kin.CameraCentre(q, Eye::kRight), Eigen::Vector3d(-0.12, 1.3, 0.0), 1e-12));
 }
 
+// A mounting rotation turns the optical frame about the vergence frame's axes: a rotation about
+// the vergence y axis is the same as a vergence angle; one about x pitches the camera; too large
+// or not finite is refused.
+TEST(HeadKinematicsTest, MountingRotationTurnsTheCamera) {
+  HeadGeometry g = HeadGeometry::Default();
+  g.left_camera_rotation = Eigen::Vector3d(0.0, DegToRad(2.0), 0.0);
+  const HeadKinematics mounted(g);
+  const HeadKinematics plain(HeadGeometry::Default());
+  JointState q;
+  q.left_vergence_rad = DegToRad(2.0);
+  const Eigen::Vector3d axis = mounted.OpticalAxis(JointState{}, Eye::kLeft);
+  EXPECT_TRUE(NearVec(axis, plain.OpticalAxis(q, Eye::kLeft), 1e-12));
+  // The centre stays where its offset puts it (the rotation is about the optical centre).
+  EXPECT_TRUE(NearVec(mounted.CameraCentre(JointState{}, Eye::kLeft),
+                      plain.CameraCentre(JointState{}, Eye::kLeft), 1e-12));
+  g.left_camera_rotation = Eigen::Vector3d(DegToRad(1.0), 0.0, 0.0);  // as tilt: looks down
+  EXPECT_LT(HeadKinematics(g).OpticalAxis(JointState{}, Eye::kLeft).y(), -0.017);
+  EXPECT_FALSE(g.IsIdeal());
+  g.left_camera_rotation = Eigen::Vector3d(DegToRad(31.0), 0.0, 0.0);
+  EXPECT_FALSE(g.Check());
+  g.left_camera_rotation = Eigen::Vector3d(std::nan(""), 0.0, 0.0);
+  EXPECT_FALSE(g.Check());
+}
+
 TEST(HeadKinematicsTest, LimitsAreCheckedAndClamped) {
   const HeadKinematics kin;
   JointState q;

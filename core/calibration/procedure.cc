@@ -254,4 +254,72 @@ std::vector<StereoPair> WidestZoomPairs(const CameraViews& left, const CameraVie
   return PairViews(lv, rv);
 }
 
+std::vector<JointState> KinematicJointPlan(const JointState& home, double pan_step_rad,
+                                           double tilt_step_rad, double vergence_step_rad) {
+  std::vector<JointState> plan;
+  // Pan with the vergences turned back by as much: the cameras keep their directions while their
+  // centres travel (translation is what a board seen at one depth measures worst). At each pan
+  // and tilt, the cameras also turn: both together one way, or toward each other.
+  int k = 0;
+  for (int p = -2; p <= 2; ++p)
+    for (int t = -1; t <= 1; ++t, ++k) {
+      JointState q = home;
+      q.pan_rad += p * pan_step_rad;
+      q.left_vergence_rad -= p * pan_step_rad;
+      q.right_vergence_rad -= p * pan_step_rad;
+      q.tilt_rad += t * tilt_step_rad;
+      plan.push_back(q);
+      const double s = k % 2 == 0 ? 1.0 : -1.0;
+      JointState turned = q;
+      turned.left_vergence_rad += s * vergence_step_rad;
+      turned.right_vergence_rad += s * vergence_step_rad;
+      plan.push_back(turned);
+      JointState verged = q;
+      verged.left_vergence_rad -= s * vergence_step_rad;
+      verged.right_vergence_rad += s * vergence_step_rad;
+      plan.push_back(verged);
+    }
+  return plan;
+}
+
+KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const BoardSpec& spec,
+                                        int station, double zoom,
+                                        const std::vector<JointState>& joints,
+                                        const DetectOptions& detect) {
+  if (station < 0 || station >= capture.StationCount())
+    throw std::invalid_argument("kinematic calibration: no board station " +
+                                std::to_string(station));
+  KinematicCaptured c;
+  capture.GoToStation(station);
+  capture.SetZoom(zoom);
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const std::optional<JointState> reading = capture.MoveJoints(joints[i]);
+    if (!reading)
+      throw std::runtime_error("kinematic calibration: this capture cannot move the head");
+    const std::array<cv::Mat, 2> frames = capture.Grab();
+    const std::string suffix = "_joints" + std::to_string(i);
+    std::array<BoardDetection, 2> d;
+    bool both = true;
+    for (int side = 0; side < 2; ++side) {
+      d[side] = DetectBoard(frames[side], spec, detect);
+      if (!d[side].Found()) {
+        c.rejected.push_back({side == 0 ? "left" : "right",
+                              std::string(side == 0 ? "left" : "right") + suffix, d[side].problem});
+        both = false;
+      }
+    }
+    if (!both) continue;
+    for (int side = 0; side < 2; ++side) {
+      KinematicView v;
+      v.name = std::string(side == 0 ? "left" : "right") + suffix;
+      v.eye = side == 0 ? Eye::kLeft : Eye::kRight;
+      v.joints = *reading;
+      v.image_points = d[side].image_points;
+      v.object_points = d[side].ObjectPoints(spec);
+      (side == 0 ? c.left : c.right).push_back(std::move(v));
+    }
+  }
+  return c;
+}
+
 }  // namespace ag::calib

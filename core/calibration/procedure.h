@@ -6,11 +6,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "core/calibration/hand_eye.h"
 #include "core/calibration/stereo_calibration.h"
 #include "core/calibration/zoom_calibration.h"
 
@@ -37,6 +39,17 @@ class CalibrationCapture {
   virtual void GoToStation(int station) = 0;
   virtual void SetZoom(double zoom) = 0;
   virtual std::array<cv::Mat, 2> Grab() = 0;  // left, right
+  // For the kinematic calibration: moves the head to `target`, waits until it stands still, and
+  // returns what the encoders read there; nullopt when this capture cannot move the head.
+  virtual std::optional<JointState> MoveJoints(const JointState& target) {
+    (void)target;
+    return std::nullopt;
+  }
+  // The joints at which the head sees the board's station squarely (the plan's home).
+  virtual std::optional<JointState> HomeJoints(int station) const {
+    (void)station;
+    return std::nullopt;
+  }
 };
 
 struct CapturePlan {
@@ -70,6 +83,29 @@ struct CameraCalibrationResult {
 CameraCalibrationResult CalibrateCameraViews(const CameraViews& views, const BoardSpec& spec,
                                              const MonoCalibrationOptions& options, double zoom_max,
                                              const std::string& camera = "");
+
+// Joint states for the kinematic calibration around `home` (the head fixating the still board):
+// pan at 0, +-1 and +-2 steps with both vergences turned back by as much (the cameras keep their
+// directions while their centres travel), at tilt 0 and +-1 step; at each, the cameras as they
+// are, turned together by one vergence step, and turned toward or away from each other: 45 states
+// in which every joint moves and the board stays in view. The defaults suit a board about 1 m
+// away filling a third of a 60 deg view.
+std::vector<JointState> KinematicJointPlan(const JointState& home, double pan_step_rad = 0.13,
+                                           double tilt_step_rad = 0.14,
+                                           double vergence_step_rad = 0.09);
+
+struct KinematicCaptured {
+  std::vector<KinematicView> left, right;  // paired: the same joint state at the same index
+  std::vector<Rejection> rejected;
+};
+
+// At `station` and `zoom`, moves the head through `joints` and takes a stereo view at each, with
+// the encoders' reading. A joint state whose board is not found in both images is rejected (the
+// pair stays paired). Throws std::runtime_error when the capture cannot move the head.
+KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const BoardSpec& spec,
+                                        int station, double zoom,
+                                        const std::vector<JointState>& joints,
+                                        const DetectOptions& detect = {});
 
 // Stereo pairs at the widest zoom: left and right views of the same station (or, without
 // stations, the same index).

@@ -123,6 +123,7 @@ IkResult SolveFixationIk(const HeadKinematics& kin, const Eigen::Vector3d& targe
   double lambda = 1e-3;
   const double h = 1e-7;
   int it = 0;
+  bool stalled = false;
   for (; it < options.max_iterations; ++it) {
     if (r.head<4>().cwiseAbs().maxCoeff() < 0.1 * options.accept_error_rad && std::abs(r(4)) < 1e-9)
       break;
@@ -157,18 +158,20 @@ IkResult SolveFixationIk(const HeadKinematics& kin, const Eigen::Vector3d& targe
         lambda *= 5.0;
       }
     }
-    if (!improved) break;  // a local minimum (at a limit or where the axes cannot meet)
+    if (!improved) {
+      stalled = true;
+      break;  // a local minimum (at a limit or where the axes cannot meet)
+    }
   }
 
   result.joints = JointState::FromVector(x);
   result.iterations = it;
   result.max_error_rad = FixationErrorRad(kin, result.joints, target);
   std::string limit_joint;
-  const double horizontal = std::max(std::abs(r(0)), std::abs(r(2)));
   if (result.max_error_rad <= options.accept_error_rad) {
     result.status = IkStatus::kOk;
-  } else if (horizontal <= options.accept_error_rad &&
-             result.max_error_rad <= options.skew_accept_rad && !AtLimit(kin, x, &limit_joint)) {
+  } else if (stalled && result.max_error_rad <= options.skew_accept_rad &&
+             !AtLimit(kin, x, &limit_joint)) {
     result.status = IkStatus::kOk;  // the best fixation of a head whose axes cannot meet
     std::ostringstream msg;
     msg << "the optical axes cannot meet: vertical residual " << result.max_error_rad << " rad";

@@ -32,8 +32,8 @@ struct IkOptions {
                                    // 0.03 px at 9.5x zoom on the default 320x240 camera
   // A calibrated head's optical axes seldom meet exactly (a relative pitch of the two cameras, a
   // height difference of their centres): the best tilt then leaves each camera a vertical error.
-  // A solution is still accepted when its horizontal errors are within accept_error_rad and its
-  // largest error is within this; 2e-3 rad (0.11 deg) covers a relative pitch of 0.23 deg, and
+  // The least-squares solution (where no step improves it) is still accepted when its largest
+  // error is within this; 2e-3 rad (0.11 deg) covers a relative pitch of 0.23 deg, and
   // is 5 px at 9.5x zoom on the default camera, inside the ZDF's search window.
   double skew_accept_rad = 2e-3;
   bool Check() const {

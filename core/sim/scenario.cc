@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/calibration/board.h"
+#include "core/geometry/rotation.h"
 #include "core/util/bounded_text.h"
 #include "core/util/check.h"
 
@@ -226,6 +227,23 @@ void ParseObject(Reader& r, ObjectSpec* o) {
 
 void ParseK1Table(const json& v, Reader& r, CameraSpec* c);
 
+void ParseHeadGeometry(Reader& r, HeadGeometry* g) {
+  g->baseline_m = r.Number("baseline_m", g->baseline_m, 0.01, 2.0);
+  g->tilt_above_pan_m = r.Number("tilt_above_pan_m", g->tilt_above_pan_m, -0.5, 0.5);
+  g->vergence_forward_m = r.Number("vergence_forward_m", g->vergence_forward_m, -0.5, 0.5);
+  for (const Eye eye : {Eye::kLeft, Eye::kRight}) {
+    const bool left = eye == Eye::kLeft;
+    r.Object(left ? "left_camera" : "right_camera", [&](Reader& c) {
+      Eigen::Vector3d& offset = left ? g->left_camera_offset_m : g->right_camera_offset_m;
+      Eigen::Vector3d& rotation = left ? g->left_camera_rotation : g->right_camera_rotation;
+      offset = c.Vec3("offset_m", offset, -0.5, 0.5);
+      rotation = c.Vec3("rotation_deg", rotation * 180.0 / kPi, -30.0, 30.0) * kPi / 180.0;
+      c.Fail(rotation.norm() > kPi / 6.0, "rotation_deg", "turns by more than 30 deg");
+    });
+  }
+  r.Fail(!g->Check(), "", "is not a valid head geometry");
+}
+
 void ParseCamera(Reader& r, const Scenario& s, CameraSpec* c) {
   if (r.Has("zoom_centre_px")) {
     const auto v = r.Numbers("zoom_centre_px", 2, 2, 0.0, 4096.0);
@@ -359,6 +377,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
         s.head.initial_joints_deg = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
       }
       s.head.initial_zoom = h.Number("initial_zoom", 1.0, 1.0, 9.5);
+      h.Object("geometry", [&](Reader& g) { ParseHeadGeometry(g, &s.head.geometry); });
     });
     r.Object("person", [&](Reader& p) { ParsePerson(p, &s.person); });
     if (!r.Has("person")) s.person.path.push_back(PathPoint{});

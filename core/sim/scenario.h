@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/camera_model.h"
+#include "core/geometry/head_kinematics.h"
 
 namespace ag::sim {
 
@@ -90,6 +91,9 @@ struct HeadSpec {
   std::string initial_fixate;  // "face", an object id, or empty for joints_deg
   Eigen::Vector4d initial_joints_deg = Eigen::Vector4d::Zero();  // pan, tilt, left, right vergence
   double initial_zoom = 1.0;
+  // The head's true geometry (the simulator renders with it; the engine believes it unless given
+  // a calibrated kinematics file). Default: HeadGeometry::Default().
+  HeadGeometry geometry = HeadGeometry::Default();
 };
 
 struct NoiseSpec {

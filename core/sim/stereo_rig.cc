@@ -56,7 +56,7 @@ StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::
 HeadKinematics ScenarioKinematics(const Scenario& s) {
   Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
   world_from_base.translation() = s.head.position_m;
-  return HeadKinematics(HeadGeometry::Default(), world_from_base);
+  return HeadKinematics(s.head.geometry, world_from_base);
 }
 
 ZoomCameraModel ScenarioCamera(const Scenario& s) {

@@ -35,7 +35,7 @@ class StereoRig {
   std::vector<Instance> scene_;
 };
 
-// The head's kinematics for a scenario: the default head geometry at the scenario's head position.
+// The head's true kinematics for a scenario: its head geometry at the scenario's head position.
 HeadKinematics ScenarioKinematics(const Scenario& scenario);
 // The scenario's camera: its `camera` section, or the default camera at its resolution.
 ZoomCameraModel ScenarioCamera(const Scenario& scenario);

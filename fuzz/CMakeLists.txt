@@ -13,6 +13,7 @@ endfunction()
 
 ag_add_fuzzer(fuzz_scenario SOURCES fuzz_scenario.cc DEPS ag_core_sim)
 ag_add_fuzzer(fuzz_camera_yaml SOURCES fuzz_camera_yaml.cc DEPS ag_core_geometry)
+ag_add_fuzzer(fuzz_head_kinematics SOURCES fuzz_head_kinematics.cc DEPS ag_core_geometry)
 ag_add_fuzzer(fuzz_face_model SOURCES fuzz_face_model.cc DEPS ag_core_vision)
 ag_add_fuzzer(fuzz_skin_chart SOURCES fuzz_skin_chart.cc DEPS ag_core_vision)
 ag_add_fuzzer(fuzz_telemetry SOURCES fuzz_telemetry.cc DEPS ag_core_sensors)

@@ -12,11 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/calibrate_kinematics.h"
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
 #include "core/calibration/procedure.h"
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/sim/stereo_rig.h"
 #include "core/util/file_io.h"
@@ -45,6 +47,8 @@ const char kCalibrateUsage[] =
     "  --min-views N          refuse a zoom with fewer usable views (default 8)\n"
     "  --out-camera FILE.yml  the left camera's model (ActiveGaze camera YAML)\n"
     "  --out-right-camera FILE.yml  the right camera's model\n"
+    "  --out-head FILE.yml    the head kinematics (with a --scenario whose board has\n"
+    "                         kinematic_stations: the head moves itself)\n"
     "  --ros-dir DIR          ROS camera_info YAML per camera and zoom\n"
     "  --report REPORT.json   what was measured (docs/calibration.md)\n";
 
@@ -172,7 +176,8 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   const CommandLine cl(
       args,
       {"images", "right-images", "scenario", "seed", "board", "zooms", "distortion", "zoom-max",
-       "max-rms-px", "min-views", "out-camera", "out-right-camera", "ros-dir", "report"},
+       "max-rms-px", "min-views", "out-camera", "out-right-camera", "out-head", "ros-dir",
+       "report"},
       {"fix-aspect-ratio"});
   const auto images = cl.Value("images"), right_images = cl.Value("right-images");
   const auto scenario_path = cl.Value("scenario");
@@ -223,6 +228,13 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   const auto out_right = cl.Value("out-right-camera");
   if (out_right && !right_images && !scenario)
     throw std::invalid_argument("--out-right-camera needs --right-images");
+  const auto out_head = cl.Value("out-head");
+  const bool kinematic = scenario && !scenario->calibration_board->kinematic_stations.empty();
+  if (out_head && !kinematic)
+    throw std::invalid_argument(
+        "--out-head needs views taken at known joint angles: a --scenario whose "
+        "calibration_board has kinematic_stations (image folders with joint readings are not "
+        "supported yet)");
   std::optional<std::string> left_sweep, right_sweep;
   std::vector<Level> left_levels, right_levels;
   std::vector<std::string> inputs;
@@ -247,6 +259,7 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   CheckOutputPath(*out_camera, "--out-camera", inputs);
   CheckOutputPath(*report_path, "--report", inputs);
   if (out_right) CheckOutputPath(*out_right, "--out-right-camera", inputs);
+  if (out_head) CheckOutputPath(*out_head, "--out-head", inputs);
   const auto ros_dir = cl.Value("ros-dir");
   if (ros_dir && !std::filesystem::is_directory(*ros_dir))
     throw std::invalid_argument("--ros-dir " + *ros_dir + ": not a folder");
@@ -384,6 +397,13 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       problems.push_back("stereo RMS " + std::to_string(stereo->rms_px) +
                          " px is above --max-rms-px (are the left and right views paired?)");
   }
+  std::optional<HeadGeometry> head;
+  if (kinematic && !(cameras.count("left") && cameras.count("right")))
+    problems.push_back("kinematic calibration: needs both cameras calibrated");
+  else if (kinematic)
+    head = CalibrateKinematics(*capture, scenario->calibration_board->kinematic_stations, spec,
+                               {cameras["left"].zoom.model, cameras["right"].zoom.model},
+                               max_rms, &report, &problems);
   if (capture && !cameras.empty()) {
     // The simulator's truth: how far the calibration is from the camera that rendered the views.
     const ZoomCameraModel& truth = capture->TrueCamera();
@@ -409,8 +429,8 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       }
       report["truth_errors"][name] = per_zoom;
     }
-    report["truth"] = {{"zoom_centre_px", {truth.zoom_centre_x, truth.zoom_centre_y}},
-                       {"baseline_m", capture->TrueBaselineM()}};
+    report["truth"]["zoom_centre_px"] = {truth.zoom_centre_x, truth.zoom_centre_y};
+    report["truth"]["baseline_m"] = capture->TrueBaselineM();
     report["zoom_centre_error_px"] = centre;
     report["focal_error_max_rel"] = focal;
     report["k1_error_max"] = k1;
@@ -419,6 +439,8 @@ int CalibrateCommand(const std::vector<std::string>& args) {
     if (stereo)
       report["baseline_error_m"] = std::abs(stereo->baseline_m - capture->TrueBaselineM());
   }
+  if (out_head && !head && problems.empty())
+    problems.push_back("kinematic calibration: no head geometry to save");
   report["saved"] = problems.empty();
   report["problems"] = problems;
   ReplaceTextFile(*report_path, report.dump(2) + "\n", "calibration report");
@@ -432,6 +454,7 @@ int CalibrateCommand(const std::vector<std::string>& args) {
                  "have all five terms. For the engine, calibrate with --distortion k1.\n");
   WriteZoomCameraYaml(*out_camera, cameras["left"].zoom.model);
   if (out_right) WriteZoomCameraYaml(*out_right, cameras["right"].zoom.model);
+  if (out_head) WriteHeadGeometryYaml(*out_head, *head);
   if (ros_dir) {
     for (const auto& [name, c] : cameras)
       for (const auto& level : c.zoom.levels) {

@@ -307,6 +307,13 @@ void ParseBoard(Reader& r, CalibrationBoardSpec* b) {
     b->stations.push_back(st);
   });
   r.Fail(b->stations.empty(), "stations", "must hold at least one station");
+  if (r.Has("kinematic_stations")) {
+    const auto v = r.Numbers("kinematic_stations", 1, 16, 0, b->stations.size() - 1.0);
+    for (double x : v) {
+      r.Fail(x != std::floor(x), "kinematic_stations", "must hold station indices");
+      b->kinematic_stations.push_back(static_cast<int>(x));
+    }
+  }
 }
 
 }  // namespace

@@ -120,6 +120,9 @@ struct BoardStation {
 struct CalibrationBoardSpec {
   std::string board;                   // e.g. "charuco:12x9:0.03:0.022:4X4_100"
   std::vector<BoardStation> stations;  // at least one, t_s increasing
+  // The stations at which the operator holds the board still while the head moves through the
+  // kinematic calibration's joint states (indices into `stations`; empty: none).
+  std::vector<int> kinematic_stations;
 };
 
 // The simulated head's true camera, when it is not the default one (for calibration: the engine

@@ -1,7 +1,10 @@
 #include "core/sim/sim_calibration_capture.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "core/geometry/head_ik.h"
+#include "core/geometry/rotation.h"
 #include "core/sim/calibration_board.h"
 #include "core/util/check.h"
 
@@ -11,7 +14,8 @@ SimCalibrationCapture::SimCalibrationCapture(const World& world, const JointStat
     : world_(world),
       camera_(ScenarioCamera(world.GetScenario())),
       rig_(world, ScenarioKinematics(world.GetScenario()), camera_),
-      joints_(joints) {
+      joints_(joints),
+      first_joints_(joints) {
   THROW_CHECK_MSG(world.Board() != nullptr,
                   world.GetScenario().name << ": no calibration_board in the scenario");
 }
@@ -36,9 +40,28 @@ std::array<cv::Mat, 2> SimCalibrationCapture::Grab() {
 
 double SimCalibrationCapture::TrueBaselineM() const {
   const HeadKinematics& k = rig_.Kinematics();
-  return (k.WorldFromCamera(joints_, Eye::kLeft).translation() -
-          k.WorldFromCamera(joints_, Eye::kRight).translation())
+  return (k.WorldFromCamera(first_joints_, Eye::kLeft).translation() -
+          k.WorldFromCamera(first_joints_, Eye::kRight).translation())
       .norm();
+}
+
+std::optional<JointState> SimCalibrationCapture::MoveJoints(const JointState& target) {
+  joints_ = rig_.Kinematics().Clamp(target);
+  const double count = 2.0 * kPi / 4096.0;
+  JointState reading = joints_;
+  for (int j = 0; j < kNumJoints; ++j) {
+    double& v = reading[static_cast<Joint>(j)];
+    v = std::round(v / count) * count;
+  }
+  return reading;
+}
+
+std::optional<JointState> SimCalibrationCapture::HomeJoints(int station) const {
+  THROW_CHECK(station >= 0 && station < StationCount());
+  const BoardStation& s = world_.Board()->Spec().stations[station];
+  const IkResult ik = SolveFixationIk(rig_.Kinematics(), s.position_m);
+  if (!ik.ok()) return std::nullopt;
+  return ik.joints;
 }
 
 }  // namespace ag::sim

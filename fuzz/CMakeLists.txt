@@ -30,6 +30,7 @@ ag_add_fuzzer(fuzz_dynamixel SOURCES fuzz_dynamixel.cc DEPS ag_core_dynamixel)
 ag_add_fuzzer(fuzz_visca SOURCES fuzz_visca.cc DEPS ag_core_visca)
 ag_add_fuzzer(fuzz_head_yaml SOURCES fuzz_head_yaml.cc DEPS ag_core_pipeline)
 ag_add_fuzzer(fuzz_board_spec SOURCES fuzz_board_spec.cc DEPS ag_core_calibration)
+ag_add_fuzzer(fuzz_joint_readings SOURCES fuzz_joint_readings.cc DEPS ag_core_calibration)
 
 # All harnesses: cmake --build --preset fuzz --target ag_fuzzers (what scripts/fuzz builds).
 get_property(ag_fuzzers GLOBAL PROPERTY AG_FUZZERS)

@@ -16,6 +16,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
+#include "core/calibration/joint_readings.h"
 #include "core/calibration/procedure.h"
 #include "core/geometry/camera_io.h"
 #include "core/geometry/kinematics_io.h"
@@ -47,8 +48,13 @@ const char kCalibrateUsage[] =
     "  --min-views N          refuse a zoom with fewer usable views (default 8)\n"
     "  --out-camera FILE.yml  the left camera's model (ActiveGaze camera YAML)\n"
     "  --out-right-camera FILE.yml  the right camera's model\n"
-    "  --out-head FILE.yml    the head kinematics (with a --scenario whose board has\n"
-    "                         kinematic_stations: the head moves itself)\n"
+    "  --kinematics DIR       with --images/--right-images: views of a still board at known\n"
+    "                         joint angles, DIR/joints.csv naming DIR/left and DIR/right images\n"
+    "  --out-head FILE.yml    the head kinematics (needs --kinematics, or a --scenario whose\n"
+    "                         board has kinematic_stations: the head moves itself)\n"
+    "  --export-views DIR     with --scenario: also write every view taken, laid out for\n"
+    "                         --images DIR/left --right-images DIR/right --kinematics\n"
+    "                         DIR/kinematics\n"
     "  --ros-dir DIR          ROS camera_info YAML per camera and zoom\n"
     "  --report REPORT.json   what was measured (docs/calibration.md)\n";
 
@@ -145,7 +151,9 @@ calib::CameraViews LoadCameraViews(const std::vector<Level>& levels,
   }
   if (sweep) {
     std::optional<std::string> none;
-    for (const auto& file : Levels(*sweep, &none).front().files)
+    // Held in a local: a range-for over Levels(...).front().files would outlive the vector.
+    const std::vector<Level> sweep_levels = Levels(*sweep, &none);
+    for (const auto& file : sweep_levels.front().files)
       if (const auto d = detect(file)) views.sweep.push_back(*d);
   }
   return views;
@@ -177,7 +185,7 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       args,
       {"images", "right-images", "scenario", "seed", "board", "zooms", "distortion", "zoom-max",
        "max-rms-px", "min-views", "out-camera", "out-right-camera", "out-head", "ros-dir",
-       "report"},
+       "report", "kinematics", "export-views"},
       {"fix-aspect-ratio"});
   const auto images = cl.Value("images"), right_images = cl.Value("right-images");
   const auto scenario_path = cl.Value("scenario");
@@ -229,12 +237,22 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   if (out_right && !right_images && !scenario)
     throw std::invalid_argument("--out-right-camera needs --right-images");
   const auto out_head = cl.Value("out-head");
-  const bool kinematic = scenario && !scenario->calibration_board->kinematic_stations.empty();
+  const auto kinematics_dir = cl.Value("kinematics");
+  if (kinematics_dir && !right_images)
+    throw std::invalid_argument("--kinematics goes with --images and --right-images");
+  const bool kinematic = kinematics_dir.has_value() ||
+                         (scenario && !scenario->calibration_board->kinematic_stations.empty());
   if (out_head && !kinematic)
     throw std::invalid_argument(
-        "--out-head needs views taken at known joint angles: a --scenario whose "
-        "calibration_board has kinematic_stations (image folders with joint readings are not "
-        "supported yet)");
+        "--out-head needs views taken at known joint angles: --kinematics DIR, or a --scenario "
+        "whose calibration_board has kinematic_stations");
+  const auto export_dir = cl.Value("export-views");
+  if (export_dir && !scenario) throw std::invalid_argument("--export-views goes with --scenario");
+  if (export_dir && std::filesystem::exists(*export_dir) &&
+      !(std::filesystem::is_directory(*export_dir) &&
+        std::filesystem::is_empty(*export_dir)))
+    throw std::invalid_argument("--export-views " + *export_dir +
+                                ": give a new or empty folder (nothing is overwritten)");
   std::optional<std::string> left_sweep, right_sweep;
   std::vector<Level> left_levels, right_levels;
   std::vector<std::string> inputs;
@@ -256,6 +274,8 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   } else {
     inputs = {*scenario_path};
   }
+  if (kinematics_dir)
+    for (const auto& f : KinematicInputs(*kinematics_dir)) inputs.push_back(f);
   CheckOutputPath(*out_camera, "--out-camera", inputs);
   CheckOutputPath(*report_path, "--report", inputs);
   if (out_right) CheckOutputPath(*out_right, "--out-right-camera", inputs);
@@ -271,11 +291,43 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   std::map<std::string, calib::CameraViews> views;
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::SimCalibrationCapture> capture;
+  // --export-views: every frame the simulated head takes, in the folder layout --images,
+  // --right-images and --kinematics read.
+  std::vector<calib::JointReading> exported_joints;
+  calib::FrameSink sink;
+  if (export_dir) {
+    std::filesystem::create_directories(*export_dir);
+    sink = [&](const calib::CapturedFrame& f, const std::array<cv::Mat, 2>& frames) {
+      namespace fs = std::filesystem;
+      char folder[64], file[64];
+      if (f.kind == calib::CapturedFrame::Kind::kView) {
+        std::snprintf(folder, sizeof folder, "zoom_%g", f.zoom);
+        std::snprintf(file, sizeof file, "station%02d.png", f.station);
+      } else if (f.kind == calib::CapturedFrame::Kind::kSweep) {
+        std::snprintf(folder, sizeof folder, "zoom_sweep");
+        std::snprintf(file, sizeof file, "%02d.png", f.index);
+      } else {
+        std::snprintf(folder, sizeof folder, "kinematics");
+        std::snprintf(file, sizeof file, "s%02d_j%02d.png", f.station, f.index);
+        exported_joints.push_back({file, f.station, f.joints});
+      }
+      for (int side = 0; side < 2; ++side) {
+        const char* camera = side == 0 ? "left" : "right";
+        const fs::path dir = f.kind == calib::CapturedFrame::Kind::kKinematic
+                                 ? fs::path(*export_dir) / folder / camera
+                                 : fs::path(*export_dir) / camera / folder;
+        fs::create_directories(dir);
+        const std::string path = (dir / file).string();
+        if (!cv::imwrite(path, frames[side]))
+          throw std::runtime_error("--export-views: cannot write " + path);
+      }
+    };
+  }
   if (scenario) {
     world = std::make_unique<sim::World>(*scenario, FaceTexturePath());
     capture = std::make_unique<sim::SimCalibrationCapture>(
         *world, sim::InitialJoints(*world, sim::ScenarioKinematics(*scenario)));
-    calib::Captured captured = calib::CaptureViews(*capture, spec, plan);
+    calib::Captured captured = calib::CaptureViews(*capture, spec, plan, {}, sink);
     views["left"] = std::move(captured.left);
     views["right"] = std::move(captured.right);
     rejections = std::move(captured.rejected);
@@ -398,12 +450,23 @@ int CalibrateCommand(const std::vector<std::string>& args) {
                          " px is above --max-rms-px (are the left and right views paired?)");
   }
   std::optional<HeadGeometry> head;
-  if (kinematic && !(cameras.count("left") && cameras.count("right")))
+  if (kinematic && !(cameras.count("left") && cameras.count("right"))) {
     problems.push_back("kinematic calibration: needs both cameras calibrated");
-  else if (kinematic)
-    head = CalibrateKinematics(*capture, scenario->calibration_board->kinematic_stations, spec,
-                               {cameras["left"].zoom.model, cameras["right"].zoom.model},
-                               max_rms, &report, &problems);
+  } else if (kinematic) {
+    // At the widest zoom both models cover, with each camera's calibrated intrinsics there.
+    const ZoomCameraModel& l = cameras["left"].zoom.model;
+    const ZoomCameraModel& r = cameras["right"].zoom.model;
+    const double zoom = std::max(l.zoom_min, r.zoom_min);
+    const KinematicSet set =
+        capture ? CaptureKinematicSet(*capture, scenario->calibration_board->kinematic_stations,
+                                      spec, zoom, sink, &problems)
+                : LoadKinematicSet(*kinematics_dir, spec);
+    if (export_dir)
+      ReplaceTextFile((std::filesystem::path(*export_dir) / "kinematics" / "joints.csv").string(),
+                      calib::JointReadingsCsv(exported_joints), "joint readings");
+    head = FitKinematics(set, {l.AtZoom(zoom), r.AtZoom(zoom)}, zoom, max_rms, &report, &problems);
+    if (head && capture) ReportKinematicTruth(*head, capture->TrueGeometry(), &report);
+  }
   if (capture && !cameras.empty()) {
     // The simulator's truth: how far the calibration is from the camera that rendered the views.
     const ZoomCameraModel& truth = capture->TrueCamera();

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
+#include "core/calibration/joint_readings.h"
 #include "core/geometry/rotation.h"
+#include "core/util/bounded_text.h"
+#include "core/util/image_file.h"
 
 namespace ag::cli {
 namespace {
@@ -24,20 +29,35 @@ nlohmann::json GeometryJson(const HeadGeometry& g) {
             {"rotation_deg", Vec(g.right_camera_rotation, 180.0 / kPi)}}}};
 }
 
+// One station's stereo views, paired by index: every fifth pair is left out of the fit.
+void AddStation(int station, const std::vector<calib::KinematicView>& left,
+                const std::vector<calib::KinematicView>& right, KinematicSet* set) {
+  set->stations.push_back(station);
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    calib::KinematicView l = left[i], r = right[i];
+    l.station = r.station = station;
+    if (i % 5 == 2) {
+      set->check_left.push_back(std::move(l));
+      set->check_right.push_back(std::move(r));
+    } else {
+      set->fit.push_back(std::move(l));
+      set->fit.push_back(std::move(r));
+    }
+  }
+}
+
+std::vector<calib::JointReading> ReadJoints(const std::string& dir) {
+  const std::string csv = (std::filesystem::path(dir) / "joints.csv").string();
+  return calib::ParseJointReadings(ReadBoundedText(csv, "joint readings"), csv);
+}
+
 }  // namespace
 
-std::optional<HeadGeometry> CalibrateKinematics(sim::SimCalibrationCapture& capture,
-                                                const std::vector<int>& stations,
-                                                const calib::BoardSpec& spec,
-                                                const std::array<ZoomCameraModel, 2>& cameras,
-                                                double max_rms_px, nlohmann::json* report,
-                                                std::vector<std::string>* problems) {
-  const double zoom = std::max(cameras[0].zoom_min, cameras[1].zoom_min);
-  const std::array<CameraIntrinsics, 2> intrinsics = {cameras[0].AtZoom(zoom),
-                                                      cameras[1].AtZoom(zoom)};
-  // Every fifth joint state of each station is left out of the fit to check it.
-  std::vector<calib::KinematicView> fit, check_left, check_right;
-  nlohmann::json rejected = nlohmann::json::array();
+KinematicSet CaptureKinematicSet(sim::SimCalibrationCapture& capture,
+                                 const std::vector<int>& stations, const calib::BoardSpec& spec,
+                                 double zoom, const calib::FrameSink& sink,
+                                 std::vector<std::string>* problems) {
+  KinematicSet set;
   for (int station : stations) {
     const auto home = capture.HomeJoints(station);
     if (!home) {
@@ -46,43 +66,99 @@ std::optional<HeadGeometry> CalibrateKinematics(sim::SimCalibrationCapture& capt
       continue;
     }
     calib::KinematicCaptured c = calib::CaptureKinematicViews(
-        capture, spec, station, zoom, calib::KinematicJointPlan(*home));
+        capture, spec, station, zoom, calib::KinematicJointPlan(*home), {}, sink);
+    const std::string prefix = "station" + std::to_string(station) + "_";
     for (const auto& r : c.rejected)
-      rejected.push_back({{"camera", r.camera},
-                          {"view", "station" + std::to_string(station) + "_" + r.view},
-                          {"reason", r.reason}});
-    for (std::size_t i = 0; i < c.left.size(); ++i) {
-      for (auto* v : {&c.left[i], &c.right[i]}) {
-        v->station = station;
-        v->name = "station" + std::to_string(station) + "_" + v->name;
+      set.rejected.push_back({{"camera", r.camera}, {"view", prefix + r.view}, {"reason", r.reason}});
+    for (auto* views : {&c.left, &c.right})
+      for (auto& v : *views) v.name = prefix + v.name;
+    AddStation(station, c.left, c.right, &set);
+  }
+  return set;
+}
+
+std::vector<std::string> KinematicInputs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) throw std::invalid_argument("--kinematics " + dir + ": not a folder");
+  std::vector<std::string> files = {(fs::path(dir) / "joints.csv").string()};
+  for (const auto& r : ReadJoints(dir))
+    for (const char* side : {"left", "right"})
+      files.push_back((fs::path(dir) / side / r.image).string());
+  return files;
+}
+
+KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec) {
+  namespace fs = std::filesystem;
+  KinematicSet set;
+  std::map<int, std::array<std::vector<calib::KinematicView>, 2>> by_station;
+  cv::Size size;
+  for (const auto& reading : ReadJoints(dir)) {
+    std::array<calib::KinematicView, 2> pair;
+    bool both = true;
+    for (int side = 0; side < 2; ++side) {
+      const char* camera = side == 0 ? "left" : "right";
+      const std::string file = (fs::path(dir) / camera / reading.image).string();
+      std::string problem;
+      try {
+        const cv::Mat image = ReadImageFile(file, "calibration view", cv::IMREAD_GRAYSCALE);
+        if (size.area() == 0) size = image.size();
+        if (image.size() != size) {
+          problem = "another image size than the first view's";
+        } else {
+          const calib::BoardDetection d = calib::DetectBoard(image, spec);
+          if (!d.Found()) {
+            problem = d.problem;
+          } else {
+            pair[side].name = file;
+            pair[side].eye = side == 0 ? Eye::kLeft : Eye::kRight;
+            pair[side].joints = reading.joints;
+            pair[side].image_points = d.image_points;
+            pair[side].object_points = d.ObjectPoints(spec);
+          }
+        }
+      } catch (const std::exception& e) {
+        problem = e.what();
       }
-      if (i % 5 == 2) {
-        check_left.push_back(c.left[i]);
-        check_right.push_back(c.right[i]);
-      } else {
-        fit.push_back(c.left[i]);
-        fit.push_back(c.right[i]);
+      if (!problem.empty()) {
+        set.rejected.push_back({{"camera", camera}, {"view", file}, {"reason", problem}});
+        both = false;
       }
     }
+    if (!both) continue;
+    auto& lists = by_station[reading.station];
+    lists[0].push_back(std::move(pair[0]));
+    lists[1].push_back(std::move(pair[1]));
   }
+  for (const auto& [station, lists] : by_station) AddStation(station, lists[0], lists[1], &set);
+  return set;
+}
+
+std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
+                                          const std::array<CameraIntrinsics, 2>& intrinsics,
+                                          double zoom, double max_rms_px, nlohmann::json* report,
+                                          std::vector<std::string>* problems) {
   nlohmann::json& h = (*report)["hand_eye"];
-  h["stations"] = stations;
+  h["stations"] = set.stations;
   h["zoom"] = zoom;
-  h["views_rejected"] = rejected;
+  h["views_rejected"] = set.rejected;
   calib::HandEyeResult r;
   try {
-    r = calib::CalibrateHandEye(fit, intrinsics, HeadGeometry::Default());
+    r = calib::CalibrateHandEye(set.fit, intrinsics, HeadGeometry::Default());
   } catch (const std::exception& e) {
     problems->push_back(e.what());
     return std::nullopt;
   }
   nlohmann::json dropped = nlohmann::json::array();
-  for (const auto& [view, reason] : r.dropped) dropped.push_back({{"view", view}, {"reason", reason}});
-  const calib::KinematicValidation v =
-      calib::ValidateKinematics(check_left, check_right, intrinsics, r.geometry, r.base_from_board);
-  std::vector<calib::KinematicView> check = check_left;
-  check.insert(check.end(), check_right.begin(), check_right.end());
-  const double held_out = calib::KinematicRmsPx(check, intrinsics, r.geometry, r.base_from_board);
+  for (const auto& [view, reason] : r.dropped)
+    dropped.push_back({{"view", view}, {"reason", reason}});
+  const calib::KinematicValidation v = calib::ValidateKinematics(
+      set.check_left, set.check_right, intrinsics, r.geometry, r.base_from_board);
+  std::vector<calib::KinematicView> check = set.check_left;
+  check.insert(check.end(), set.check_right.begin(), set.check_right.end());
+  const double held_out =
+      check.empty() ? std::nan("")
+                    : calib::KinematicRmsPx(check, intrinsics, r.geometry, r.base_from_board);
+  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; };
   h["views_used"] = r.views_used.size();
   h["views_dropped"] = dropped;
   h["start_rms_px"] = r.start_rms_px;
@@ -91,10 +167,10 @@ std::optional<HeadGeometry> CalibrateKinematics(sim::SimCalibrationCapture& capt
   h["joint_correction_rms_deg"] = r.joint_correction_rms_deg;
   h["iterations"] = r.iterations;
   h["held_out"] = {{"views", check.size()},
-                   {"rms_px", held_out},
+                   {"rms_px", finite(held_out)},
                    {"pairs", v.pairs},
-                   {"epipolar_rms_px", v.epipolar_rms_px},
-                   {"triangulation_rms_m", v.triangulation_rms_m}};
+                   {"epipolar_rms_px", v.pairs ? finite(v.epipolar_rms_px) : nullptr},
+                   {"triangulation_rms_m", v.pairs ? finite(v.triangulation_rms_m) : nullptr}};
   h["geometry"] = GeometryJson(r.geometry);
   std::fprintf(stderr,
                "calibrate: kinematics: %zu views, RMS %.3f px (start %.3f), held out %.3f px, "
@@ -103,24 +179,29 @@ std::optional<HeadGeometry> CalibrateKinematics(sim::SimCalibrationCapture& capt
   if (r.rms_px > max_rms_px)
     problems->push_back("kinematic calibration RMS " + std::to_string(r.rms_px) +
                         " px is above --max-rms-px (did the head move while a view was taken?)");
-  if (!(held_out <= 2 * max_rms_px))
+  if (check.empty())
+    problems->push_back("kinematic calibration: no views left to check the fit with (at least "
+                        "three joint states per station are needed)");
+  else if (!(held_out <= 2 * max_rms_px))
     problems->push_back("kinematic calibration: views left out of the fit reproject at " +
                         std::to_string(held_out) +
                         " px: the joint states do not constrain the head (vary pan, tilt and "
                         "vergence more)");
-  // The simulator's truth.
-  const HeadGeometry& truth = capture.TrueGeometry();
+  return r.geometry;
+}
+
+void ReportKinematicTruth(const HeadGeometry& got, const HeadGeometry& truth,
+                          nlohmann::json* report) {
   double rot = 0, trans = 0;
   for (Eye eye : {Eye::kLeft, Eye::kRight}) {
-    const calib::MountError e = calib::CameraMountError(r.geometry, truth, eye);
+    const calib::MountError e = calib::CameraMountError(got, truth, eye);
     rot = std::max(rot, e.rotation_deg);
     trans = std::max(trans, e.translation_m);
   }
   (*report)["hand_eye_rotation_error_deg"] = rot;
   (*report)["hand_eye_translation_error_m"] = trans;
-  (*report)["hand_eye_baseline_error_m"] = std::abs(r.geometry.baseline_m - truth.baseline_m);
+  (*report)["hand_eye_baseline_error_m"] = std::abs(got.baseline_m - truth.baseline_m);
   (*report)["truth"]["head"] = GeometryJson(truth);
-  return r.geometry;
 }
 
 }  // namespace ag::cli

@@ -1,7 +1,8 @@
-// The kinematic part of `activegaze-cli calibrate --scenario`: the simulated head moves through
-// the kinematic joint plan at the scenario's kinematic stations, the hand-eye calibration fits the
-// head geometry, views left out check it, and the report gets `hand_eye` (and the errors against
-// the truth). Not thread-safe (drives the capture).
+// The kinematic part of `activegaze-cli calibrate`: views of a still board at known joint
+// readings, from the simulated head (which moves through the kinematic joint plan at the
+// scenario's kinematic stations) or from a folder (DIR/joints.csv with DIR/left and DIR/right,
+// core/calibration/joint_readings.h); the hand-eye fit; views left out of it to check it; the
+// report's `hand_eye` (and, on the simulator, the errors against the true head). Not thread-safe.
 #pragma once
 
 #include <array>
@@ -16,13 +17,35 @@
 
 namespace ag::cli {
 
-// Returns the calibrated geometry, or nullopt with the reason in `problems`. `cameras`: the left
-// and right calibrated camera models (the views are taken at their widest zoom).
-std::optional<HeadGeometry> CalibrateKinematics(sim::SimCalibrationCapture& capture,
-                                                const std::vector<int>& stations,
-                                                const calib::BoardSpec& spec,
-                                                const std::array<ZoomCameraModel, 2>& cameras,
-                                                double max_rms_px, nlohmann::json* report,
-                                                std::vector<std::string>* problems);
+// Views for the fit, and stereo pairs left out of it (every fifth joint state of each station).
+struct KinematicSet {
+  std::vector<calib::KinematicView> fit, check_left, check_right;
+  nlohmann::json rejected = nlohmann::json::array();
+  std::vector<int> stations;
+};
+
+// The simulated head at `zoom` through calib::KinematicJointPlan at each station; every frame goes
+// to `sink` too (when set).
+KinematicSet CaptureKinematicSet(sim::SimCalibrationCapture& capture,
+                                 const std::vector<int>& stations, const calib::BoardSpec& spec,
+                                 double zoom, const calib::FrameSink& sink,
+                                 std::vector<std::string>* problems);
+
+// The files a folder's kinematic views are read from (DIR/joints.csv and the images it names).
+// Throws std::invalid_argument on a malformed joints.csv.
+std::vector<std::string> KinematicInputs(const std::string& dir);
+// Reads and detects them; an unreadable image or a board not found costs that joint state only.
+KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec);
+
+// The hand-eye fit and its checks into report["hand_eye"]; nullopt with the reason in `problems`.
+std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
+                                          const std::array<CameraIntrinsics, 2>& intrinsics,
+                                          double zoom, double max_rms_px, nlohmann::json* report,
+                                          std::vector<std::string>* problems);
+
+// hand_eye_rotation_error_deg, hand_eye_translation_error_m, hand_eye_baseline_error_m and
+// truth.head.
+void ReportKinematicTruth(const HeadGeometry& got, const HeadGeometry& truth,
+                          nlohmann::json* report);
 
 }  // namespace ag::cli

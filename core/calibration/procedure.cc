@@ -130,7 +130,7 @@ bool CapturePlan::Check() const {
 }
 
 Captured CaptureViews(CalibrationCapture& capture, const BoardSpec& spec, const CapturePlan& plan,
-                      const DetectOptions& detect) {
+                      const DetectOptions& detect, const FrameSink& sink) {
   if (!plan.Check())
     throw std::invalid_argument("calibration: the zooms must be 1-100 and increase");
   Captured c;
@@ -159,6 +159,7 @@ Captured CaptureViews(CalibrationCapture& capture, const BoardSpec& spec, const 
       capture.SetZoom(plan.zooms[i]);
       const std::array<cv::Mat, 2> frames = capture.Grab();
       ++c.frames;
+      if (sink) sink({CapturedFrame::Kind::kView, station, plan.zooms[i], 0, {}}, frames);
       for (int side = 0; side < 2; ++side) {
         const char* camera = side == 0 ? "left" : "right";
         CameraViews& views = side == 0 ? c.left : c.right;
@@ -176,6 +177,7 @@ Captured CaptureViews(CalibrationCapture& capture, const BoardSpec& spec, const 
         capture.SetZoom(z);
         const std::array<cv::Mat, 2> frames = capture.Grab();
         ++c.frames;
+        if (sink) sink({CapturedFrame::Kind::kSweep, station, z, k, {}}, frames);
         for (int side = 0; side < 2; ++side) {
           const char* camera = side == 0 ? "left" : "right";
           CameraViews& views = side == 0 ? c.left : c.right;
@@ -285,7 +287,7 @@ std::vector<JointState> KinematicJointPlan(const JointState& home, double pan_st
 KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const BoardSpec& spec,
                                         int station, double zoom,
                                         const std::vector<JointState>& joints,
-                                        const DetectOptions& detect) {
+                                        const DetectOptions& detect, const FrameSink& sink) {
   if (station < 0 || station >= capture.StationCount())
     throw std::invalid_argument("kinematic calibration: no board station " +
                                 std::to_string(station));
@@ -297,6 +299,8 @@ KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const Board
     if (!reading)
       throw std::runtime_error("kinematic calibration: this capture cannot move the head");
     const std::array<cv::Mat, 2> frames = capture.Grab();
+    if (sink)
+      sink({CapturedFrame::Kind::kKinematic, station, zoom, static_cast<int>(i), *reading}, frames);
     const std::string suffix = "_joints" + std::to_string(i);
     std::array<BoardDetection, 2> d;
     bool both = true;

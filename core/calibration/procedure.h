@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,10 +66,20 @@ struct Captured {
   int frames = 0;
 };
 
+// Every stereo frame a capture function grabs, for whoever keeps them (calibrate --export-views).
+struct CapturedFrame {
+  enum class Kind { kView, kSweep, kKinematic } kind = Kind::kView;
+  int station = 0;
+  double zoom = 1.0;
+  int index = 0;      // the sweep's step, or the kinematic joint state's index
+  JointState joints;  // kKinematic: the encoders' reading
+};
+using FrameSink = std::function<void(const CapturedFrame&, const std::array<cv::Mat, 2>&)>;
+
 // Visits every station, takes a view at every zoom of the plan (and the sweep at its station),
 // detects the board in both images. Views without the board are listed in `rejected`.
 Captured CaptureViews(CalibrationCapture& capture, const BoardSpec& spec, const CapturePlan& plan,
-                      const DetectOptions& detect = {});
+                      const DetectOptions& detect = {}, const FrameSink& sink = {});
 
 struct CameraCalibrationResult {
   ZoomCalibration zoom;
@@ -105,7 +116,8 @@ struct KinematicCaptured {
 KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const BoardSpec& spec,
                                         int station, double zoom,
                                         const std::vector<JointState>& joints,
-                                        const DetectOptions& detect = {});
+                                        const DetectOptions& detect = {},
+                                        const FrameSink& sink = {});
 
 // Stereo pairs at the widest zoom: left and right views of the same station (or, without
 // stations, the same index).

@@ -60,6 +60,11 @@ class Engine {
   // Thread-safe; cannot be undone (the run stops part-way through a step).
   void InterruptStepped() { interrupted_ = true; }
 
+  // The camera model and head kinematics the engine estimates with (what the session believes,
+  // which with a calibration is not the simulator's truth). Fixed at construction; thread-safe.
+  const ZoomCameraModel& Camera() const { return camera_; }
+  const HeadKinematics& Kinematics() const { return kinematics_; }
+
   // Threaded real-time mode.
   void Start();
   void Stop();  // stops the workers, then the motors

@@ -12,7 +12,7 @@
 namespace ag {
 
 ReplaySession::ReplaySession(const std::string& dir, const std::string& face_photo_path,
-                             const EngineOptions& options)
+                             const EngineOptions& options, const EngineCalibration& calibration)
     : dir_(dir), options_(options), camera_(DefaultZoomCamera()) {
   const std::optional<RecordingManifest> manifest = ReadRecordingManifest(dir);
   const std::string scenario_path = dir + "/scenario.json";
@@ -33,11 +33,15 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     world_ = std::make_unique<sim::World>(scenario, face_photo_path);
     kinematics_ = sim::ScenarioKinematics(world_->GetScenario());
     camera_ = sim::ScenarioCamera(world_->GetScenario());
+    camera_name_ = kinematics_name_ = "scenario";
   } else {
     AG_LOG(WARNING) << dir << ": no scenario.json: the replay is not scored (no ground truth)";
     // A live session's recording carries the camera model it ran on.
     const std::string camera_path = dir + "/camera.yml";
-    if (std::filesystem::exists(camera_path)) camera_ = ReadZoomCameraYaml(camera_path);
+    if (std::filesystem::exists(camera_path)) {
+      camera_ = ReadZoomCameraYaml(camera_path);
+      camera_name_ = camera_path;
+    }
   }
   UseShippedSkinChart(&options_.behaviour, face_photo_path);  // attention as the run had it
   if (manifest) {
@@ -46,6 +50,12 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
         dir << ": recorded at " << manifest->image_width << "x" << manifest->image_height
             << ", but the camera model is " << camera_.width << "x" << camera_.height);
   }
+  // The recording's frames are of its own camera's size; the engine's camera must match it. The
+  // scoring needs no camera or head (Summarise works on the world and the engine's searches).
+  camera_ = calibration.CameraFor(camera_);
+  kinematics_ = calibration.KinematicsFor(kinematics_);
+  camera_name_ = calibration.CameraName(camera_name_);
+  kinematics_name_ = calibration.KinematicsName(kinematics_name_);
   source_ = std::make_unique<RecordingSource>(dir, cv::Size(camera_.width, camera_.height));
   gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
   // A recording started during a run (the GUI's Record) begins late: the replay starts there.
@@ -76,6 +86,8 @@ RunReport ReplaySession::Report() const {
   report.search = SearchMethodName(options_.behaviour.search);
   report.gaze_source = gaze_->Name();
   report.mode = "replay";
+  report.engine_camera = camera_name_;
+  report.engine_kinematics = kinematics_name_;
   report.cameras = "recording " + dir_;
   report.frames = engine_->Frames();
   report.sim_s = clock_.NowSeconds();

@@ -2,13 +2,16 @@
 // frames, joint states and gaze samples as recorded, each frame at its recorded time, the head
 // held (nothing moves on a replay). With the recording's scenario.json beside it, the scenario's
 // camera, kinematics and world give the geometry and the ground truth for scoring; without it (a
-// live session's recording) the default camera and kinematics, and the report is unscored.
+// live session's recording) the default kinematics and the recording's camera.yml (or the
+// default camera), and the report is unscored. A calibration (EngineCalibration) replaces either
+// for the engine.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "core/control/held_motor_driver.h"
+#include "core/pipeline/engine_calibration.h"
 #include "core/pipeline/gaze_source.h"
 #include "core/pipeline/report.h"
 #include "core/pipeline/session.h"
@@ -19,9 +22,11 @@ namespace ag {
 
 class ReplaySession : public Session {
  public:
-  // Throws CheckError (naming the file) on a missing or malformed recording.
+  // Throws CheckError (naming the file) on a missing or malformed recording, or a calibration
+  // camera whose resolution is not the recording's. `calibration` (`replay --camera/--kinematics`)
+  // replaces what the engine believes; the scoring keeps the scenario's truth.
   ReplaySession(const std::string& dir, const std::string& face_photo_path,
-                const EngineOptions& options);
+                const EngineOptions& options, const EngineCalibration& calibration = {});
   ~ReplaySession() override;
 
   // Replays to the last frame and returns the report (scored when the scenario is known).
@@ -44,8 +49,9 @@ class ReplaySession : public Session {
   std::string dir_;
   EngineOptions options_;
   std::unique_ptr<sim::World> world_;
-  HeadKinematics kinematics_;
+  HeadKinematics kinematics_;  // the engine's: the calibration's, else the recording's own
   ZoomCameraModel camera_;
+  std::string camera_name_ = "default", kinematics_name_ = "default";  // for the report
   double duration_s_ = 0.0;
   VirtualClock clock_;
   std::unique_ptr<RecordingSource> source_;

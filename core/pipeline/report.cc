@@ -73,6 +73,8 @@ std::string ReportToJson(const RunReport& r) {
   j["zoom_status"] = r.zoom_status;
   j["cameras"] = r.cameras;
   j["camera_status"] = r.camera_status;
+  j["engine_camera"] = r.engine_camera;
+  j["engine_kinematics"] = r.engine_kinematics;
   j["mode"] = r.mode;
   j["frames"] = r.frames;
   j["wall_s"] = r.wall_s;

@@ -34,6 +34,11 @@ struct RunReport {
   std::string cameras = "simulator";  // the cameras (a live session's devices or videos)
   // "ok", "ended: ..." (a video's end), "disconnected: ..." (a camera unplugged or failed)
   std::string camera_status = "ok";
+  // The camera model and head kinematics the engine ran on: the file's path, or "scenario" (the
+  // simulator's truth), "default" (a live session or a recording without one), "given" (set in
+  // code).
+  std::string engine_camera = "scenario";
+  std::string engine_kinematics = "scenario";
   std::uint64_t frames = 0;
   double wall_s = 0.0, sim_s = 0.0;
   std::vector<EngineEvent> events;

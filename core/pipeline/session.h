@@ -56,6 +56,8 @@ class Session {
   // Stepped sessions whose frames come at their own times (a recording of a live session): when
   // the next frame comes, or the run's end after the last; nullopt: every 1 / FrameRateHz().
   virtual std::optional<double> NextFrameTime() const { return std::nullopt; }
+  // The head kinematics and camera model the engine works with (a calibration's when one is
+  // given; a simulated session's truth may differ: SimSession::TrueKinematics()).
   virtual const HeadKinematics& Kinematics() const = 0;
   virtual const ZoomCameraModel& Camera() const = 0;
   // The joints the head homes to (the run's initial pose).

@@ -14,7 +14,19 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     : world_(std::move(scenario), face_photo_path),
       options_(options),
       kinematics_(sim::ScenarioKinematics(world_.GetScenario())),
-      camera_(sim::ScenarioCamera(world_.GetScenario())) {
+      camera_(sim::ScenarioCamera(world_.GetScenario())),
+      engine_kinematics_(options.calibration.KinematicsFor(kinematics_)),
+      engine_camera_(options.calibration.CameraFor(camera_)) {
+  // Who gets the truth (kinematics_, camera_) and who the engine's belief (engine_kinematics_,
+  // engine_camera_, which differ only with a calibration):
+  //  - truth: the initial joints (where the scenario puts the head), the simulated motors and the
+  //    Dynamixel head (the physical joints and their limits), the zoom drivers (the lens's
+  //    range), the camera source (the simulator renders what the real head would see), the
+  //    attention and face scoring (ground truth), the simulated gaze sensor (it measures the
+  //    person, not the head).
+  //  - belief: the Engine (its behaviour, IK, triangulation, searches and safety limits), the
+  //    vision gaze source (face tracker and eye gaze), and Kinematics() / Camera() (the GUI's
+  //    drawing of estimates).
   UseShippedSkinChart(&options_.engine.behaviour, face_photo_path);
   if (options_.realtime) {
     clock_ = std::make_unique<RealTimeClock>();
@@ -61,7 +73,8 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     if (options_.engine.behaviour.face_zoom_eye_px <= 0)
       options_.engine.behaviour.face_zoom_eye_px = 60.0;
     faces_ = std::make_unique<FaceAccumulator>(world_);
-    auto vision = std::make_unique<VisionGazeSource>(kinematics_, camera_, options_.vision);
+    auto vision =
+        std::make_unique<VisionGazeSource>(engine_kinematics_, engine_camera_, options_.vision);
     vision->SetObserver([this](const FaceObservation& o) {
       std::lock_guard<std::mutex> lock(attention_mutex_);
       faces_->Add(o);
@@ -71,8 +84,8 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     gaze_ = std::make_unique<SimulatedGazeSource>(world_);
   }
   attention_ = std::make_unique<AttentionAccumulator>(world_, kinematics_, camera_);
-  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_, gaze_.get(),
-                                     clock_.get(), options_.engine);
+  engine_ = std::make_unique<Engine>(engine_kinematics_, engine_camera_, source_.get(), motors_,
+                                     gaze_.get(), clock_.get(), options_.engine);
   engine_->SetZoomDriver(zoom_);
   engine_->SetSnapshotObserver([this](const Snapshot& s) {
     if (auto a = AttentionSampleOf(s)) {
@@ -144,6 +157,8 @@ RunReport SimSession::Report() const {
   report.search = SearchMethodName(options_.engine.behaviour.search);
   report.gaze_source = gaze_->Name();
   report.mode = options_.realtime ? "realtime" : "stepped";
+  report.engine_camera = options_.calibration.CameraName("scenario");
+  report.engine_kinematics = options_.calibration.KinematicsName("scenario");
   report.frames = engine_->Frames();
   report.events = engine_->Events();
   report.watchdog_holds = 0;

@@ -10,6 +10,7 @@
 
 #include "core/control/simulated_motor_driver.h"
 #include "core/pipeline/attention_report.h"
+#include "core/pipeline/engine_calibration.h"
 #include "core/pipeline/dynamixel_head.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/face_report.h"
@@ -37,6 +38,10 @@ struct SimRunOptions {
   DynamixelHeadOptions dynamixel;  // the servos' directions, offsets, limits (a head file)
   // The zoom: simulated, or a VISCA camera (needs `realtime`; "emulated": the FCB emulator).
   ZoomSpec zoom;
+  // What the engine believes (`run --camera/--kinematics`, a head file's calibration): empty, the
+  // scenario's true camera and head. The simulator, the motors and the scoring keep the truth.
+  // The camera's resolution must be the scenario's.
+  EngineCalibration calibration;
 };
 
 class SimSession : public Session {
@@ -60,8 +65,13 @@ class SimSession : public Session {
   double NowSeconds() const override { return clock_->NowSeconds(); }
   double DurationSeconds() const override;
   double FrameRateHz() const override;
-  const HeadKinematics& Kinematics() const override { return kinematics_; }
-  const ZoomCameraModel& Camera() const override { return camera_; }
+  // What the engine works with (the GUI draws the engine's estimates with these): the
+  // calibration's camera and head when SimRunOptions::calibration gives them, else the truth.
+  const HeadKinematics& Kinematics() const override { return engine_kinematics_; }
+  const ZoomCameraModel& Camera() const override { return engine_camera_; }
+  // The scenario's true head and camera: what the simulator renders with and the scoring uses.
+  const HeadKinematics& TrueKinematics() const { return kinematics_; }
+  const ZoomCameraModel& TrueCamera() const { return camera_; }
   JointState HomeJoints() const override { return initial_; }
   const sim::World* GroundTruth() const override { return &world_; }
 
@@ -77,8 +87,10 @@ class SimSession : public Session {
  private:
   sim::World world_;
   SimRunOptions options_;
-  HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  HeadKinematics kinematics_;  // the truth
+  ZoomCameraModel camera_;     // the truth
+  HeadKinematics engine_kinematics_;
+  ZoomCameraModel engine_camera_;
   JointState initial_;
   double wall_s_ = 0.0;
   std::unique_ptr<Clock> clock_;

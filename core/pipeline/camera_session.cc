@@ -1,14 +1,20 @@
 #include "core/pipeline/camera_session.h"
 
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/util/check.h"
 
 namespace ag {
 
 CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& calibration_path,
-                             const EngineOptions& options, const LiveDevices& devices)
-    : camera_(calibration_path.empty() ? DefaultZoomCamera()
+                             const EngineOptions& options, const LiveDevices& devices,
+                             const std::string& kinematics_path)
+    : kinematics_(kinematics_path.empty() ? HeadGeometry::Default()
+                                          : ReadHeadGeometryYaml(kinematics_path)),
+      camera_(calibration_path.empty() ? DefaultZoomCamera()
                                        : ReadZoomCameraYaml(calibration_path)),
+      camera_path_(calibration_path),
+      kinematics_path_(kinematics_path),
       devices_(devices) {
   THROW_CHECK_MSG(devices.gaze_source == "vision" || devices.gaze_source == "none",
                   "gaze source must be 'vision' or 'none', got '" << devices.gaze_source << "'");
@@ -57,6 +63,8 @@ RunReport CameraSession::Report() const {
   report.search = SearchMethodName(engine_->Options().behaviour.search);
   report.gaze_source = gaze_->Name();
   report.mode = "live";
+  report.engine_camera = camera_path_.empty() ? "default" : camera_path_;
+  report.engine_kinematics = kinematics_path_.empty() ? "default" : kinematics_path_;
   report.frames = engine_->Frames();
   report.sim_s = clock_.NowSeconds();
   report.wall_s = clock_.NowSeconds();

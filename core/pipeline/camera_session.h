@@ -41,9 +41,12 @@ class CameraSession : public Session {
  public:
   // Throws CheckError naming the device or file that cannot be opened, or the calibration file;
   // std::runtime_error / LinkError naming the servo or camera port that does not answer.
-  // `calibration_path` empty: the default camera model.
+  // `calibration_path` empty: the default camera model. `kinematics_path` (a head kinematics
+  // file, docs/file_formats.md) empty: the default head geometry; the motors' configured limits
+  // (LiveDevices::dynamixel) narrow its joint limits and must lie within them.
   CameraSession(const OpenCvStereoSpec& spec, const std::string& calibration_path,
-                const EngineOptions& options, const LiveDevices& devices = {});
+                const EngineOptions& options, const LiveDevices& devices = {},
+                const std::string& kinematics_path = "");
   ~CameraSession() override;
 
   Engine& GetEngine() override { return *engine_; }
@@ -66,6 +69,7 @@ class CameraSession : public Session {
  private:
   HeadKinematics kinematics_;
   ZoomCameraModel camera_;
+  std::string camera_path_, kinematics_path_;  // "" for the defaults
   RealTimeClock clock_;
   LiveDevices devices_;
   HeldMotorDriver held_;

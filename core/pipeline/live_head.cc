@@ -1,8 +1,11 @@
 #include "core/pipeline/live_head.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/geometry/kinematics_io.h"
 
 namespace ag {
 namespace {
@@ -31,14 +34,24 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
   if (!head.left || !head.right)
     throw std::invalid_argument(head_path +
                                 ": a live session needs cameras.left and cameras.right");
-  // No file format for a calibrated head geometry exists yet (the kinematic calibration will
-  // define and write it): running on the default kinematics while the file names another would
-  // aim every fixation wrong without a word.
-  if (!head.kinematics_calibration.empty())
-    throw std::invalid_argument(
-        head_path + ": field 'calibration.kinematics' (" + head.kinematics_calibration +
-        ") cannot be applied yet: no kinematic calibration format exists. Remove the field to "
-        "run on the default head kinematics");
+  // The calibrated head geometry: read now, so that a bad file stops the session before any device
+  // opens. The head file's motor limits narrow its joint limits (the Dynamixel driver keeps the
+  // overlap), as they narrow the default geometry's.
+  if (!head.kinematics_calibration.empty()) {
+    plan.kinematics = ReadHeadGeometryYaml(head.kinematics_calibration);
+    const char* names[kNumJoints] = {"pan", "tilt", "left_vergence", "right_vergence"};
+    for (int i = 0; i < kNumJoints; ++i) {
+      const auto& narrow = head.dynamixel.limits[i];
+      const JointLimit& lim = plan.kinematics->limits[i];
+      if (head.motors.driver == "dynamixel" && narrow &&
+          !(std::max(narrow->min_rad, lim.min_rad) < std::min(narrow->max_rad, lim.max_rad)))
+        throw std::invalid_argument(
+            head_path + ": field 'motors." + names[i] + "': the limits [" +
+            Number(narrow->min_rad * 180 / M_PI) + ", " + Number(narrow->max_rad * 180 / M_PI) +
+            "] deg do not overlap the joint limits [" + Number(lim.min_rad * 180 / M_PI) + ", " +
+            Number(lim.max_rad * 180 / M_PI) + "] deg of " + head.kinematics_calibration);
+    }
+  }
   OpenCvStereoSpec& spec = plan.cameras;
   if (DeviceIndex(head.left->device) && DeviceIndex(head.right->device)) {
     spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;
@@ -84,7 +97,7 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
 std::unique_ptr<CameraSession> OpenLiveHead(const LiveHeadPlan& plan,
                                             const EngineOptions& options) {
   return std::make_unique<CameraSession>(plan.cameras, plan.head.camera_calibration, options,
-                                         plan.devices);
+                                         plan.devices, plan.head.kinematics_calibration);
 }
 
 }  // namespace ag

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/geometry/head_kinematics.h"
 #include "core/pipeline/camera_session.h"
 #include "core/pipeline/head_config.h"
 
@@ -18,10 +20,13 @@ struct LiveHeadPlan {
   OpenCvStereoSpec cameras;
   LiveDevices devices;
   std::vector<std::string> inputs;  // the head file and every file it names
+  // calibration.kinematics, read (ReadHeadGeometryYaml); nullopt: the default head geometry.
+  std::optional<HeadGeometry> kinematics;
 };
 
-// Reads the head file; throws CheckError naming the file and field, or std::invalid_argument when
-// it has no cameras (a live session needs cameras.left and cameras.right).
+// Reads the head file and its calibration.kinematics; throws CheckError naming the file and
+// field, or std::invalid_argument when it has no cameras (a live session needs cameras.left and
+// cameras.right) or when a joint's motor limits do not overlap the kinematics' limits.
 LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_source = "vision");
 
 // Opens the plan's devices and cameras (throws naming the device that does not answer).

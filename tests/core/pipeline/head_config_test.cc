@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/geometry/kinematics_io.h"
 #include "core/pipeline/live_head.h"
 #include "core/util/check.h"
 
 namespace ag {
 namespace {
+
+double DegToRadForTest(double deg) { return deg * M_PI / 180.0; }
 
 const std::string kExample = std::string(AG_RESOURCE_DIR) + "/heads/example_head.yml";
 
@@ -212,12 +215,40 @@ TEST(LiveHeadPlan, DeviceIndicesAndTheStereoPairsOneRateAndLatency) {
       << error(late);
   EXPECT_NE(error(kExample + ".missing").find("missing"), std::string::npos);
   EXPECT_THROW(PlanLiveHead(kExample, "simulated"), std::invalid_argument);
-  // A kinematics file cannot be applied yet: refused by name, never silently ignored.
-  const std::string kinematics = WriteHead(
-      "kinematics.yml",
-      Replaced(text, "calibration:\n", "calibration:\n  kinematics: \"head_geometry.yml\"\n"));
-  EXPECT_NE(error(kinematics).find("'calibration.kinematics'"), std::string::npos)
+  // calibration.kinematics: the head kinematics file is read into the plan (before any device
+  // opens), relative to the head file.
+  const std::string with_kinematics =
+      Replaced(text, "calibration:\n", "calibration:\n  kinematics: \"head_geometry.yml\"\n");
+  const std::string kinematics = WriteHead("kinematics.yml", with_kinematics);
+  const std::string geometry_path =
+      (std::filesystem::path(kinematics).parent_path() / "head_geometry.yml").string();
+  HeadGeometry g = HeadGeometry::Default();
+  g.baseline_m = 0.287;
+  g.right_camera_rotation = {0.0, 0.0, 0.02};
+  WriteHeadGeometryYaml(geometry_path, g);
+  const LiveHeadPlan calibrated = PlanLiveHead(kinematics);
+  ASSERT_TRUE(calibrated.kinematics.has_value());
+  EXPECT_EQ(calibrated.kinematics->baseline_m, 0.287);
+  EXPECT_NEAR(calibrated.kinematics->right_camera_rotation.z(), 0.02, 1e-15);
+  EXPECT_EQ(calibrated.inputs.back(), geometry_path);
+  EXPECT_FALSE(plan.kinematics.has_value());  // none named: the default geometry
+  // A malformed one stops the plan, naming the kinematics file and its field.
+  {
+    std::ofstream(geometry_path) << "%YAML:1.0\n---\nmodel: activegaze_head_kinematics\n"
+                                    "baseline_m: 7\n";
+  }
+  EXPECT_NE(error(kinematics).find(geometry_path + ": field 'baseline_m'"), std::string::npos)
       << error(kinematics);
+  std::filesystem::remove(geometry_path);
+  EXPECT_NE(error(kinematics).find("head_geometry.yml"), std::string::npos) << error(kinematics);
+  // The head file's motor limits narrow the kinematics' joint limits; limits that do not overlap
+  // them at all are refused by name (pan: -80 to 80 deg in the example).
+  g.limits[0] = {DegToRadForTest(85.0), DegToRadForTest(120.0)};
+  WriteHeadGeometryYaml(geometry_path, g);
+  EXPECT_NE(error(kinematics).find("field 'motors.pan': the limits [-80, 80] deg do not overlap"),
+            std::string::npos)
+      << error(kinematics);
+  std::filesystem::remove(geometry_path);
 }
 
 }  // namespace

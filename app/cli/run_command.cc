@@ -1,5 +1,5 @@
 // `activegaze-cli run --scenario FILE [--search stepping|fast] [--gaze-source simulated|vision]
-//  [--seed N] [--realtime]
+//  [--seed N] [--realtime] [--camera CAMERA.yml] [--kinematics HEAD_KINEMATICS.yml]
 //  [--record DIR | --telemetry OUT.csv] --report OUT.json`: runs a scenario to its end through the
 //  engine (stepped on a
 // virtual clock by default, or threaded in real time) and writes the JSON report (docs/report.md).
@@ -14,6 +14,7 @@
 #include "core/pipeline/engine_parameters.h"
 #include "core/pipeline/head_config.h"
 #include "core/pipeline/sim_session.h"
+#include "core/sim/stereo_rig.h"
 #include "core/util/bounded_text.h"
 #include "core/util/file_io.h"
 #include "core/util/strict_number.h"
@@ -36,7 +37,12 @@ const char kRunUsage[] =
     "  --zoom SPEC            simulated (default), visca:emulated or visca:PORT[,baud=N]\n"
     "                         (needs --realtime): the zoom through the VISCA driver\n"
     "  --head HEAD.yml        the motors and zoom of a head file (docs/devices.md; its\n"
-    "                         cameras are not used: the simulator renders)\n"
+    "                         cameras are not used: the simulator renders), and its\n"
+    "                         calibration.camera and calibration.kinematics for the engine\n"
+    "  --camera CAMERA.yml    the engine's camera model (docs/file_formats.md; the\n"
+    "                         scenario's resolution); the simulator renders with the truth\n"
+    "  --kinematics HEAD_KINEMATICS.yml  the engine's head geometry (docs/file_formats.md);\n"
+    "                         the simulator, the motors and the scoring keep the truth\n"
     "  --record DIR           write frames (PNG), telemetry.csv and events.json (a folder\n"
     "                         that holds a recording is refused unless --overwrite)\n"
     "  --overwrite            replace the recording in --record DIR\n"
@@ -67,7 +73,7 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
 int RunCommand(const std::vector<std::string>& args) {
   const CommandLine cl(
       args, {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry", "report",
-             "motors", "zoom", "head"},
+             "motors", "zoom", "head", "camera", "kinematics"},
       {"realtime", "overwrite"});
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
@@ -86,15 +92,6 @@ int RunCommand(const std::vector<std::string>& args) {
       throw std::invalid_argument("--seed must be a whole number from 0 to 4294967295");
     scenario.seed = static_cast<unsigned>(seed);
   }
-  std::unique_ptr<RecordingWriter> recorder;
-  if (const auto dir = cl.Value("record")) {
-    recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
-    // The scenario goes with the recording, with its fingerprint and the seed the run used, so a
-    // replay is scored against the same truth.
-    recorder->WriteScenario(scenario_text, scenario.seed, scenario.width, scenario.height);
-  } else if (const auto csv = cl.Value("telemetry")) {
-    recorder = RecordingWriter::TelemetryOnly(*csv);
-  }
   SimRunOptions options;
   const std::string search = cl.Value("search").value_or("fast");
   if (search != "fast" && search != "stepping")
@@ -106,10 +103,12 @@ int RunCommand(const std::vector<std::string>& args) {
   if (options.gaze_source != "simulated" && options.gaze_source != "vision")
     throw std::invalid_argument("--gaze-source must be simulated or vision");
   if (const auto set = cl.Value("set")) ApplyParameterSettings(*set, &options.engine);
+  std::optional<HeadConfig> head_config;
   if (const auto head = cl.Value("head")) {
     if (cl.Has("motors") || cl.Has("zoom"))
       throw std::invalid_argument("--head gives the motors and zoom; not with --motors or --zoom");
-    const HeadConfig config = LoadHeadConfig(*head);
+    head_config = LoadHeadConfig(*head);
+    const HeadConfig& config = *head_config;
     std::vector<std::string> inputs = {*scenario_path, *head};
     for (const auto* c : {&config.left, &config.right})
       if (*c) inputs.push_back((*c)->device);
@@ -136,7 +135,31 @@ int RunCommand(const std::vector<std::string>& args) {
       throw std::invalid_argument("--motors " + *motors +
                                   " drives a device in real time: add --realtime");
   }
+  // What the engine believes: the head file's calibration, overridden by --camera/--kinematics.
+  // Read (and the camera's resolution checked) before anything is written.
+  std::string camera_path = head_config ? head_config->camera_calibration : "";
+  std::string kinematics_path = head_config ? head_config->kinematics_calibration : "";
+  if (const auto c = cl.Value("camera")) camera_path = *c;
+  if (const auto k = cl.Value("kinematics")) kinematics_path = *k;
+  if (cl.Has("camera") || cl.Has("kinematics")) {
+    std::vector<std::string> inputs = {*scenario_path};
+    for (const std::string& p : {camera_path, kinematics_path})
+      if (!p.empty()) inputs.push_back(p);
+    CheckOutputPath(*report_path, "--report", inputs);
+    if (const auto csv = cl.Value("telemetry")) CheckOutputPath(*csv, "--telemetry", inputs);
+  }
+  options.calibration = EngineCalibration::Load(camera_path, kinematics_path);
+  options.calibration.CameraFor(sim::ScenarioCamera(scenario));
   SimSession session(scenario, FaceTexturePath(), options);
+  std::unique_ptr<RecordingWriter> recorder;
+  if (const auto dir = cl.Value("record")) {
+    recorder = std::make_unique<RecordingWriter>(*dir, cl.Has("overwrite"));
+    // The scenario goes with the recording, with its fingerprint and the seed the run used, so a
+    // replay is scored against the same truth.
+    recorder->WriteScenario(scenario_text, scenario.seed, scenario.width, scenario.height);
+  } else if (const auto csv = cl.Value("telemetry")) {
+    recorder = RecordingWriter::TelemetryOnly(*csv);
+  }
   if (recorder) session.GetEngine().SetRecorder(recorder.get());
   const RunReport report = session.Run();
   const std::string json = ReportToJson(report) + "\n";

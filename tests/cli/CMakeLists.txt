@@ -20,3 +20,6 @@ add_test(NAME cli/calibrate_test
 add_test(NAME cli/calibrate_scenario_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_scenario_test.sh
                  $<TARGET_FILE:activegaze-cli> ${AG_RESOURCE_DIR})
+add_test(NAME cli/engine_calibration_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine_calibration_test.sh
+                 $<TARGET_FILE:activegaze-cli> ${AG_RESOURCE_DIR})

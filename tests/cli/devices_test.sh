@@ -50,14 +50,19 @@ grep -q '"motor_status": "ok"' "$tmp/r.json" || fail "motors not ok"
 grep -q '"zoom_status": "ok"' "$tmp/r.json" || fail "zoom not ok"
 grep -q '"success_rate": 1.0' "$tmp/r.json" || fail "the cup was not found through the devices"
 
-# The shipped example head file, its ports pointed at these emulators: a short run through it.
-sed -e "s|/tmp/ttyDXL|$tmp/dxl|; s|/tmp/ttyVISCA|$tmp/visca|" "$resources/heads/example_head.yml" \
-  > "$tmp/head.yml"
+# The shipped example head file, its ports pointed at these emulators and its camera calibration
+# at the shipped file (the copy is elsewhere): a short run through it. The engine runs on the head
+# file's calibration.camera.
+sed -e "s|/tmp/ttyDXL|$tmp/dxl|; s|/tmp/ttyVISCA|$tmp/visca|" \
+    -e "s|\"../cameras/default_320x240.yml\"|\"$resources/cameras/default_320x240.yml\"|" \
+    "$resources/heads/example_head.yml" > "$tmp/head.yml"
 grep -q "$tmp/dxl" "$tmp/head.yml" || fail "could not point the head file at the emulator"
 "$cli" run --scenario "$(short 3.0)" --realtime --head "$tmp/head.yml" --report "$tmp/h.json" \
   2> "$tmp/head-run.log" || fail "the run with --head failed"
 grep -q "\"motors\": \"dynamixel:$tmp/dxl\"" "$tmp/h.json" || fail "--head did not take the motors"
 grep -q "\"zoom\": \"visca:$tmp/visca\"" "$tmp/h.json" || fail "--head did not take the zoom"
+grep -q "\"engine_camera\": \"$resources/cameras/default_320x240.yml\"" "$tmp/h.json" \
+  || fail "--head did not give the engine its calibration.camera"
 expect_error "add --realtime" "$cli" run --scenario "$(short 1.0)" --head "$tmp/head.yml" \
   --report "$tmp/x.json"
 sed -e 's/id: 2,/id: 1,/' "$tmp/head.yml" > "$tmp/bad-head.yml"
@@ -70,7 +75,6 @@ expect_error "bad-head.yml: field 'motors': the four servo IDs must be different
 video="$(cd "$resources/.." && pwd)/tests/data/video/vtest_384x288.avi"
 [ -f "$video" ] || fail "no test video at $video"
 sed -e "s|\"/dev/video0\"|\"$video\"|; s|\"/dev/video1\"|\"$video\"|" \
-    -e "s|\"../cameras/default_320x240.yml\"|\"$resources/cameras/default_320x240.yml\"|" \
     "$tmp/head.yml" > "$tmp/live-head.yml"
 "$cli" live --head "$tmp/live-head.yml" --duration 4 --record "$tmp/live-rec" \
   --report "$tmp/live.json" 2> "$tmp/live.log" || fail "the live session failed: $(tail -5 "$tmp/live.log")"
@@ -78,6 +82,7 @@ grep -q '"mode": "live"' "$tmp/live.json" || fail "not a live report"
 grep -q '"motor_status": "ok"' "$tmp/live.json" || fail "live: motors not ok"
 grep -q '"zoom_status": "ok"' "$tmp/live.json" || fail "live: zoom not ok"
 grep -q '"scored": false' "$tmp/live.json" || fail "a live report must be unscored"
+grep -q '"engine_kinematics": "default"' "$tmp/live.json" || fail "live: engine_kinematics not default"
 frames=$(grep -o '"frames": [0-9]*' "$tmp/live.json" | grep -o '[0-9]*$')
 [ "$frames" -gt 0 ] || fail "live: no frames"
 [ "$(wc -l < "$tmp/live-rec/telemetry.csv")" -gt "$frames" ] || fail "live: the recording lacks rows"
@@ -102,6 +107,34 @@ last_t=$(tail -1 "$tmp/live-rec/telemetry.csv" | cut -d, -f2)
 sim_s=$(grep -o '"sim_s": [0-9.e+-]*' "$tmp/live-replay.json" | grep -o '[0-9.e+-]*$')
 awk -v s="$sim_s" -v t="$last_t" 'BEGIN { exit !(s > t) }' \
   || fail "the replay ended at $sim_s s, the last frame was recorded at $last_t s"
+# calibration.kinematics: the live head runs on the head kinematics file it names (read before any
+# device opens; a malformed one stops the session naming the file and the field).
+cat > "$tmp/live_kinematics.yml" <<'YAML'
+%YAML:1.0
+---
+model: activegaze_head_kinematics
+baseline_m: 0.295
+tilt_above_pan_m: 0.1
+vergence_forward_m: 0.0
+left_camera:
+   offset_m: [ 0., 0., 0.03 ]
+   rotation_deg: [ 0., 0., 0.3 ]
+right_camera:
+   offset_m: [ 0., 0., 0.03 ]
+   rotation_deg: [ 0., 0., 0. ]
+YAML
+sed -e 's|^calibration:|calibration:\n  kinematics: "live_kinematics.yml"|' "$tmp/live-head.yml" \
+  > "$tmp/kin-head.yml"
+grep -q 'kinematics: "live_kinematics.yml"' "$tmp/kin-head.yml" || fail "could not add calibration.kinematics"
+"$cli" live --head "$tmp/kin-head.yml" --duration 1 --report "$tmp/kin-live.json" 2> "$tmp/kin-live.log" \
+  || fail "the live session on calibration.kinematics failed: $(tail -5 "$tmp/kin-live.log")"
+grep -q "\"engine_kinematics\": \"$tmp/live_kinematics.yml\"" "$tmp/kin-live.json" \
+  || fail "live: calibration.kinematics not applied"
+sed -e 's/baseline_m: 0.295/baseline_m: 9/' "$tmp/live_kinematics.yml" > "$tmp/bad_kinematics.yml"
+sed -e 's/live_kinematics.yml/bad_kinematics.yml/' "$tmp/kin-head.yml" > "$tmp/badkin-head.yml"
+expect_error "$tmp/bad_kinematics.yml: field 'baseline_m'" "$cli" live --head "$tmp/badkin-head.yml" \
+  --duration 1 --report "$tmp/x.json"
+[ ! -e "$tmp/x.json" ] || fail "a report was written for a malformed calibration.kinematics"
 sed -e '/^cameras:/,/^  right:/d' "$tmp/head.yml" > "$tmp/nocam-head.yml"
 expect_error "needs cameras.left and cameras.right" "$cli" live --head "$tmp/nocam-head.yml" \
   --duration 1 --report "$tmp/x.json"

@@ -173,7 +173,16 @@ std::string HeadGeometryToYamlString(const HeadGeometry& geometry) {
   THROW_CHECK_MSG(geometry.Check(), "refusing to write an invalid head geometry");
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   WriteGeometry(fs, geometry);
-  return fs.releaseAndGetString();
+  std::string text = fs.releaseAndGetString();
+  // Check() allows what no real head has (a 3 m baseline): a saved file must read back, so the
+  // reader's ranges hold for writing too.
+  try {
+    HeadGeometryFromYamlString(text, "the head geometry to write");
+  } catch (const CheckError& e) {
+    THROW_CHECK_MSG(false,
+                    "refusing to write a head geometry that would not read back: " << e.what());
+  }
+  return text;
 }
 
 void WriteHeadGeometryYaml(const std::string& path, const HeadGeometry& geometry) {

@@ -234,6 +234,12 @@ TEST(KinematicsIoTest, AFailedWriteKeepsTheSavedFile) {
   HeadGeometry bad = HeadGeometry::Default();
   bad.baseline_m = -1.0;
   EXPECT_THROW(WriteHeadGeometryYaml(path, bad), CheckError);
+  // Within Check() but outside the file's ranges: refused too, never a file that cannot be read.
+  HeadGeometry wide = HeadGeometry::Default();
+  wide.baseline_m = 3.0;
+  const std::string error = ErrorOf([&] { WriteHeadGeometryYaml(path, wide); });
+  EXPECT_NE(error.find("would not read back"), std::string::npos) << error;
+  EXPECT_NE(error.find("'baseline_m'"), std::string::npos) << error;
   EXPECT_EQ(ReadHeadGeometryYaml(path).baseline_m, HeadGeometry::Default().baseline_m);
   std::remove(path.c_str());
 }

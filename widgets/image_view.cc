@@ -155,6 +155,17 @@ void ImageView::DrawOverlay(QPainter* painter) const {
     painter->setBrush(Qt::NoBrush);
     painter->drawEllipse(at(p), 9.0, 9.0);
   }
+  if (!overlay_.board_corners_px.empty()) {
+    const QColor colour = overlay_.board_found ? QColor(0, 230, 90) : QColor(255, 60, 60);
+    QPainterPath path(at(overlay_.board_corners_px.front()));
+    for (std::size_t i = 1; i < overlay_.board_corners_px.size(); ++i)
+      path.lineTo(at(overlay_.board_corners_px[i]));
+    painter->setPen(QPen(QColor(colour.red(), colour.green(), colour.blue(), 110), 1.0));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPath(path);
+    painter->setPen(QPen(colour, 1.5));
+    for (const auto& p : overlay_.board_corners_px) painter->drawEllipse(at(p), 2.5, 2.5);
+  }
   if (overlay_.fixation_px) {
     const QPointF c = at(*overlay_.fixation_px);
     painter->setPen(QPen(QColor(255, 60, 60), 1.5));

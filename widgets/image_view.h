@@ -1,6 +1,7 @@
 // One camera image with the stereo overlay drawn over it (fovea circle, fixation target, gaze
-// line, candidates coloured by score, found objects, face). Mouse wheel zooms about the cursor,
-// dragging pans, a double click fits the image again. GUI thread only.
+// line, candidates coloured by score, found objects, face, a calibration board's corners). Mouse
+// wheel zooms about the cursor, dragging pans, a double click fits the image again. GUI thread
+// only.
 #pragma once
 
 #include <QImage>

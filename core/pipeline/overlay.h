@@ -34,6 +34,10 @@ struct ImageOverlay {
   std::vector<std::pair<Eigen::Vector2d, double>> face_features_px;
   std::vector<Eigen::Vector2d> pupils_px;
   bool face_tracked = false;
+  // A calibration board's detected corners (the calibration wizard's live view), drawn as small
+  // circles joined in id order; `board_found` false draws them as refused (red).
+  std::vector<Eigen::Vector2d> board_corners_px;
+  bool board_found = false;
 };
 
 struct StereoOverlay {

@@ -1,6 +1,7 @@
-// The frame the time plots share (Qt Charts): a chart with time (s) along the bottom, a value
-// axis from 0 to y_max on the left, a shaded green band for marked periods (drawn first, under
-// the curves), the curves, and a chart view filling the owner widget. GUI thread only.
+// The frame the plots share (Qt Charts): a chart with a value axis along the bottom and one on the
+// left, the curves on both, and a chart view filling the owner widget. The time plots add a shaded
+// green band for marked periods (drawn first, under the curves) and time (s) along the bottom.
+// GUI thread only.
 #pragma once
 
 #include <QWidget>
@@ -10,8 +11,19 @@
 #include <QtCharts/QValueAxis>
 
 #include <initializer_list>
+#include <vector>
 
 namespace ag {
+
+struct ValueChart {
+  QT_CHARTS_NAMESPACE::QChartView* view = nullptr;
+  QT_CHARTS_NAMESPACE::QValueAxis *x = nullptr, *y = nullptr;
+};
+
+// Builds a chart into `owner` (a new layout holding the view); every series on both axes, in
+// order (the first is drawn first, under the others).
+ValueChart BuildValueChart(QWidget* owner, const char* x_label_format, const char* y_label_format,
+                           const std::vector<QT_CHARTS_NAMESPACE::QAbstractSeries*>& curves);
 
 struct TimeChart {
   QT_CHARTS_NAMESPACE::QChartView* view = nullptr;

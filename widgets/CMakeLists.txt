@@ -2,8 +2,15 @@
 set(CMAKE_AUTOMOC ON)
 add_library(ag_widgets STATIC
   attention_plot.cc
+  background_job.cc
   behaviour_panel.cc
+  calibration_capture_page.cc
+  calibration_job.cc
+  calibration_results.cc
+  calibration_steps.cc
+  calibration_wizard.cc
   core_bridge.cc
+  coverage_bars.cc
   device_dialog.cc
   face_model_dialog.cc
   image_view.cc
@@ -18,7 +25,7 @@ add_library(ag_widgets STATIC
   stereo_view.cc)
 target_include_directories(ag_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ag_widgets PUBLIC
-  ag_core_pipeline Qt5::Widgets Qt5::Charts ${VTK_LIBRARIES})
+  ag_core_pipeline ag_core_calibration Qt5::Widgets Qt5::Charts ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS ag_widgets MODULES ${VTK_LIBRARIES})
 
 # Translations: translations/activegaze_<lang>.ts -> .qm (lrelease, at build time) -> embedded in

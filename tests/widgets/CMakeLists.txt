@@ -19,6 +19,7 @@ ag_add_qtest(views_test)
 ag_add_qtest(main_window_test)
 ag_add_qtest(face_model_dialog_test)
 ag_add_qtest(device_dialog_test)
+ag_add_qtest(calibration_wizard_test)
 # Real-time runs: alone, so that other tests do not starve the engine or the event loop.
 set_tests_properties(widgets/main_window_test PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 

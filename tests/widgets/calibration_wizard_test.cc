@@ -1,0 +1,252 @@
+// The calibration wizard, driven through every page on the simulated head of the calibration
+// scenario with a reduced plan (two zooms, ten stations, a six-step sweep): the live views show
+// the corners found, the coverage grows with every view, the results page shows an RMS per zoom
+// and charts with points, Save writes camera files that read back, and Apply hands over the left
+// camera. A bad board spec says what is wrong and blocks Next; closing the wizard during the
+// capture or the calibration is clean. Waits by signals, never by time.
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <cstdlib>
+#include <memory>
+
+#include "core/geometry/camera_io.h"
+#include "core/sim/sim_calibration_capture.h"
+#include "core/sim/stereo_rig.h"
+#include "tests/widgets/qtest_support.h"
+#include "widgets/calibration_capture_page.h"
+#include "widgets/calibration_results.h"
+#include "widgets/calibration_wizard.h"
+
+namespace ag {
+namespace {
+
+// The simulated head and board of resources/scenarios/calibration.json.
+struct SimSource {
+  SimSource()
+      : world(sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/calibration.json"),
+              std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png"),
+        capture(world, sim::InitialJoints(world, sim::ScenarioKinematics(world.GetScenario()))) {}
+  CalibrationWizardOptions Options() const {
+    CalibrationWizardOptions o;
+    o.board = QString::fromStdString(world.GetScenario().calibration_board->board);
+    o.source = "calibration.json";
+    o.automatic = true;
+    return o;
+  }
+  sim::World world;
+  sim::SimCalibrationCapture capture;
+};
+
+// For the docs' screenshots (AG_SCREENSHOT_DIR) four zooms, so that the charts show a model;
+// else two, to keep the test short.
+bool Screenshots() { return std::getenv("AG_SCREENSHOT_DIR") != nullptr; }
+int ZoomCount() { return Screenshots() ? 4 : 2; }
+
+void ReducePlan(CalibrationWizard& wizard) {
+  wizard.Board()->ZoomsEdit()->setText(Screenshots() ? "1, 1.58, 2.51, 3.98" : "1, 2");
+  // Near stations overflow the narrow zooms and far ones are too small at the wide ones: the
+  // screenshots' plan takes every station.
+  wizard.Board()->StationsEdit()->setText(Screenshots() ? "all" : "0-9");
+  wizard.Board()->SweepStepsBox()->setValue(6);
+}
+
+// Pixels of the corner overlay's green (the board and the scene are grey) in a widget's picture.
+int OverlayPixels(QWidget* w) {
+  const QImage image = w->grab().toImage();
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += c.green() > 170 && c.red() < 90 && c.blue() < 150;
+    }
+  return n;
+}
+
+void Shot(QWidget* w, const char* name) {
+  // For the docs: AG_SCREENSHOT_DIR=DIR saves every page as a user sees it.
+  if (const char* dir = std::getenv("AG_SCREENSHOT_DIR"))
+    QVERIFY(w->grab().save(QString(dir) + "/calibration_wizard_" + name + ".png"));
+}
+
+}  // namespace
+
+class CalibrationWizardTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void ParsesStationsAndZooms() {
+    QCOMPARE(ParseStationList("all", 3), (std::vector<int>{0, 1, 2}));
+    QCOMPARE(ParseStationList("0-3, 7", 10), (std::vector<int>{0, 1, 2, 3, 7}));
+    QVERIFY_EXCEPTION_THROWN(ParseStationList("3-1", 10), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(ParseStationList("10", 10), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(ParseStationList("1,1", 10), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(ParseStationList("1.5", 10), std::invalid_argument);
+    QCOMPARE(ParseZoomList("1, 2,4"), (std::vector<double>{1, 2, 4}));
+    QVERIFY_EXCEPTION_THROWN(ParseZoomList("2,1"), std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(ParseZoomList("1,,2"), std::invalid_argument);
+    WizardPlan plan;
+    plan.zooms = {1, 2};
+    plan.stations = {4, 0};
+    plan.sweep_station = 0;
+    plan.sweep_steps = 3;
+    const std::vector<CaptureStep> steps = PlanSteps(plan);
+    QCOMPARE(steps.size(), std::size_t(2 + 2 + 3));
+    QCOMPARE(steps[0].station, 4);
+    QCOMPARE(steps[4].kind, CaptureStep::Kind::kSweep);
+    QCOMPARE(steps[6].zoom, 2.0);
+  }
+
+  void BadBoardSpecShowsAnErrorAndBlocksNext() {
+    SimSource source;
+    CalibrationWizard wizard(source.capture, source.Options());
+    wizard.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    QAbstractButton* next = wizard.button(QWizard::NextButton);
+    QVERIFY(next->isEnabled());
+    QVERIFY(wizard.Board()->ErrorText().isEmpty());
+    wizard.Board()->BoardEdit()->setText("charuco:11x8:0.045:0.05:4X4_50");
+    QVERIFY(!next->isEnabled());
+    QVERIFY2(wizard.Board()->ErrorText().contains("marker side"),
+             qPrintable(wizard.Board()->ErrorText()));
+    wizard.Board()->BoardEdit()->setText("chessboard:9x");
+    QVERIFY(!next->isEnabled());
+    QVERIFY(!wizard.Board()->ErrorText().isEmpty());
+    wizard.Board()->BoardEdit()->setText("chessboard:9x6:0.025");
+    QVERIFY(next->isEnabled());
+    wizard.Board()->ZoomsEdit()->setText("2, 1");
+    QVERIFY(!next->isEnabled());
+    QVERIFY(wizard.Board()->ErrorText().contains("increasing"));
+    wizard.Board()->ZoomsEdit()->setText("1, 2");
+    wizard.Board()->StationsEdit()->setText("0-99");
+    QVERIFY(!next->isEnabled());
+    wizard.Board()->StationsEdit()->setText("0-3");
+    QVERIFY(next->isEnabled());
+  }
+
+  void DrivesEveryPage() {
+    SimSource source;
+    CalibrationWizard wizard(source.capture, source.Options());
+    wizard.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    ReducePlan(wizard);
+    Shot(&wizard, "board");
+    CalibrationCapturePage* capture = wizard.Capture();
+    // Coverage at 1x after each view taken there.
+    std::vector<calib::Coverage> at_1x;
+    connect(capture, &CalibrationCapturePage::viewTaken, this, [&](int zoom_index) {
+      if (zoom_index == 0) at_1x.push_back(wizard.Views().CoverageAt(0, 0));
+    });
+    QSignalSpy done(capture, &CalibrationCapturePage::captureDone);
+    QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
+    QSignalSpy frames(capture, &CalibrationCapturePage::frameShown);
+    wizard.next();
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::kCapturePage));
+    QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
+    QCOMPARE(capture->StepCount(), ZoomCount() * (Screenshots() ? 38 : 10) + 6);
+    // The first frames: the board at station 0, its corners drawn on both views.
+    while (frames.count() < 2 || capture->LeftView()->Overlay().board_corners_px.empty())
+      QVERIFY(frames.wait(20000));
+    QVERIFY(capture->LeftView()->Overlay().board_found);
+    QVERIFY(capture->LeftView()->Overlay().board_corners_px.size() >= 6);
+    QVERIFY2(OverlayPixels(capture->LeftView()) > 50, "no corners drawn on the left view");
+    QVERIFY(OverlayPixels(capture->RightView()) > 50);
+    while (at_1x.size() < 5 && done.isEmpty()) QVERIFY(frames.wait(20000));
+    Shot(&wizard, "capture");
+    if (done.isEmpty()) QVERIFY(done.wait(120000));
+    QVERIFY(capture->Done());
+    QCOMPARE(capture->Progress()->value(), capture->StepCount());
+    // Every view taken at 1x added to the coverage; the first board pose alone covers no range.
+    QVERIFY(at_1x.size() >= 8);
+    for (std::size_t i = 0; i < at_1x.size(); ++i) QCOMPARE(at_1x[i].views, int(i) + 1);
+    const auto sum = [](const calib::Coverage& c) { return c.x + c.y + c.size + c.skew; };
+    QVERIFY(sum(at_1x.back()) > sum(at_1x.front()) + 0.5);
+    QCOMPARE(capture->Bars()->Shown().views, wizard.Views().ViewCount(0, ZoomCount() - 1));
+    QVERIFY(capture->LastDetectMs() > 0);
+    QVERIFY(wizard.button(QWizard::NextButton)->isEnabled());
+
+    wizard.next();
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::kCentrePage));
+    if (finished.isEmpty()) QVERIFY(finished.wait(120000));
+    QVERIFY2(finished.first().first().toBool(), qPrintable(wizard.Problems().join("\n")));
+    ZoomCentrePage* centre = wizard.Centre();
+    QVERIFY(centre->CentreShown());
+    QVERIFY(centre->OrbitPoints() > 4 * 3);
+    QVERIFY(centre->ResidualPoints() >= 4);
+    QVERIFY2(centre->StatusText().contains("Zoom centre"), qPrintable(centre->StatusText()));
+    Shot(&wizard, "centre");
+
+    wizard.next();
+    QCOMPARE(wizard.currentId(), int(CalibrationWizard::kResultsPage));
+    CalibrationResultsPage* results = wizard.Results();
+    QCOMPARE(results->RmsTable()->rowCount(), ZoomCount());
+    for (int row = 0; row < ZoomCount(); ++row)
+      for (int column : {2, 5}) {
+        bool ok = false;
+        const double rms = results->RmsTable()->item(row, column)->text().toDouble(&ok);
+        QVERIFY2(ok && rms > 0 && rms < 1.0,
+                 qPrintable(results->RmsTable()->item(row, column)->text()));
+      }
+    QCOMPARE(results->FocalPoints(), 2 * ZoomCount());
+    QCOMPARE(results->K1Points(), ZoomCount());
+    QCOMPARE(results->ResidualPoints(), 2 * ZoomCount());
+    QVERIFY2(results->StereoText().contains("baseline 0.3"), qPrintable(results->StereoText()));
+    QVERIFY(results->SaveButton()->isEnabled());
+    Shot(&wizard, "results");
+
+    QTemporaryDir dir;
+    results->RosBox()->setChecked(true);
+    QVERIFY2(results->SaveInto(dir.path()), qPrintable(results->SaveStatus()));
+    const ZoomCameraModel saved = ReadZoomCameraYaml(dir.filePath("left_camera.yml").toStdString());
+    const ZoomCameraModel& got = wizard.Outcome()->cameras[0]->zoom.model;
+    QCOMPARE(saved.zoom_centre_x, got.zoom_centre_x);
+    QCOMPARE(saved.fx_slope_px, got.fx_slope_px);
+    // Against the simulator's true camera: within 2 px of its zoom centre (measured ~0.5 px).
+    QVERIFY(std::hypot(saved.zoom_centre_x - source.capture.TrueCamera().zoom_centre_x,
+                       saved.zoom_centre_y - source.capture.TrueCamera().zoom_centre_y) < 2.0);
+    QVERIFY(QFile::exists(dir.filePath("right_camera.yml")));
+    QVERIFY(QFile::exists(dir.filePath("left_zoom1.00.yaml")));
+    QSignalSpy applied(&wizard, &CalibrationWizard::cameraApplied);
+    QTest::mouseClick(results->ApplyButton(), Qt::LeftButton);
+    QCOMPARE(applied.count(), 1);
+  }
+
+  void ClosingDuringTheCaptureIsClean() {
+    SimSource source;
+    auto wizard = std::make_unique<CalibrationWizard>(source.capture, source.Options());
+    wizard->show();
+    ReducePlan(*wizard.get());
+    QSignalSpy taken(wizard->Capture(), &CalibrationCapturePage::viewTaken);
+    wizard->next();
+    QVERIFY(taken.wait(20000));
+    // A frame is in flight on the capture thread (the next one is asked for at once).
+    wizard->reject();
+    wizard.reset();  // waits for that grab, drops its delivery
+    QCoreApplication::processEvents();
+  }
+
+  void ClosingDuringTheCalibrationIsClean() {
+    SimSource source;
+    auto wizard = std::make_unique<CalibrationWizard>(source.capture, source.Options());
+    wizard->show();
+    ReducePlan(*wizard.get());
+    QSignalSpy done(wizard->Capture(), &CalibrationCapturePage::captureDone);
+    wizard->next();
+    QVERIFY(done.wait(60000));
+    int delivered = 0;
+    connect(wizard.get(), &CalibrationWizard::calibrationFinished, this, [&] { ++delivered; });
+    // Start again and close at once: no event is processed in between, so the job is running.
+    wizard->StartCalibration();
+    QVERIFY(wizard->CalibrationRunning());
+    wizard->reject();
+    wizard.reset();      // does not wait for the calibration
+    JoinDetachedJobs();  // the job ends by itself, delivering to nobody
+    QCoreApplication::processEvents();
+    QCOMPARE(delivered, 0);
+  }
+};
+
+}  // namespace ag
+
+AG_QTEST_MAIN(ag::CalibrationWizardTest)
+#include "calibration_wizard_test.moc"

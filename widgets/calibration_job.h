@@ -1,0 +1,33 @@
+// The calibration wizard's computation, without Qt: each camera's zoom calibration over all its
+// views (CalibrateCameraViews), then the stereo extrinsics at the widest zoom with their check on
+// the same pairs, as `activegaze-cli calibrate` does it. Runs on a worker thread on copies of the
+// views; `cancelled` is read between the stages (a stage itself is not interrupted). Thread-safe
+// (no shared state).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/calibration/procedure.h"
+
+namespace ag {
+
+struct CalibrationOutcome {
+  std::optional<calib::CameraCalibrationResult> cameras[2];  // left, right
+  std::string camera_error[2];  // why a camera's calibration failed ("" when it did not)
+  std::optional<calib::StereoCalibration> stereo;
+  std::optional<calib::StereoValidation> stereo_check;
+  std::string stereo_error;
+  bool cancelled = false;
+};
+
+enum class CalibrationStage { kLeft, kRight, kStereo };
+
+CalibrationOutcome RunCalibration(const calib::Captured& views, const calib::BoardSpec& spec,
+                                  const calib::MonoCalibrationOptions& options,
+                                  const std::atomic<bool>& cancelled,
+                                  const std::function<void(CalibrationStage)>& stage_started);
+
+}  // namespace ag

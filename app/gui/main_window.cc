@@ -1,4 +1,5 @@
 #include "app/gui/main_window.h"
+#include "widgets/calibration_wizard.h"
 #include "widgets/face_model_dialog.h"
 #include "widgets/device_dialog.h"
 
@@ -19,6 +20,7 @@
 #include <cmath>
 
 #include "core/pipeline/head_config.h"
+#include "core/sim/sim_calibration_capture.h"
 #include "core/util/logging.h"
 
 namespace ag {
@@ -109,6 +111,8 @@ void MainWindow::BuildActions() {
   open_head_->setObjectName("open_head_action");
   devices_ = new QAction(this);
   devices_->setObjectName("devices_action");
+  calibrate_ = new QAction(this);
+  calibrate_->setObjectName("calibrate_action");
   record_ = new QAction(style()->standardIcon(QStyle::SP_DialogSaveButton), QString(), this);
   record_->setCheckable(true);
   record_->setObjectName("record_action");
@@ -139,6 +143,7 @@ void MainWindow::BuildActions() {
     if (!path.isEmpty()) OpenHead(path, false);
   });
   connect(devices_, &QAction::triggered, this, [this] { OpenDeviceDialog(); });
+  connect(calibrate_, &QAction::triggered, this, [this] { OpenCalibrationWizard(); });
   connect(record_, &QAction::triggered, this, [this](bool on) {
     if (!on) {
       const std::uint64_t frames = controller_.StopRecording();
@@ -230,6 +235,7 @@ void MainWindow::BuildMenus() {
   file_menu_->addActions({open_scenario_, open_recording_, open_cameras_, open_head_});
   file_menu_->addSeparator();
   file_menu_->addAction(devices_);
+  file_menu_->addAction(calibrate_);
   file_menu_->addSeparator();
   file_menu_->addAction(face_model_);
   file_menu_->addSeparator();
@@ -381,6 +387,40 @@ void MainWindow::OpenDeviceDialog() {
     AG_LOG(INFO) << "device dialog: a session is open; its ports are busy until it is closed";
   DeviceDialog dialog(head_ports_, this);
   dialog.exec();
+}
+
+void MainWindow::OpenCalibrationWizard() {
+  // The simulated head of the calibration scenario is the source today; a live head's capture
+  // will implement the same interface (calib::CalibrationCapture).
+  const QString path = resource_dir_ + "/scenarios/calibration.json";
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::SimCalibrationCapture> capture;
+  try {
+    world = std::make_unique<sim::World>(sim::LoadScenario(path.toStdString()),
+                                         (resource_dir_ + "/faces/astronaut.png").toStdString());
+    if (!world->GetScenario().calibration_board)
+      throw std::runtime_error(path.toStdString() + ": no calibration_board");
+    capture = std::make_unique<sim::SimCalibrationCapture>(
+        *world, sim::InitialJoints(*world, sim::ScenarioKinematics(world->GetScenario())));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Calibrate cameras"),
+                         tr("The calibration scenario could not be opened:\n%1").arg(e.what()));
+    return;
+  }
+  CalibrationWizardOptions options;
+  options.board = QString::fromStdString(world->GetScenario().calibration_board->board);
+  options.source = tr("the simulated head (%1)").arg(QFileInfo(path).fileName());
+  options.automatic = true;  // the simulator's board moves itself
+  CalibrationWizard wizard(*capture, options, this);
+  connect(&wizard, &CalibrationWizard::cameraApplied, this, [this](const ZoomCameraModel& m) {
+    // A session cannot change its camera yet: the model is kept (AppliedCamera) and logged.
+    applied_camera_ = m;
+    AG_LOG(INFO) << "calibration wizard: camera applied (zoom centre " << m.zoom_centre_x << ", "
+                 << m.zoom_centre_y << " px, fx(z) = " << m.fx_intercept_px << " + "
+                 << m.fx_slope_px << " z px)";
+    statusBar()->showMessage(tr("Calibrated camera applied"), 10000);
+  });
+  wizard.exec();
 }
 
 QString MainWindow::DeviceStatusText() const { return device_label_->text(); }
@@ -579,6 +619,8 @@ void MainWindow::Retranslate() {
   open_head_->setText(tr("Open head..."));
   open_head_->setToolTip(tr("A live session on a real head: its cameras, motors and zoom"));
   devices_->setText(tr("Devices..."));
+  calibrate_->setText(tr("Calibrate cameras..."));
+  calibrate_->setToolTip(tr("The camera and zoom calibration wizard"));
   record_->setText(tr("Record"));
   record_->setToolTip(tr("Record the run into a folder (frames, telemetry, gaze); replay it with "
                          "Open recording..."));

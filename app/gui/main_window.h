@@ -15,6 +15,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 
 #include "widgets/attention_plot.h"
 #include "widgets/behaviour_panel.h"
@@ -46,6 +47,11 @@ class MainWindow : public QMainWindow {
   void OpenHead(const QString& path, bool play);
   // The device dialog (modal): the ports and cameras found, and a test for each.
   void OpenDeviceDialog();
+  // The camera calibration wizard (modal) on the simulated head of the calibration scenario.
+  void OpenCalibrationWizard();
+  QAction* CalibrateAction() { return calibrate_; }
+  // The camera model the calibration wizard applied last (nullopt before any).
+  const std::optional<ZoomCameraModel>& AppliedCamera() const { return applied_camera_; }
   // The devices' state in the status bar: "motors: dynamixel:/dev/ttyUSB0 ok" and so on.
   QString DeviceStatusText() const;
   // Run > Record: records the session into `dir` (asks before replacing a recording when
@@ -108,7 +114,8 @@ class MainWindow : public QMainWindow {
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
   QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
-      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_, *record_;
+      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_, *record_,
+      *calibrate_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
   QComboBox* source_;
@@ -123,6 +130,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run
   QProgressDialog* progress_ = nullptr;
   QString loading_what_;
+  std::optional<ZoomCameraModel> applied_camera_;
 };
 
 }  // namespace ag

@@ -311,6 +311,456 @@
     </message>
 </context>
 <context>
+    <name>ag::BoardPage</name>
+    <message>
+        <source>Board: %1</source>
+        <translation>Muster: %1</translation>
+    </message>
+    <message>
+        <source>Zooms: %1</source>
+        <translation>Zoomstufen: %1</translation>
+    </message>
+    <message>
+        <source>Stations: %1</source>
+        <translation>Stationen: %1</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>Muster</translation>
+    </message>
+    <message>
+        <source>The calibration board, the zooms to calibrate and the board&apos;s stations.</source>
+        <translation>Das Kalibriermuster, die zu kalibrierenden Zoomstufen und die Stationen des Musters.</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>Zooms</source>
+        <translation>Zoomstufen</translation>
+    </message>
+    <message>
+        <source>Stations</source>
+        <translation>Stationen</translation>
+    </message>
+    <message>
+        <source>Zoom sweep steps</source>
+        <translation>Schritte des Zoomdurchlaufs</translation>
+    </message>
+    <message>
+        <source>chessboard:COLSxROWS:SQUARE_M (inner corners) or charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares)</source>
+        <translation>chessboard:SPALTENxZEILEN:FELD_M (innere Ecken) oder charuco:SPALTENxZEILEN:FELD_M:MARKER_M:DICT (Felder)</translation>
+    </message>
+    <message>
+        <source>all, or station numbers and ranges such as 0-9,12</source>
+        <translation>all oder Stationsnummern und Bereiche wie 0-9,12</translation>
+    </message>
+    <message numerus="yes">
+        <source>At every station the board stands still while the head steps through the zooms and takes a stereo view at each; at the first station it also sweeps the zoom to find the zoom centre (0: no sweep). The source has %n station(s).</source>
+        <translation>
+            <numerusform>An jeder Station steht das Muster still, während der Kopf die Zoomstufen durchläuft und bei jeder eine Stereoansicht aufnimmt; an der ersten Station durchläuft er außerdem den Zoom, um das Zoomzentrum zu finden (0: kein Durchlauf). Die Quelle hat %n Station.</numerusform>
+            <numerusform>An jeder Station steht das Muster still, während der Kopf die Zoomstufen durchläuft und bei jeder eine Stereoansicht aufnimmt; an der ersten Station durchläuft er außerdem den Zoom, um das Zoomzentrum zu finden (0: kein Durchlauf). Die Quelle hat %n Stationen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (%2 corners): %3 stations x %4 zooms = %5 stereo views</source>
+        <translation>%1 (%2 Ecken): %3 Stationen x %4 Zoomstufen = %5 Stereoansichten</translation>
+    </message>
+    <message>
+        <source>a zoom sweep of %1 steps at station %2</source>
+        <translation>ein Zoomdurchlauf in %1 Schritten an Station %2</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationCapturePage</name>
+    <message>
+        <source>Station %1, zoom %2x: skipped</source>
+        <translation>Station %1, Zoom %2x: übersprungen</translation>
+    </message>
+    <message>
+        <source>Board at station %1</source>
+        <translation>Muster an Station %1</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corner(s)</source>
+        <translation>
+            <numerusform>%1: %n Ecke</numerusform>
+            <numerusform>%1: %n Ecken</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: no board</source>
+        <translation>%1: kein Muster</translation>
+    </message>
+    <message>
+        <source>Board detection: %1 ms for both images</source>
+        <translation>Mustererkennung: %1 ms für beide Bilder</translation>
+    </message>
+    <message>
+        <source>The board is not found in the %1 image (%2).</source>
+        <translation>Das Muster wird im Bild %1 nicht gefunden (%2).</translation>
+    </message>
+    <message>
+        <source>The corners found do not fix the board&apos;s pose: show more of the board.</source>
+        <translation>Die gefundenen Ecken legen die Lage des Musters nicht fest: mehr vom Muster zeigen.</translation>
+    </message>
+    <message>
+        <source>This view adds nothing new at this zoom: move or tilt the board.</source>
+        <translation>Diese Ansicht bringt bei diesem Zoom nichts Neues: das Muster verschieben oder kippen.</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: skipped (%3)</source>
+        <translation>Station %1, Zoom %2x: übersprungen (%3)</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: view taken by hand</source>
+        <translation>Station %1, Zoom %2x: Ansicht von Hand aufgenommen</translation>
+    </message>
+    <message>
+        <source>All stations done</source>
+        <translation>Alle Stationen erledigt</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3): zoom sweep, step %4 of %5 (%6x)</source>
+        <translation>Station %1 (%2 von %3): Zoomdurchlauf, Schritt %4 von %5 (%6x)</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3), zoom %4x (%5 of %6)</source>
+        <translation>Station %1 (%2 von %3), Zoom %4x (%5 von %6)</translation>
+    </message>
+    <message>
+        <source>Left camera&apos;s coverage at %1x</source>
+        <translation>Abdeckung der linken Kamera bei %1x</translation>
+    </message>
+    <message numerus="yes">
+        <source>All views are taken (%n view(s)). The cameras are being calibrated: press Next.</source>
+        <translation>
+            <numerusform>Alle Ansichten sind aufgenommen (%n Ansicht). Die Kameras werden kalibriert: Weiter drücken.</numerusform>
+            <numerusform>Alle Ansichten sind aufgenommen (%n Ansichten). Die Kameras werden kalibriert: Weiter drücken.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Put the board at station %1 and hold it still, then press Next station.</source>
+        <translation>Das Muster an Station %1 stellen und ruhig halten, dann Nächste Station drücken.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head sweeps the zoom.</source>
+        <translation>Das Muster ruhig halten: der Kopf durchläuft den Zoom.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head takes a view at each zoom.</source>
+        <translation>Das Muster ruhig halten: der Kopf nimmt bei jedem Zoom eine Ansicht auf.</translation>
+    </message>
+    <message>
+        <source>Still missing at this zoom: %1</source>
+        <translation>Bei diesem Zoom fehlt noch: %1</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Aufnehmen</translation>
+    </message>
+    <message>
+        <source>Show the board to both cameras; the head steps the zoom itself.</source>
+        <translation>Das Muster beiden Kameras zeigen; der Kopf stellt den Zoom selbst weiter.</translation>
+    </message>
+    <message>
+        <source>Take the present frame as this station&apos;s view at this zoom</source>
+        <translation>Das aktuelle Bild als Ansicht dieser Station bei diesem Zoom nehmen</translation>
+    </message>
+    <message>
+        <source>Skip zoom</source>
+        <translation>Zoom überspringen</translation>
+    </message>
+    <message>
+        <source>Next station</source>
+        <translation>Nächste Station</translation>
+    </message>
+    <message>
+        <source>The board is at its next place: go on</source>
+        <translation>Das Muster steht an seinem nächsten Platz: weiter</translation>
+    </message>
+    <message>
+        <source>Step the stations automatically</source>
+        <translation>Stationen automatisch weiterschalten</translation>
+    </message>
+    <message>
+        <source>Go on to the next station by itself, and skip a zoom that gives no view (the simulator&apos;s board)</source>
+        <translation>Von selbst zur nächsten Station gehen und einen Zoom ohne Ansicht überspringen (das Muster des Simulators)</translation>
+    </message>
+    <message>
+        <source>%v of %m steps</source>
+        <translation>%v von %m Schritten</translation>
+    </message>
+    <message>
+        <source>Zoom sweep at %1x: the board is not found (%2)</source>
+        <translation>Zoomdurchlauf bei %1x: das Muster wird nicht gefunden (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationResultsPage</name>
+    <message>
+        <source>Save the calibration into</source>
+        <translation>Kalibrierung speichern in</translation>
+    </message>
+    <message>
+        <source>The left camera&apos;s model is applied to the session.</source>
+        <translation>Das Modell der linken Kamera wird für die Sitzung übernommen.</translation>
+    </message>
+    <message>
+        <source>Nothing to apply.</source>
+        <translation>Nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Saved left_camera.yml and right_camera.yml into %1</source>
+        <translation>left_camera.yml und right_camera.yml in %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Kalibriere...</translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>Noch nicht kalibriert.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stereo at %1x: baseline %2 m, RMS %3 px over %n pair(s)</source>
+        <translation>
+            <numerusform>Stereo bei %1x: Basislinie %2 m, RMS %3 px über %n Paar</numerusform>
+            <numerusform>Stereo bei %1x: Basislinie %2 m, RMS %3 px über %n Paare</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>epipolar error %1 px, triangulated square sides within %2 mm</source>
+        <translation>Epipolarfehler %1 px, triangulierte Feldseiten auf %2 mm genau</translation>
+    </message>
+    <message>
+        <source>No stereo calibration.</source>
+        <translation>Keine Stereokalibrierung.</translation>
+    </message>
+    <message>
+        <source>Note: the widest zoom&apos;s views could cover more: %1</source>
+        <translation>Hinweis: die Ansichten des weitesten Zooms könnten mehr abdecken: %1</translation>
+    </message>
+    <message>
+        <source>Every check passed: the calibration can be saved.</source>
+        <translation>Alle Prüfungen bestanden: die Kalibrierung kann gespeichert werden.</translation>
+    </message>
+    <message>
+        <source>Not saved until these are fixed:</source>
+        <translation>Nicht gespeichert, bis dies behoben ist:</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>The zoom model of each camera and the stereo baseline.</source>
+        <translation>Das Zoommodell jeder Kamera und die Stereobasislinie.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <source>Focal length f(z)</source>
+        <translation>Brennweite f(z)</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>fx</source>
+        <translation>fx</translation>
+    </message>
+    <message>
+        <source>fy</source>
+        <translation>fy</translation>
+    </message>
+    <message>
+        <source>fx(z) fit</source>
+        <translation>fx(z)-Anpassung</translation>
+    </message>
+    <message>
+        <source>fy(z) fit</source>
+        <translation>fy(z)-Anpassung</translation>
+    </message>
+    <message>
+        <source>Radial distortion k1(z)</source>
+        <translation>Radiale Verzeichnung k1(z)</translation>
+    </message>
+    <message>
+        <source>k1</source>
+        <translation>k1</translation>
+    </message>
+    <message>
+        <source>k1(z) model</source>
+        <translation>k1(z)-Modell</translation>
+    </message>
+    <message>
+        <source>Residuals of the f(z) fit</source>
+        <translation>Residuen der f(z)-Anpassung</translation>
+    </message>
+    <message>
+        <source>fx residual</source>
+        <translation>fx-Residuum</translation>
+    </message>
+    <message>
+        <source>fy residual</source>
+        <translation>fy-Residuum</translation>
+    </message>
+    <message>
+        <source>ROS camera_info files too</source>
+        <translation>Auch ROS-camera_info-Dateien</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Speichern...</translation>
+    </message>
+    <message>
+        <source>left_camera.yml and right_camera.yml (ActiveGaze camera YAML) into a folder</source>
+        <translation>left_camera.yml und right_camera.yml (ActiveGaze-Kamera-YAML) in einen Ordner</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Use the left camera&apos;s model in the running session</source>
+        <translation>Das Modell der linken Kamera in der laufenden Sitzung verwenden</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <source>views</source>
+        <translation>Ansichten</translation>
+    </message>
+    <message>
+        <source>RMS (px)</source>
+        <translation>RMS (px)</translation>
+    </message>
+    <message>
+        <source>held-out (px)</source>
+        <translation>zurückgehalten (px)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationWizard</name>
+    <message>
+        <source>tilt the board: skew coverage %1 %</source>
+        <translation>das Muster kippen: Neigungsabdeckung %1 %</translation>
+    </message>
+    <message>
+        <source>move the board nearer and farther: size coverage %1 %</source>
+        <translation>das Muster näher und weiter weg halten: Größenabdeckung %1 %</translation>
+    </message>
+    <message>
+        <source>move the board left and right: x coverage %1 %</source>
+        <translation>das Muster nach links und rechts bewegen: x-Abdeckung %1 %</translation>
+    </message>
+    <message>
+        <source>move the board up and down: y coverage %1 %</source>
+        <translation>das Muster nach oben und unten bewegen: y-Abdeckung %1 %</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>Kameras kalibrieren</translation>
+    </message>
+    <message>
+        <source>The cameras are not calibrated yet.</source>
+        <translation>Die Kameras sind noch nicht kalibriert.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <source>%1: the calibration failed: %2</source>
+        <translation>%1: die Kalibrierung ist fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>%1 at zoom %2x</source>
+        <translation>%1 bei Zoom %2x</translation>
+    </message>
+    <message>
+        <source>%1: only %2 views (at least %3 are needed): take more views</source>
+        <translation>%1: nur %2 Ansichten (mindestens %3 nötig): mehr Ansichten aufnehmen</translation>
+    </message>
+    <message>
+        <source>%1: RMS %2 px is above %3 px (wrong board, or blurred views?)</source>
+        <translation>%1: RMS %2 px liegt über %3 px (falsches Muster oder unscharfe Ansichten?)</translation>
+    </message>
+    <message>
+        <source>%1: views left out of the fit reproject at %2 px: the views do not constrain the camera (add varied views)</source>
+        <translation>%1: aus der Anpassung herausgelassene Ansichten werden mit %2 px reprojiziert: die Ansichten bestimmen die Kamera nicht (abwechslungsreichere Ansichten hinzufügen)</translation>
+    </message>
+    <message>
+        <source>Stereo: %1</source>
+        <translation>Stereo: %1</translation>
+    </message>
+    <message>
+        <source>Stereo: RMS %1 px is above %2 px (are the left and right views paired?)</source>
+        <translation>Stereo: RMS %1 px liegt über %2 px (gehören die linken und rechten Ansichten zusammen?)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CoverageBars</name>
+    <message numerus="yes">
+        <source>%n view(s)</source>
+        <translation>
+            <numerusform>%n Ansicht</numerusform>
+            <numerusform>%n Ansichten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Skew</source>
+        <translation>Neigung</translation>
+    </message>
+</context>
+<context>
     <name>ag::DeviceDialog</name>
     <message>
         <source>Refresh</source>
@@ -785,6 +1235,32 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
         <translation>Den Lauf in einen Ordner aufzeichnen (Bilder, Telemetrie, Blick); mit Aufzeichnung öffnen ... abspielen</translation>
     </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>Kameras kalibrieren</translation>
+    </message>
+    <message>
+        <source>The calibration scenario could not be opened:
+%1</source>
+        <translation>Das Kalibrierszenario konnte nicht geöffnet werden:
+%1</translation>
+    </message>
+    <message>
+        <source>the simulated head (%1)</source>
+        <translation>der simulierte Kopf (%1)</translation>
+    </message>
+    <message>
+        <source>Calibrated camera applied</source>
+        <translation>Kalibrierte Kamera übernommen</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras...</source>
+        <translation>Kameras kalibrieren...</translation>
+    </message>
+    <message>
+        <source>The camera and zoom calibration wizard</source>
+        <translation>Der Assistent zur Kamera- und Zoomkalibrierung</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1001,6 +1477,88 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
         <translation>Was die Stereoansicht zeigt: die Kamerabilder oder die Aufmerksamkeitsevidenz jeder Kamera</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ZoomCentrePage</name>
+    <message numerus="yes">
+        <source>Calibrating the cameras... %n corner orbit(s) from the zoom sweep.</source>
+        <translation>
+            <numerusform>Die Kameras werden kalibriert... %n Eckenbahn aus dem Zoomdurchlauf.</numerusform>
+            <numerusform>Die Kameras werden kalibriert... %n Eckenbahnen aus dem Zoomdurchlauf.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>Noch nicht kalibriert.</translation>
+    </message>
+    <message>
+        <source>Zoom centre (%1, %2) px from %3 orbits, RMS %4 px; %5 orbits not used.</source>
+        <translation>Zoomzentrum (%1, %2) px aus %3 Bahnen, RMS %4 px; %5 Bahnen nicht verwendet.</translation>
+    </message>
+    <message>
+        <source>No zoom sweep: the principal point of the widest zoom&apos;s fit, (%1, %2) px, is used at every zoom.</source>
+        <translation>Kein Zoomdurchlauf: der Hauptpunkt der Anpassung beim weitesten Zoom, (%1, %2) px, gilt für jeden Zoom.</translation>
+    </message>
+    <message>
+        <source>This camera was not calibrated: %1</source>
+        <translation>Diese Kamera wurde nicht kalibriert: %1</translation>
+    </message>
+    <message>
+        <source>Zoom centre</source>
+        <translation>Zoomzentrum</translation>
+    </message>
+    <message>
+        <source>While the zoom sweeps, every board corner moves along a line through the zoom centre.</source>
+        <translation>Während des Zoomdurchlaufs bewegt sich jede Ecke des Musters auf einer Geraden durch das Zoomzentrum.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Linke Kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Rechte Kamera</translation>
+    </message>
+    <message>
+        <source>Corner orbits through the zoom sweep</source>
+        <translation>Eckenbahnen im Zoomdurchlauf</translation>
+    </message>
+    <message>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <source>corner positions</source>
+        <translation>Eckpositionen</translation>
+    </message>
+    <message>
+        <source>lines through the centre</source>
+        <translation>Geraden durch das Zentrum</translation>
+    </message>
+    <message>
+        <source>zoom centre</source>
+        <translation>Zoomzentrum</translation>
+    </message>
+    <message>
+        <source>Each orbit&apos;s distance to its line</source>
+        <translation>Abstand jeder Bahn zu ihrer Geraden</translation>
+    </message>
+    <message>
+        <source>corner id</source>
+        <translation>Ecken-ID</translation>
+    </message>
+    <message>
+        <source>RMS residual (px)</source>
+        <translation>RMS-Residuum (px)</translation>
+    </message>
+    <message>
+        <source>orbit residual</source>
+        <translation>Bahnresiduum</translation>
     </message>
 </context>
 <context>

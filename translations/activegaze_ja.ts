@@ -311,6 +311,451 @@
     </message>
 </context>
 <context>
+    <name>ag::BoardPage</name>
+    <message>
+        <source>Board: %1</source>
+        <translation>ボード: %1</translation>
+    </message>
+    <message>
+        <source>Zooms: %1</source>
+        <translation>ズーム: %1</translation>
+    </message>
+    <message>
+        <source>Stations: %1</source>
+        <translation>ステーション: %1</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>ボード</translation>
+    </message>
+    <message>
+        <source>The calibration board, the zooms to calibrate and the board&apos;s stations.</source>
+        <translation>キャリブレーションボード、校正するズーム、ボードのステーション。</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>ソース</translation>
+    </message>
+    <message>
+        <source>Zooms</source>
+        <translation>ズーム</translation>
+    </message>
+    <message>
+        <source>Stations</source>
+        <translation>ステーション</translation>
+    </message>
+    <message>
+        <source>Zoom sweep steps</source>
+        <translation>ズーム掃引のステップ数</translation>
+    </message>
+    <message>
+        <source>chessboard:COLSxROWS:SQUARE_M (inner corners) or charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares)</source>
+        <translation>chessboard:列x行:マス_M（内側のコーナー）または charuco:列x行:マス_M:マーカー_M:辞書（マス）</translation>
+    </message>
+    <message>
+        <source>all, or station numbers and ranges such as 0-9,12</source>
+        <translation>all、または 0-9,12 のようなステーション番号と範囲</translation>
+    </message>
+    <message numerus="yes">
+        <source>At every station the board stands still while the head steps through the zooms and takes a stereo view at each; at the first station it also sweeps the zoom to find the zoom centre (0: no sweep). The source has %n station(s).</source>
+        <translation>
+            <numerusform>各ステーションでボードは静止し、ヘッドがズームを順に切り替えて各ズームでステレオビューを撮影します。最初のステーションではズーム中心を求めるためにズームを掃引します（0: 掃引なし）。ソースには %n 個のステーションがあります。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (%2 corners): %3 stations x %4 zooms = %5 stereo views</source>
+        <translation>%1（コーナー %2 個）: %3 ステーション × %4 ズーム = %5 ステレオビュー</translation>
+    </message>
+    <message>
+        <source>a zoom sweep of %1 steps at station %2</source>
+        <translation>ステーション %2 で %1 ステップのズーム掃引</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationCapturePage</name>
+    <message>
+        <source>Station %1, zoom %2x: skipped</source>
+        <translation>ステーション %1、ズーム %2x: スキップ</translation>
+    </message>
+    <message>
+        <source>Board at station %1</source>
+        <translation>ボードはステーション %1</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corner(s)</source>
+        <translation>
+            <numerusform>%1: コーナー %n 個</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: no board</source>
+        <translation>%1: ボードなし</translation>
+    </message>
+    <message>
+        <source>Board detection: %1 ms for both images</source>
+        <translation>ボード検出: 両画像で %1 ms</translation>
+    </message>
+    <message>
+        <source>The board is not found in the %1 image (%2).</source>
+        <translation>%1 画像にボードが見つかりません（%2）。</translation>
+    </message>
+    <message>
+        <source>The corners found do not fix the board&apos;s pose: show more of the board.</source>
+        <translation>見つかったコーナーではボードの姿勢が決まりません: ボードをもっと見せてください。</translation>
+    </message>
+    <message>
+        <source>This view adds nothing new at this zoom: move or tilt the board.</source>
+        <translation>このビューはこのズームで新しい情報を加えません: ボードを動かすか傾けてください。</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: skipped (%3)</source>
+        <translation>ステーション %1、ズーム %2x: スキップ（%3）</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: view taken by hand</source>
+        <translation>ステーション %1、ズーム %2x: 手動で撮影</translation>
+    </message>
+    <message>
+        <source>All stations done</source>
+        <translation>全ステーション完了</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3): zoom sweep, step %4 of %5 (%6x)</source>
+        <translation>ステーション %1（%3 中 %2）: ズーム掃引、%5 中 %4 ステップ（%6x）</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3), zoom %4x (%5 of %6)</source>
+        <translation>ステーション %1（%3 中 %2）、ズーム %4x（%6 中 %5）</translation>
+    </message>
+    <message>
+        <source>Left camera&apos;s coverage at %1x</source>
+        <translation>%1x での左カメラのカバー率</translation>
+    </message>
+    <message numerus="yes">
+        <source>All views are taken (%n view(s)). The cameras are being calibrated: press Next.</source>
+        <translation>
+            <numerusform>すべてのビューを撮影しました（%n ビュー）。カメラを校正中です: 次へを押してください。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Put the board at station %1 and hold it still, then press Next station.</source>
+        <translation>ボードをステーション %1 に置いて静止させ、次のステーションを押してください。</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head sweeps the zoom.</source>
+        <translation>ボードを静止させてください: ヘッドがズームを掃引します。</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head takes a view at each zoom.</source>
+        <translation>ボードを静止させてください: ヘッドが各ズームでビューを撮影します。</translation>
+    </message>
+    <message>
+        <source>Still missing at this zoom: %1</source>
+        <translation>このズームでまだ足りないもの: %1</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>撮影</translation>
+    </message>
+    <message>
+        <source>Show the board to both cameras; the head steps the zoom itself.</source>
+        <translation>ボードを両方のカメラに見せてください。ズームはヘッドが自動で切り替えます。</translation>
+    </message>
+    <message>
+        <source>Take the present frame as this station&apos;s view at this zoom</source>
+        <translation>現在のフレームをこのズームでのこのステーションのビューとして撮影</translation>
+    </message>
+    <message>
+        <source>Skip zoom</source>
+        <translation>ズームをスキップ</translation>
+    </message>
+    <message>
+        <source>Next station</source>
+        <translation>次のステーション</translation>
+    </message>
+    <message>
+        <source>The board is at its next place: go on</source>
+        <translation>ボードを次の場所に置きました: 続行</translation>
+    </message>
+    <message>
+        <source>Step the stations automatically</source>
+        <translation>ステーションを自動で進める</translation>
+    </message>
+    <message>
+        <source>Go on to the next station by itself, and skip a zoom that gives no view (the simulator&apos;s board)</source>
+        <translation>自動で次のステーションに進み、ビューが得られないズームをスキップします（シミュレータのボード）</translation>
+    </message>
+    <message>
+        <source>%v of %m steps</source>
+        <translation>%m 中 %v ステップ</translation>
+    </message>
+    <message>
+        <source>Zoom sweep at %1x: the board is not found (%2)</source>
+        <translation>ズーム掃引 %1x: ボードが見つかりません（%2）</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationResultsPage</name>
+    <message>
+        <source>Save the calibration into</source>
+        <translation>キャリブレーションの保存先</translation>
+    </message>
+    <message>
+        <source>The left camera&apos;s model is applied to the session.</source>
+        <translation>左カメラのモデルをセッションに適用しました。</translation>
+    </message>
+    <message>
+        <source>Nothing to apply.</source>
+        <translation>適用するものがありません。</translation>
+    </message>
+    <message>
+        <source>Saved left_camera.yml and right_camera.yml into %1</source>
+        <translation>left_camera.yml と right_camera.yml を %1 に保存しました</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>校正中...</translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>まだ校正されていません。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stereo at %1x: baseline %2 m, RMS %3 px over %n pair(s)</source>
+        <translation>
+            <numerusform>ステレオ %1x: 基線長 %2 m、RMS %3 px（%n ペア）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>epipolar error %1 px, triangulated square sides within %2 mm</source>
+        <translation>エピポーラ誤差 %1 px、三角測量したマスの辺の誤差 %2 mm</translation>
+    </message>
+    <message>
+        <source>No stereo calibration.</source>
+        <translation>ステレオ校正なし。</translation>
+    </message>
+    <message>
+        <source>Note: the widest zoom&apos;s views could cover more: %1</source>
+        <translation>注: 最も広いズームのビューはさらにカバーできます: %1</translation>
+    </message>
+    <message>
+        <source>Every check passed: the calibration can be saved.</source>
+        <translation>すべての検査に合格しました: キャリブレーションを保存できます。</translation>
+    </message>
+    <message>
+        <source>Not saved until these are fixed:</source>
+        <translation>次の問題を解決するまで保存できません:</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>The zoom model of each camera and the stereo baseline.</source>
+        <translation>各カメラのズームモデルとステレオ基線長。</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>左カメラ</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>右カメラ</translation>
+    </message>
+    <message>
+        <source>Focal length f(z)</source>
+        <translation>焦点距離 f(z)</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>ズーム</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>fx</source>
+        <translation>fx</translation>
+    </message>
+    <message>
+        <source>fy</source>
+        <translation>fy</translation>
+    </message>
+    <message>
+        <source>fx(z) fit</source>
+        <translation>fx(z) フィット</translation>
+    </message>
+    <message>
+        <source>fy(z) fit</source>
+        <translation>fy(z) フィット</translation>
+    </message>
+    <message>
+        <source>Radial distortion k1(z)</source>
+        <translation>放射歪み k1(z)</translation>
+    </message>
+    <message>
+        <source>k1</source>
+        <translation>k1</translation>
+    </message>
+    <message>
+        <source>k1(z) model</source>
+        <translation>k1(z) モデル</translation>
+    </message>
+    <message>
+        <source>Residuals of the f(z) fit</source>
+        <translation>f(z) フィットの残差</translation>
+    </message>
+    <message>
+        <source>fx residual</source>
+        <translation>fx 残差</translation>
+    </message>
+    <message>
+        <source>fy residual</source>
+        <translation>fy 残差</translation>
+    </message>
+    <message>
+        <source>ROS camera_info files too</source>
+        <translation>ROS の camera_info ファイルも</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <source>left_camera.yml and right_camera.yml (ActiveGaze camera YAML) into a folder</source>
+        <translation>left_camera.yml と right_camera.yml（ActiveGaze カメラ YAML）をフォルダへ</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>適用</translation>
+    </message>
+    <message>
+        <source>Use the left camera&apos;s model in the running session</source>
+        <translation>実行中のセッションで左カメラのモデルを使用</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>views</source>
+        <translation>ビュー数</translation>
+    </message>
+    <message>
+        <source>RMS (px)</source>
+        <translation>RMS (px)</translation>
+    </message>
+    <message>
+        <source>held-out (px)</source>
+        <translation>検証用 (px)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationWizard</name>
+    <message>
+        <source>tilt the board: skew coverage %1 %</source>
+        <translation>ボードを傾けてください: 傾きのカバー率 %1 %</translation>
+    </message>
+    <message>
+        <source>move the board nearer and farther: size coverage %1 %</source>
+        <translation>ボードを近づけたり遠ざけたりしてください: サイズのカバー率 %1 %</translation>
+    </message>
+    <message>
+        <source>move the board left and right: x coverage %1 %</source>
+        <translation>ボードを左右に動かしてください: x のカバー率 %1 %</translation>
+    </message>
+    <message>
+        <source>move the board up and down: y coverage %1 %</source>
+        <translation>ボードを上下に動かしてください: y のカバー率 %1 %</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>カメラの校正</translation>
+    </message>
+    <message>
+        <source>The cameras are not calibrated yet.</source>
+        <translation>カメラはまだ校正されていません。</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>左カメラ</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>右カメラ</translation>
+    </message>
+    <message>
+        <source>%1: the calibration failed: %2</source>
+        <translation>%1: 校正に失敗しました: %2</translation>
+    </message>
+    <message>
+        <source>%1 at zoom %2x</source>
+        <translation>%1（ズーム %2x）</translation>
+    </message>
+    <message>
+        <source>%1: only %2 views (at least %3 are needed): take more views</source>
+        <translation>%1: ビューが %2 個のみ（最低 %3 個必要）: ビューを追加してください</translation>
+    </message>
+    <message>
+        <source>%1: RMS %2 px is above %3 px (wrong board, or blurred views?)</source>
+        <translation>%1: RMS %2 px が %3 px を超えています（ボードの指定違い、またはぼけたビュー？）</translation>
+    </message>
+    <message>
+        <source>%1: views left out of the fit reproject at %2 px: the views do not constrain the camera (add varied views)</source>
+        <translation>%1: フィットから除いたビューの再投影誤差が %2 px: ビューがカメラを拘束していません（多様なビューを追加してください）</translation>
+    </message>
+    <message>
+        <source>Stereo: %1</source>
+        <translation>ステレオ: %1</translation>
+    </message>
+    <message>
+        <source>Stereo: RMS %1 px is above %2 px (are the left and right views paired?)</source>
+        <translation>ステレオ: RMS %1 px が %2 px を超えています（左右のビューは対応していますか？）</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>保存されていません: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CoverageBars</name>
+    <message numerus="yes">
+        <source>%n view(s)</source>
+        <translation>
+            <numerusform>%n ビュー</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>サイズ</translation>
+    </message>
+    <message>
+        <source>Skew</source>
+        <translation>傾き</translation>
+    </message>
+</context>
+<context>
     <name>ag::DeviceDialog</name>
     <message>
         <source>Refresh</source>
@@ -782,6 +1227,32 @@ or one side-by-side stream (a file or a device number):</source>
         <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
         <translation>実行をフォルダーに記録（フレーム、テレメトリ、視線）；記録を開く...で再生</translation>
     </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>カメラの校正</translation>
+    </message>
+    <message>
+        <source>The calibration scenario could not be opened:
+%1</source>
+        <translation>キャリブレーションシナリオを開けませんでした:
+%1</translation>
+    </message>
+    <message>
+        <source>the simulated head (%1)</source>
+        <translation>シミュレートされたヘッド（%1）</translation>
+    </message>
+    <message>
+        <source>Calibrated camera applied</source>
+        <translation>校正済みカメラを適用しました</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras...</source>
+        <translation>カメラの校正...</translation>
+    </message>
+    <message>
+        <source>The camera and zoom calibration wizard</source>
+        <translation>カメラとズームのキャリブレーションウィザード</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -998,6 +1469,87 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
         <translation>ステレオビューの表示内容: カメラ画像、または各カメラの注意獲得の証拠</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ZoomCentrePage</name>
+    <message numerus="yes">
+        <source>Calibrating the cameras... %n corner orbit(s) from the zoom sweep.</source>
+        <translation>
+            <numerusform>カメラを校正中... ズーム掃引からのコーナー軌跡 %n 本。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>まだ校正されていません。</translation>
+    </message>
+    <message>
+        <source>Zoom centre (%1, %2) px from %3 orbits, RMS %4 px; %5 orbits not used.</source>
+        <translation>ズーム中心 (%1, %2) px（軌跡 %3 本から、RMS %4 px）。未使用の軌跡 %5 本。</translation>
+    </message>
+    <message>
+        <source>No zoom sweep: the principal point of the widest zoom&apos;s fit, (%1, %2) px, is used at every zoom.</source>
+        <translation>ズーム掃引なし: 最も広いズームのフィットの主点 (%1, %2) px をすべてのズームで使用します。</translation>
+    </message>
+    <message>
+        <source>This camera was not calibrated: %1</source>
+        <translation>このカメラは校正されませんでした: %1</translation>
+    </message>
+    <message>
+        <source>Zoom centre</source>
+        <translation>ズーム中心</translation>
+    </message>
+    <message>
+        <source>While the zoom sweeps, every board corner moves along a line through the zoom centre.</source>
+        <translation>ズーム掃引中、ボードの各コーナーはズーム中心を通る直線上を動きます。</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>左カメラ</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>右カメラ</translation>
+    </message>
+    <message>
+        <source>Corner orbits through the zoom sweep</source>
+        <translation>ズーム掃引中のコーナー軌跡</translation>
+    </message>
+    <message>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <source>corner positions</source>
+        <translation>コーナー位置</translation>
+    </message>
+    <message>
+        <source>lines through the centre</source>
+        <translation>中心を通る直線</translation>
+    </message>
+    <message>
+        <source>zoom centre</source>
+        <translation>ズーム中心</translation>
+    </message>
+    <message>
+        <source>Each orbit&apos;s distance to its line</source>
+        <translation>各軌跡の直線からの距離</translation>
+    </message>
+    <message>
+        <source>corner id</source>
+        <translation>コーナー ID</translation>
+    </message>
+    <message>
+        <source>RMS residual (px)</source>
+        <translation>RMS 残差 (px)</translation>
+    </message>
+    <message>
+        <source>orbit residual</source>
+        <translation>軌跡の残差</translation>
     </message>
 </context>
 <context>

@@ -311,6 +311,456 @@
     </message>
 </context>
 <context>
+    <name>ag::BoardPage</name>
+    <message>
+        <source>Board: %1</source>
+        <translation>Mönster: %1</translation>
+    </message>
+    <message>
+        <source>Zooms: %1</source>
+        <translation>Zoomnivåer: %1</translation>
+    </message>
+    <message>
+        <source>Stations: %1</source>
+        <translation>Stationer: %1</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>Mönster</translation>
+    </message>
+    <message>
+        <source>The calibration board, the zooms to calibrate and the board&apos;s stations.</source>
+        <translation>Kalibreringsmönstret, zoomnivåerna som ska kalibreras och mönstrets stationer.</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Källa</translation>
+    </message>
+    <message>
+        <source>Zooms</source>
+        <translation>Zoomnivåer</translation>
+    </message>
+    <message>
+        <source>Stations</source>
+        <translation>Stationer</translation>
+    </message>
+    <message>
+        <source>Zoom sweep steps</source>
+        <translation>Steg i zoomsvepet</translation>
+    </message>
+    <message>
+        <source>chessboard:COLSxROWS:SQUARE_M (inner corners) or charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares)</source>
+        <translation>chessboard:KOLUMNERxRADER:RUTA_M (inre hörn) eller charuco:KOLUMNERxRADER:RUTA_M:MARKÖR_M:DICT (rutor)</translation>
+    </message>
+    <message>
+        <source>all, or station numbers and ranges such as 0-9,12</source>
+        <translation>all, eller stationsnummer och intervall som 0-9,12</translation>
+    </message>
+    <message numerus="yes">
+        <source>At every station the board stands still while the head steps through the zooms and takes a stereo view at each; at the first station it also sweeps the zoom to find the zoom centre (0: no sweep). The source has %n station(s).</source>
+        <translation>
+            <numerusform>Vid varje station står mönstret stilla medan huvudet stegar genom zoomnivåerna och tar en stereovy vid varje; vid den första stationen sveper det även zoomen för att hitta zoomcentrum (0: inget svep). Källan har %n station.</numerusform>
+            <numerusform>Vid varje station står mönstret stilla medan huvudet stegar genom zoomnivåerna och tar en stereovy vid varje; vid den första stationen sveper det även zoomen för att hitta zoomcentrum (0: inget svep). Källan har %n stationer.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (%2 corners): %3 stations x %4 zooms = %5 stereo views</source>
+        <translation>%1 (%2 hörn): %3 stationer x %4 zoomnivåer = %5 stereovyer</translation>
+    </message>
+    <message>
+        <source>a zoom sweep of %1 steps at station %2</source>
+        <translation>ett zoomsvep i %1 steg vid station %2</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationCapturePage</name>
+    <message>
+        <source>Station %1, zoom %2x: skipped</source>
+        <translation>Station %1, zoom %2x: hoppades över</translation>
+    </message>
+    <message>
+        <source>Board at station %1</source>
+        <translation>Mönstret vid station %1</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>vänster</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>höger</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n corner(s)</source>
+        <translation>
+            <numerusform>%1: %n hörn</numerusform>
+            <numerusform>%1: %n hörn</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: no board</source>
+        <translation>%1: inget mönster</translation>
+    </message>
+    <message>
+        <source>Board detection: %1 ms for both images</source>
+        <translation>Mönsterdetektering: %1 ms för båda bilderna</translation>
+    </message>
+    <message>
+        <source>The board is not found in the %1 image (%2).</source>
+        <translation>Mönstret hittas inte i bilden %1 (%2).</translation>
+    </message>
+    <message>
+        <source>The corners found do not fix the board&apos;s pose: show more of the board.</source>
+        <translation>De hittade hörnen bestämmer inte mönstrets läge: visa mer av mönstret.</translation>
+    </message>
+    <message>
+        <source>This view adds nothing new at this zoom: move or tilt the board.</source>
+        <translation>Den här vyn tillför inget nytt vid den här zoomen: flytta eller luta mönstret.</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: skipped (%3)</source>
+        <translation>Station %1, zoom %2x: hoppades över (%3)</translation>
+    </message>
+    <message>
+        <source>Station %1, zoom %2x: view taken by hand</source>
+        <translation>Station %1, zoom %2x: vy tagen för hand</translation>
+    </message>
+    <message>
+        <source>All stations done</source>
+        <translation>Alla stationer klara</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3): zoom sweep, step %4 of %5 (%6x)</source>
+        <translation>Station %1 (%2 av %3): zoomsvep, steg %4 av %5 (%6x)</translation>
+    </message>
+    <message>
+        <source>Station %1 (%2 of %3), zoom %4x (%5 of %6)</source>
+        <translation>Station %1 (%2 av %3), zoom %4x (%5 av %6)</translation>
+    </message>
+    <message>
+        <source>Left camera&apos;s coverage at %1x</source>
+        <translation>Vänster kameras täckning vid %1x</translation>
+    </message>
+    <message numerus="yes">
+        <source>All views are taken (%n view(s)). The cameras are being calibrated: press Next.</source>
+        <translation>
+            <numerusform>Alla vyer är tagna (%n vy). Kamerorna kalibreras: tryck på Nästa.</numerusform>
+            <numerusform>Alla vyer är tagna (%n vyer). Kamerorna kalibreras: tryck på Nästa.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Put the board at station %1 and hold it still, then press Next station.</source>
+        <translation>Ställ mönstret vid station %1 och håll det stilla, tryck sedan på Nästa station.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head sweeps the zoom.</source>
+        <translation>Håll mönstret stilla: huvudet sveper zoomen.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head takes a view at each zoom.</source>
+        <translation>Håll mönstret stilla: huvudet tar en vy vid varje zoom.</translation>
+    </message>
+    <message>
+        <source>Still missing at this zoom: %1</source>
+        <translation>Saknas ännu vid den här zoomen: %1</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Ta vy</translation>
+    </message>
+    <message>
+        <source>Show the board to both cameras; the head steps the zoom itself.</source>
+        <translation>Visa mönstret för båda kamerorna; huvudet stegar zoomen själv.</translation>
+    </message>
+    <message>
+        <source>Take the present frame as this station&apos;s view at this zoom</source>
+        <translation>Ta den aktuella bilden som stationens vy vid den här zoomen</translation>
+    </message>
+    <message>
+        <source>Skip zoom</source>
+        <translation>Hoppa över zoom</translation>
+    </message>
+    <message>
+        <source>Next station</source>
+        <translation>Nästa station</translation>
+    </message>
+    <message>
+        <source>The board is at its next place: go on</source>
+        <translation>Mönstret står på nästa plats: fortsätt</translation>
+    </message>
+    <message>
+        <source>Step the stations automatically</source>
+        <translation>Stega stationerna automatiskt</translation>
+    </message>
+    <message>
+        <source>Go on to the next station by itself, and skip a zoom that gives no view (the simulator&apos;s board)</source>
+        <translation>Gå vidare till nästa station av sig själv och hoppa över en zoom som inte ger någon vy (simulatorns mönster)</translation>
+    </message>
+    <message>
+        <source>%v of %m steps</source>
+        <translation>%v av %m steg</translation>
+    </message>
+    <message>
+        <source>Zoom sweep at %1x: the board is not found (%2)</source>
+        <translation>Zoomsvep vid %1x: mönstret hittas inte (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationResultsPage</name>
+    <message>
+        <source>Save the calibration into</source>
+        <translation>Spara kalibreringen i</translation>
+    </message>
+    <message>
+        <source>The left camera&apos;s model is applied to the session.</source>
+        <translation>Vänster kameras modell används i sessionen.</translation>
+    </message>
+    <message>
+        <source>Nothing to apply.</source>
+        <translation>Inget att använda.</translation>
+    </message>
+    <message>
+        <source>Saved left_camera.yml and right_camera.yml into %1</source>
+        <translation>Sparade left_camera.yml och right_camera.yml i %1</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Kalibrerar...</translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>Ännu inte kalibrerad.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stereo at %1x: baseline %2 m, RMS %3 px over %n pair(s)</source>
+        <translation>
+            <numerusform>Stereo vid %1x: baslinje %2 m, RMS %3 px över %n par</numerusform>
+            <numerusform>Stereo vid %1x: baslinje %2 m, RMS %3 px över %n par</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>epipolar error %1 px, triangulated square sides within %2 mm</source>
+        <translation>epipolärt fel %1 px, triangulerade rutsidor inom %2 mm</translation>
+    </message>
+    <message>
+        <source>No stereo calibration.</source>
+        <translation>Ingen stereokalibrering.</translation>
+    </message>
+    <message>
+        <source>Note: the widest zoom&apos;s views could cover more: %1</source>
+        <translation>Obs: vyerna vid vidaste zoom kunde täcka mer: %1</translation>
+    </message>
+    <message>
+        <source>Every check passed: the calibration can be saved.</source>
+        <translation>Alla kontroller godkända: kalibreringen kan sparas.</translation>
+    </message>
+    <message>
+        <source>Not saved until these are fixed:</source>
+        <translation>Sparas inte förrän detta är åtgärdat:</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Resultat</translation>
+    </message>
+    <message>
+        <source>The zoom model of each camera and the stereo baseline.</source>
+        <translation>Varje kameras zoommodell och stereobaslinjen.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Vänster kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Höger kamera</translation>
+    </message>
+    <message>
+        <source>Focal length f(z)</source>
+        <translation>Brännvidd f(z)</translation>
+    </message>
+    <message>
+        <source>zoom</source>
+        <translation>zoom</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>fx</source>
+        <translation>fx</translation>
+    </message>
+    <message>
+        <source>fy</source>
+        <translation>fy</translation>
+    </message>
+    <message>
+        <source>fx(z) fit</source>
+        <translation>fx(z)-anpassning</translation>
+    </message>
+    <message>
+        <source>fy(z) fit</source>
+        <translation>fy(z)-anpassning</translation>
+    </message>
+    <message>
+        <source>Radial distortion k1(z)</source>
+        <translation>Radiell distorsion k1(z)</translation>
+    </message>
+    <message>
+        <source>k1</source>
+        <translation>k1</translation>
+    </message>
+    <message>
+        <source>k1(z) model</source>
+        <translation>k1(z)-modell</translation>
+    </message>
+    <message>
+        <source>Residuals of the f(z) fit</source>
+        <translation>Residualer för f(z)-anpassningen</translation>
+    </message>
+    <message>
+        <source>fx residual</source>
+        <translation>fx-residual</translation>
+    </message>
+    <message>
+        <source>fy residual</source>
+        <translation>fy-residual</translation>
+    </message>
+    <message>
+        <source>ROS camera_info files too</source>
+        <translation>Även ROS camera_info-filer</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Spara...</translation>
+    </message>
+    <message>
+        <source>left_camera.yml and right_camera.yml (ActiveGaze camera YAML) into a folder</source>
+        <translation>left_camera.yml och right_camera.yml (ActiveGaze kamera-YAML) i en mapp</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Använd</translation>
+    </message>
+    <message>
+        <source>Use the left camera&apos;s model in the running session</source>
+        <translation>Använd vänster kameras modell i den pågående sessionen</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>vänster</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>höger</translation>
+    </message>
+    <message>
+        <source>views</source>
+        <translation>vyer</translation>
+    </message>
+    <message>
+        <source>RMS (px)</source>
+        <translation>RMS (px)</translation>
+    </message>
+    <message>
+        <source>held-out (px)</source>
+        <translation>utelämnade (px)</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CalibrationWizard</name>
+    <message>
+        <source>tilt the board: skew coverage %1 %</source>
+        <translation>luta mönstret: lutningstäckning %1 %</translation>
+    </message>
+    <message>
+        <source>move the board nearer and farther: size coverage %1 %</source>
+        <translation>flytta mönstret närmare och längre bort: storlekstäckning %1 %</translation>
+    </message>
+    <message>
+        <source>move the board left and right: x coverage %1 %</source>
+        <translation>flytta mönstret åt vänster och höger: x-täckning %1 %</translation>
+    </message>
+    <message>
+        <source>move the board up and down: y coverage %1 %</source>
+        <translation>flytta mönstret upp och ner: y-täckning %1 %</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>Kalibrera kameror</translation>
+    </message>
+    <message>
+        <source>The cameras are not calibrated yet.</source>
+        <translation>Kamerorna är ännu inte kalibrerade.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Vänster kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Höger kamera</translation>
+    </message>
+    <message>
+        <source>%1: the calibration failed: %2</source>
+        <translation>%1: kalibreringen misslyckades: %2</translation>
+    </message>
+    <message>
+        <source>%1 at zoom %2x</source>
+        <translation>%1 vid zoom %2x</translation>
+    </message>
+    <message>
+        <source>%1: only %2 views (at least %3 are needed): take more views</source>
+        <translation>%1: bara %2 vyer (minst %3 behövs): ta fler vyer</translation>
+    </message>
+    <message>
+        <source>%1: RMS %2 px is above %3 px (wrong board, or blurred views?)</source>
+        <translation>%1: RMS %2 px är över %3 px (fel mönster eller suddiga vyer?)</translation>
+    </message>
+    <message>
+        <source>%1: views left out of the fit reproject at %2 px: the views do not constrain the camera (add varied views)</source>
+        <translation>%1: vyer utanför anpassningen återprojiceras med %2 px: vyerna bestämmer inte kameran (lägg till varierade vyer)</translation>
+    </message>
+    <message>
+        <source>Stereo: %1</source>
+        <translation>Stereo: %1</translation>
+    </message>
+    <message>
+        <source>Stereo: RMS %1 px is above %2 px (are the left and right views paired?)</source>
+        <translation>Stereo: RMS %1 px är över %2 px (hör vänster och höger vyer ihop?)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Inte sparad: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ag::CoverageBars</name>
+    <message numerus="yes">
+        <source>%n view(s)</source>
+        <translation>
+            <numerusform>%n vy</numerusform>
+            <numerusform>%n vyer</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Storlek</translation>
+    </message>
+    <message>
+        <source>Skew</source>
+        <translation>Lutning</translation>
+    </message>
+</context>
+<context>
     <name>ag::DeviceDialog</name>
     <message>
         <source>Refresh</source>
@@ -785,6 +1235,32 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>Record the run into a folder (frames, telemetry, gaze); replay it with Open recording...</source>
         <translation>Spela in körningen i en mapp (bilder, telemetri, blick); spela upp den med Öppna inspelning ...</translation>
     </message>
+    <message>
+        <source>Calibrate cameras</source>
+        <translation>Kalibrera kameror</translation>
+    </message>
+    <message>
+        <source>The calibration scenario could not be opened:
+%1</source>
+        <translation>Kalibreringsscenariot kunde inte öppnas:
+%1</translation>
+    </message>
+    <message>
+        <source>the simulated head (%1)</source>
+        <translation>det simulerade huvudet (%1)</translation>
+    </message>
+    <message>
+        <source>Calibrated camera applied</source>
+        <translation>Kalibrerad kamera används</translation>
+    </message>
+    <message>
+        <source>Calibrate cameras...</source>
+        <translation>Kalibrera kameror...</translation>
+    </message>
+    <message>
+        <source>The camera and zoom calibration wizard</source>
+        <translation>Guiden för kamera- och zoomkalibrering</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1001,6 +1477,88 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>What the stereo view shows: the camera images or the attention evidence of each camera</source>
         <translation>Vad stereovyn visar: kamerabilderna eller varje kameras uppmärksamhetsbelägg</translation>
+    </message>
+</context>
+<context>
+    <name>ag::ZoomCentrePage</name>
+    <message numerus="yes">
+        <source>Calibrating the cameras... %n corner orbit(s) from the zoom sweep.</source>
+        <translation>
+            <numerusform>Kamerorna kalibreras... %n hörnbana från zoomsvepet.</numerusform>
+            <numerusform>Kamerorna kalibreras... %n hörnbanor från zoomsvepet.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not calibrated yet.</source>
+        <translation>Ännu inte kalibrerad.</translation>
+    </message>
+    <message>
+        <source>Zoom centre (%1, %2) px from %3 orbits, RMS %4 px; %5 orbits not used.</source>
+        <translation>Zoomcentrum (%1, %2) px från %3 banor, RMS %4 px; %5 banor används inte.</translation>
+    </message>
+    <message>
+        <source>No zoom sweep: the principal point of the widest zoom&apos;s fit, (%1, %2) px, is used at every zoom.</source>
+        <translation>Inget zoomsvep: huvudpunkten från anpassningen vid vidaste zoom, (%1, %2) px, används vid varje zoom.</translation>
+    </message>
+    <message>
+        <source>This camera was not calibrated: %1</source>
+        <translation>Den här kameran kalibrerades inte: %1</translation>
+    </message>
+    <message>
+        <source>Zoom centre</source>
+        <translation>Zoomcentrum</translation>
+    </message>
+    <message>
+        <source>While the zoom sweeps, every board corner moves along a line through the zoom centre.</source>
+        <translation>Medan zoomen sveper rör sig varje hörn av mönstret längs en linje genom zoomcentrum.</translation>
+    </message>
+    <message>
+        <source>Left camera</source>
+        <translation>Vänster kamera</translation>
+    </message>
+    <message>
+        <source>Right camera</source>
+        <translation>Höger kamera</translation>
+    </message>
+    <message>
+        <source>Corner orbits through the zoom sweep</source>
+        <translation>Hörnbanor genom zoomsvepet</translation>
+    </message>
+    <message>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <source>corner positions</source>
+        <translation>hörnpositioner</translation>
+    </message>
+    <message>
+        <source>lines through the centre</source>
+        <translation>linjer genom centrum</translation>
+    </message>
+    <message>
+        <source>zoom centre</source>
+        <translation>zoomcentrum</translation>
+    </message>
+    <message>
+        <source>Each orbit&apos;s distance to its line</source>
+        <translation>Varje banas avstånd till sin linje</translation>
+    </message>
+    <message>
+        <source>corner id</source>
+        <translation>hörn-id</translation>
+    </message>
+    <message>
+        <source>RMS residual (px)</source>
+        <translation>RMS-residual (px)</translation>
+    </message>
+    <message>
+        <source>orbit residual</source>
+        <translation>banresidual</translation>
     </message>
 </context>
 <context>

@@ -7,9 +7,15 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
+#include <QMenuBar>
+#include <QSettings>
+#include <QTimer>
+
+#include "app/gui/main_window.h"
 #include "core/geometry/camera_io.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/sim/stereo_rig.h"
@@ -140,6 +146,9 @@ class CalibrationWizardTest : public QObject {
     QSignalSpy done(capture, &CalibrationCapturePage::captureDone);
     QSignalSpy finished(&wizard, &CalibrationWizard::calibrationFinished);
     QSignalSpy frames(capture, &CalibrationCapturePage::frameShown);
+    std::vector<double> detect_ms;
+    connect(capture, &CalibrationCapturePage::frameShown, this,
+            [&] { detect_ms.push_back(capture->LastDetectMs()); });
     wizard.next();
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::kCapturePage));
     QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
@@ -163,6 +172,10 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(sum(at_1x.back()) > sum(at_1x.front()) + 0.5);
     QCOMPARE(capture->Bars()->Shown().views, wizard.Views().ViewCount(0, ZoomCount() - 1));
     QVERIFY(capture->LastDetectMs() > 0);
+    // Reported, not tested (speed belongs in benchmarks): DetectBoard on both 320x240 images.
+    std::sort(detect_ms.begin(), detect_ms.end());
+    qInfo("DetectBoard, both images: median %.1f ms, max %.1f ms over %d frames",
+          detect_ms[detect_ms.size() / 2], detect_ms.back(), int(detect_ms.size()));
     QVERIFY(wizard.button(QWizard::NextButton)->isEnabled());
 
     wizard.next();
@@ -209,6 +222,28 @@ class CalibrationWizardTest : public QObject {
     QSignalSpy applied(&wizard, &CalibrationWizard::cameraApplied);
     QTest::mouseClick(results->ApplyButton(), Qt::LeftButton);
     QCOMPARE(applied.count(), 1);
+  }
+
+  void TheMainWindowOpensItFromTheFileMenu() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("ag.ini"), QSettings::IniFormat);
+    LanguageManager languages;
+    MainWindow window(AG_RESOURCE_DIR, &languages, &settings);
+    QAction* action = window.CalibrateAction();
+    QVERIFY(window.menuBar()->actions().first()->menu()->actions().contains(action));
+    QString board;
+    QTimer::singleShot(0, &window, [&] {
+      auto* wizard = qobject_cast<CalibrationWizard*>(QApplication::activeModalWidget());
+      if (!wizard) return;
+      board = wizard->Board()->BoardEdit()->text();
+      wizard->reject();
+    });
+    action->trigger();  // returns when the wizard is closed
+    QCOMPARE(board, QString("charuco:11x8:0.045:0.034:4X4_50"));  // the scenario's board
+    QVERIFY(languages.SetLanguage("de"));
+    QCoreApplication::processEvents();  // LanguageChange is posted to the window
+    QCOMPARE(action->text(), QString("Kameras kalibrieren..."));
+    QVERIFY(languages.SetLanguage("en"));
   }
 
   void ClosingDuringTheCaptureIsClean() {

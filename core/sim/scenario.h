@@ -91,8 +91,8 @@ struct HeadSpec {
   std::string initial_fixate;  // "face", an object id, or empty for joints_deg
   Eigen::Vector4d initial_joints_deg = Eigen::Vector4d::Zero();  // pan, tilt, left, right vergence
   double initial_zoom = 1.0;
-  // The head's true geometry (the simulator renders with it; the engine believes it unless given
-  // a calibrated kinematics file). Default: HeadGeometry::Default().
+  // The head's true geometry: the simulator renders with it, and the engine uses it too unless it
+  // is given a kinematics file (run --kinematics). Default: HeadGeometry::Default().
   HeadGeometry geometry = HeadGeometry::Default();
 };
 
@@ -125,8 +125,10 @@ struct CalibrationBoardSpec {
   std::vector<int> kinematic_stations;
 };
 
-// The simulated head's true camera, when it is not the default one (for calibration: the engine
-// believes the default camera unless it is given a calibrated file). At the scenario's resolution.
+// The simulated head's true camera, when it is not the default one. The engine uses it too (a
+// perfectly calibrated head) unless it is given a camera file (run --camera: a calibration's
+// result, or the default camera to see what an uncalibrated head does). At the scenario's
+// resolution.
 struct CameraSpec {
   Eigen::Vector2d zoom_centre_px = Eigen::Vector2d(160, 120);
   Eigen::Vector2d fx_px = Eigen::Vector2d(0, 277.128);  // intercept, slope: fx(z) = a + b z

@@ -48,5 +48,24 @@ for seed in 1 2 3; do
   within "seed $seed held-out rms_px" "$(echo "$held" | grep -o '"rms_px":[-0-9.e]*' | sed 's/.*://')" 0 0.8
   within "seed $seed held-out epipolar_rms_px" "$(echo "$held" | grep -o '"epipolar_rms_px":[-0-9.e]*' | sed 's/.*://')" 0 1.0
   grep -q "model: activegaze_head_kinematics" "$tmp/head$seed.yml"
+  # The engine on the calibrated files finds the cup as it does on the true head (the scenario's
+  # own, without files): measured on seeds 1-5 with seed 1's files, the same error to the mm
+  # (0.8-2.9 cm); the default files instead give 0.9-2.8 cm, worse on seeds 1-3.
+  run_seed=$((seed + 1))
+  "$cli" run --scenario "$resources/scenarios/look_at_cup_offset_head.json" --seed "$run_seed" \
+    --report "$tmp/true$seed.json" >/dev/null 2>&1
+  "$cli" run --scenario "$resources/scenarios/look_at_cup_offset_head.json" --seed "$run_seed" \
+    --camera "$tmp/left$seed.yml" --kinematics "$tmp/head$seed.yml" \
+    --report "$tmp/cal$seed.json" >/dev/null 2>&1
+  for r in true cal; do
+    grep -q '"engine_kinematics": "'"$([ $r = cal ] && echo "$tmp/head$seed.yml" || echo scenario)"'"' \
+      "$tmp/$r$seed.json" || { echo "seed $seed: $r run used the wrong kinematics"; exit 1; }
+    rflat=$(tr -d ' \n' < "$tmp/$r$seed.json")
+    within "seed $seed $r run success_rate" "$(echo "$rflat" | grep -o '"success_rate":[-0-9.e]*' | sed 's/.*://')" 1 1
+  done
+  e_true=$(tr -d ' \n' < "$tmp/true$seed.json" | grep -o '"object_error_m":[-0-9.e]*' | sed 's/.*://')
+  e_cal=$(tr -d ' \n' < "$tmp/cal$seed.json" | grep -o '"object_error_m":[-0-9.e]*' | sed 's/.*://')
+  # 5 mm: a fifth of the cup's 4 cm radius, well below the 2.8 cm the default files give.
+  within "seed $seed calibrated minus true object_error_m" "$(awk -v a="$e_cal" -v b="$e_true" 'BEGIN { print a - b }')" -1 0.005
 done
 echo "calibrate --scenario: ok"

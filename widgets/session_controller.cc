@@ -37,10 +37,12 @@ void SessionController::SetSpeed(double factor) {
 void SessionController::OpenScenario(const QString& path) {
   const std::string p = path.toStdString(), face = face_photo_, gaze = gaze_source_;
   const EngineOptions options = options_;
-  Open(tr("scenario %1").arg(path), [p, face, options, gaze] {
+  const EngineCalibration calibration = calibration_;
+  Open(tr("scenario %1").arg(path), [p, face, options, gaze, calibration] {
     SimRunOptions run;
     run.engine = options;
     run.gaze_source = gaze;
+    run.calibration = calibration;
     return std::make_unique<SimSession>(sim::LoadScenario(p), face, run);
   });
   scenario_path_ = path;
@@ -49,8 +51,24 @@ void SessionController::OpenScenario(const QString& path) {
 void SessionController::OpenRecording(const QString& dir) {
   const std::string d = dir.toStdString(), face = face_photo_;
   const EngineOptions options = options_;
-  Open(tr("recording %1").arg(dir),
-       [d, face, options] { return std::make_unique<ReplaySession>(d, face, options); });
+  const EngineCalibration calibration = calibration_;
+  Open(tr("recording %1").arg(dir), [d, face, options, calibration] {
+    return std::make_unique<ReplaySession>(d, face, options, calibration);
+  });
+  replay_dir_ = dir;
+}
+
+bool SessionController::Reopen() {
+  if (!session_ && !loading_) return false;
+  if (!scenario_path_.isEmpty()) {
+    OpenScenario(QString(scenario_path_));  // a copy: Open clears the member
+    return true;
+  }
+  if (!replay_dir_.isEmpty()) {
+    OpenRecording(QString(replay_dir_));
+    return true;
+  }
+  return false;
 }
 
 EngineOptions SessionController::LiveOptions() const {
@@ -77,7 +95,8 @@ void SessionController::OpenHead(const QString& head_path) {
 
 void SessionController::Open(const QString& description, Factory factory) {
   Close();
-  scenario_path_.clear();  // OpenScenario sets it again after this
+  scenario_path_.clear();  // OpenScenario (OpenRecording) sets it (replay_dir_) after this
+  replay_dir_.clear();
   loading_ = true;
   const int generation = ++generation_;
   emit loadingStarted(description);

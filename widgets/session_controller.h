@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/pipeline/engine_calibration.h"
 #include "core/pipeline/session.h"
 #include "core/pipeline/session_runner.h"
 #include "core/sensors/opencv_camera_source.h"
@@ -36,6 +37,12 @@ class SessionController : public QObject {
   void SetGazeSource(const std::string& source) { gaze_source_ = source; }
   const std::string& GazeSource() const { return gaze_source_; }
   void SetSpeed(double factor);
+  // What the engine believes in the scenarios and replays opened from now on (the camera model
+  // and head geometry of `run --camera/--kinematics`); empty: the scenario's or the recording's
+  // own. The simulator and the scoring keep the truth. A live head takes its files from its head
+  // file and ignores this.
+  void SetCalibration(const EngineCalibration& calibration) { calibration_ = calibration; }
+  const EngineCalibration& Calibration() const { return calibration_; }
 
   // Each builds the session on a worker thread; sessionOpened or openFailed follows.
   void OpenScenario(const QString& path);
@@ -46,6 +53,13 @@ class SessionController : public QObject {
   void OpenHead(const QString& head_path);
   void Open(const QString& description, Factory factory);
   void Close();
+  // Opens the scenario or the recording of the current session again (with the options, gaze
+  // source and calibration set now); false, doing nothing, when no scenario or recording is open
+  // or loading.
+  bool Reopen();
+  // The scenario file or the recording of the session open or loading ("" for other sessions).
+  QString ScenarioPath() const { return scenario_path_; }
+  QString ReplayDir() const { return replay_dir_; }
 
   void Play();
   void Pause();
@@ -105,6 +119,8 @@ class SessionController : public QObject {
   int generation_ = 0;  // drops the result of a load that was superseded
   std::thread load_thread_;
   QString scenario_path_;  // the scenario file of the session (empty: not a scenario)
+  QString replay_dir_;     // the recording replayed (empty: not a replay)
+  EngineCalibration calibration_;
   std::unique_ptr<RecordingWriter> recorder_;
   QString recording_dir_;
   std::uint64_t recording_from_frame_ = 0;

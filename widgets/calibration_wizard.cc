@@ -206,6 +206,7 @@ void CalibrationWizard::StartCalibration() {
   *cancel_ = true;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   outcome_.reset();
+  saved_left_.clear();
   running_ = true;
   auto views = std::make_shared<const calib::Captured>(views_.Views());
   const calib::BoardSpec spec = plan_.spec;
@@ -298,6 +299,7 @@ bool CalibrationWizard::SaveTo(const QString& dir, bool ros, QString* error) {
     *error = tr("Not saved: %1").arg(QString::fromStdString(e.what()));
     return false;
   }
+  saved_left_ = QDir(dir).absoluteFilePath("left_camera.yml");
   return true;
 }
 

@@ -104,6 +104,9 @@ class CalibrationWizard : public QWizard {
   // camera_info file per camera and zoom into `dir`, each whole or not at all. False with `error`
   // when the outcome has problems or a file cannot be written.
   bool SaveTo(const QString& dir, bool ros, QString* error);
+  // The left camera file SaveTo wrote for the outcome shown ("" before a save, and once a new
+  // calibration starts): what Apply's model was saved as.
+  QString SavedLeftCameraPath() const { return saved_left_; }
   // Emits cameraApplied with the left camera's model.
   bool Apply();
 
@@ -119,6 +122,7 @@ class CalibrationWizard : public QWizard {
   ViewCollection views_;
   std::unique_ptr<const CalibrationOutcome> outcome_;
   bool running_ = false;
+  QString saved_left_;
   std::shared_ptr<ResultMailbox> mailbox_;
   std::shared_ptr<std::atomic<bool>> cancel_;
   BoardPage* board_page_;

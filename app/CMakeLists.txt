@@ -21,7 +21,7 @@ target_compile_definitions(activegaze-cli PRIVATE
 if(AG_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   # The window assembly, shared by the executable and the widget tests.
-  add_library(ag_gui_window STATIC gui/main_window.cc)
+  add_library(ag_gui_window STATIC gui/main_window.cc gui/main_window_engine_files.cc)
   target_include_directories(ag_gui_window PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(ag_gui_window PUBLIC ag_widgets)
   add_executable(activegaze gui/main.cc)

@@ -69,6 +69,9 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages, 
   BuildMenus();
   status_label_ = new QLabel;
   statusBar()->addWidget(status_label_, 1);
+  calibration_label_ = new QLabel;
+  calibration_label_->setObjectName("calibration_status");
+  statusBar()->addPermanentWidget(calibration_label_);
   device_label_ = new QLabel;
   device_label_->setObjectName("device_status");
   statusBar()->addPermanentWidget(device_label_);
@@ -168,6 +171,7 @@ void MainWindow::BuildActions() {
     stereo_->Left()->ResetView();
     stereo_->Right()->ResetView();
   });
+  BuildEngineFileActions();
 }
 
 void MainWindow::BuildToolBar() {
@@ -233,6 +237,8 @@ void MainWindow::BuildDocks() {
 void MainWindow::BuildMenus() {
   file_menu_ = menuBar()->addMenu(QString());
   file_menu_->addActions({open_scenario_, open_recording_, open_cameras_, open_head_});
+  file_menu_->addSeparator();
+  file_menu_->addActions({engine_camera_, engine_kinematics_, scenario_calibration_});
   file_menu_->addSeparator();
   file_menu_->addAction(devices_);
   file_menu_->addAction(calibrate_);
@@ -320,6 +326,7 @@ void MainWindow::Wire() {
                          parameters_->Options().behaviour.zdf);
     motors_->SetEnabledForRun(true);
     status_label_->setText(QString::fromStdString(session->Describe()));
+    UpdateCalibrationStatus();
     if (play_when_loaded_) controller_.Play();
     play_when_loaded_ = false;
     UpdateRunActions();
@@ -373,10 +380,15 @@ void MainWindow::OpenScenario(const QString& path, bool play) {
 void MainWindow::OpenHead(const QString& path, bool play) {
   play_when_loaded_ = play;
   head_ports_.clear();
-  try {  // the ports for the device dialog; the session's own load reports any error
+  head_camera_file_.clear();
+  head_kinematics_file_.clear();
+  try {  // the ports for the device dialog and the files for the status bar; the session's own
+         // load reports any error
     const HeadConfig head = LoadHeadConfig(path.toStdString());
     for (const std::string& p : {head.motors.port, head.zoom.port})
       if (!p.empty() && p != "emulated") head_ports_ << QString::fromStdString(p);
+    head_camera_file_ = QString::fromStdString(head.camera_calibration);
+    head_kinematics_file_ = QString::fromStdString(head.kinematics_calibration);
   } catch (const std::exception&) {
   }
   controller_.OpenHead(path);
@@ -412,14 +424,7 @@ void MainWindow::OpenCalibrationWizard() {
   options.source = tr("the simulated head (%1)").arg(QFileInfo(path).fileName());
   options.automatic = true;  // the simulator's board moves itself
   CalibrationWizard wizard(*capture, options, this);
-  connect(&wizard, &CalibrationWizard::cameraApplied, this, [this](const ZoomCameraModel& m) {
-    // A session cannot change its camera yet: the model is kept (AppliedCamera) and logged.
-    applied_camera_ = m;
-    AG_LOG(INFO) << "calibration wizard: camera applied (zoom centre " << m.zoom_centre_x << ", "
-                 << m.zoom_centre_y << " px, fx(z) = " << m.fx_intercept_px << " + "
-                 << m.fx_slope_px << " z px)";
-    statusBar()->showMessage(tr("Calibrated camera applied"), 10000);
-  });
+  FollowWizard(&wizard);
   wizard.exec();
 }
 
@@ -476,10 +481,7 @@ void MainWindow::SetVisionGaze(bool vision) {
   if (controller_.GazeSource() == source) return;
   controller_.SetGazeSource(source);
   AG_LOG(INFO) << "gaze source: " << source;
-  // Reopen the scenario shown in the source box, if one is loaded.
-  const QString data = source_->currentData().toString();
-  if (controller_.CurrentSession() && data.endsWith(".json") && QFileInfo::exists(data))
-    OpenScenario(data, false);
+  if (!controller_.ScenarioPath().isEmpty()) RestartSession();  // a scenario is open or loading
 }
 
 void MainWindow::OpenRecording(const QString& dir, bool play) {
@@ -526,6 +528,8 @@ void MainWindow::ChooseCameras() {
     spec.left_file = text.trimmed().toStdString();
   }
   play_when_loaded_ = true;
+  head_camera_file_.clear();
+  head_kinematics_file_.clear();
   controller_.OpenCameras(spec, QString());
 }
 
@@ -551,6 +555,9 @@ void MainWindow::UpdateRunActions() {
   step_->setEnabled(paused && controller_.Stepped());
   stop_->setEnabled(have);
   record_->setEnabled(have || controller_.Recording());
+  // A live head takes its files from its head file.
+  for (QAction* a : {engine_camera_, engine_kinematics_, scenario_calibration_})
+    a->setEnabled(!LiveSession());
   QString text;
   if (!have) {
     text = controller_.Loading() ? tr("loading") : tr("no run");
@@ -645,6 +652,7 @@ void MainWindow::Retranslate() {
   motors_dock_->setWindowTitle(tr("Motors"));
   parameters_dock_->setWindowTitle(tr("Parameters"));
   log_dock_->setWindowTitle(tr("Log"));
+  RetranslateEngineFiles();
   if (const auto s = bridge_.Latest()) {
     state_label_->setText(StateDisplayName(s->state));
   } else {

@@ -19,6 +19,7 @@
 
 #include "widgets/attention_plot.h"
 #include "widgets/behaviour_panel.h"
+#include "widgets/calibration_wizard.h"
 #include "widgets/core_bridge.h"
 #include "widgets/language.h"
 #include "widgets/log_panel.h"
@@ -52,6 +53,27 @@ class MainWindow : public QMainWindow {
   QAction* CalibrateAction() { return calibrate_; }
   // The camera model the calibration wizard applied last (nullopt before any).
   const std::optional<ZoomCameraModel>& AppliedCamera() const { return applied_camera_; }
+  // File > Engine camera file... and Head kinematics file...: reads the file at once. A valid
+  // one becomes the engine's camera model (head geometry) for scenarios and replays, and the
+  // scenario or replay open restarts on it (the simulator keeps the scenario's truth). A bad file,
+  // or one that does not fit the session open, is shown in a message box naming the file and the
+  // field, and nothing changes: false then.
+  bool ChooseEngineCamera(const QString& path);
+  bool ChooseEngineKinematics(const QString& path);
+  // File > Use the scenario's own camera and head: clears both and restarts the session open.
+  void UseScenarioCalibration();
+  // At start-up (--camera, --kinematics, read and checked by main): no restart, no message.
+  void SetEngineCalibration(const EngineCalibration& calibration);
+  // The calibration wizard's Apply: `camera` becomes the engine's (as ChooseEngineCamera), saved
+  // as `saved_path` ("" when unsaved); false when it does not fit the session open.
+  bool ApplyCalibratedCamera(const ZoomCameraModel& camera, const QString& saved_path);
+  // Routes `wizard`'s Apply to ApplyCalibratedCamera (OpenCalibrationWizard does this).
+  void FollowWizard(CalibrationWizard* wizard);
+  // The engine's files in the status bar: "camera: FILE · kinematics: scenario".
+  QString CalibrationStatusText() const;
+  QAction* EngineCameraAction() { return engine_camera_; }
+  QAction* EngineKinematicsAction() { return engine_kinematics_; }
+  QAction* ScenarioCalibrationAction() { return scenario_calibration_; }
   // The devices' state in the status bar: "motors: dynamixel:/dev/ttyUSB0 ok" and so on.
   QString DeviceStatusText() const;
   // Run > Record: records the session into `dir` (asks before replacing a recording when
@@ -93,6 +115,13 @@ class MainWindow : public QMainWindow {
   void SourceChosen(int index);
   void ChooseCameras();
   void OpenFaceModelDialog();
+  // main_window_engine_files.cc: the engine's camera and head files.
+  void BuildEngineFileActions();
+  void RetranslateEngineFiles();
+  bool ChangeCalibration(const EngineCalibration& next, const QString& title);
+  void RestartSession();  // the scenario or replay open, again, playing if it was
+  bool LiveSession() const;
+  void UpdateCalibrationStatus();
 
   QString resource_dir_;
   LanguageManager* languages_;
@@ -115,7 +144,7 @@ class MainWindow : public QMainWindow {
 
   QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
       *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_, *record_,
-      *calibrate_;
+      *calibrate_, *engine_camera_, *engine_kinematics_, *scenario_calibration_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
   QComboBox* source_;
@@ -124,9 +153,12 @@ class MainWindow : public QMainWindow {
   QLabel* speed_label_;
   QLabel* state_label_;
   QLabel* status_label_;
-  QLabel* device_label_;  // the session's devices and their state
+  QLabel* device_label_;       // the session's devices and their state
+  QLabel* calibration_label_;  // the engine's camera and kinematics files
   QTimer device_timer_;
   QStringList head_ports_;  // the serial ports of the head file last opened
+  // The head file's calibration files, last opened ("" for the defaults; for cameras alone too).
+  QString head_camera_file_, head_kinematics_file_;
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run
   QProgressDialog* progress_ = nullptr;
   QString loading_what_;

@@ -1,7 +1,10 @@
-// `activegaze [--scenario FILE] [--recording DIR] [--head HEAD.yml] [--screenshot OUT.png] [--quit-after SECONDS]
-//  [--language xx] [--speed X] [--layer images|skin|motion] [--plot steady|attention]
-//  [--gaze-source simulated|vision]`: the operator GUI. With --scenario (or --recording) the run
-//  starts as soon as it is loaded;
+// `activegaze [--scenario FILE] [--recording DIR] [--head HEAD.yml] [--screenshot OUT.png]
+//  [--quit-after SECONDS] [--language xx] [--speed X] [--layer images|skin|motion]
+//  [--plot steady|attention]
+//  [--gaze-source simulated|vision] [--camera CAMERA.yml] [--kinematics HEAD_KINEMATICS.yml]`:
+//  the operator GUI. --camera and --kinematics are what the engine believes in a scenario or a
+//  replay (as `activegaze-cli run`; File > Engine camera file...). With --scenario (or --recording)
+//  the run starts as soon as it is loaded;
 // without, the first shipped scenario (look_at_cup) is loaded, paused. --screenshot grabs the
 // whole window, every view rendered, just before quitting.
 #include <QVTKOpenGLNativeWidget.h>
@@ -20,6 +23,9 @@
 #include <optional>
 
 #include "app/gui/main_window.h"
+#include "core/pipeline/engine_calibration.h"
+#include "core/sim/scenario.h"
+#include "core/sim/stereo_rig.h"
 #include "core/util/allocator.h"
 #include "core/util/file_io.h"
 #include "core/util/strict_number.h"
@@ -82,8 +88,18 @@ int main(int argc, char** argv) {
           "main",
           "Where a scenario's gaze comes from: simulated (the sensor) or vision (the images)."),
       "SOURCE", "simulated");
-  parser.addOptions(
-      {scenario, recording, head, screenshot, quit_after, language, speed, layer, plot, gaze_source});
+  const QCommandLineOption camera(
+      "camera",
+      QCoreApplication::translate(
+          "main", "The camera model the engine works with in the scenario or replay (YAML)."),
+      "CAMERA.yml");
+  const QCommandLineOption kinematics(
+      "kinematics",
+      QCoreApplication::translate(
+          "main", "The head geometry the engine works with in the scenario or replay (YAML)."),
+      "HEAD_KINEMATICS.yml");
+  parser.addOptions({scenario, recording, head, screenshot, quit_after, language, speed, layer,
+                     plot, gaze_source, camera, kinematics});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -123,6 +139,32 @@ int main(int argc, char** argv) {
   if (!gaze_sources.contains(parser.value(gaze_source)))
     return fail(QCoreApplication::translate("main", "--gaze-source must be simulated or vision"));
 
+  // The engine's files, read now: a bad file (or one that does not fit the scenario) is an error
+  // here, not a message box later.
+  ag::EngineCalibration calibration;
+  if (parser.isSet(camera) || parser.isSet(kinematics)) {
+    if (parser.isSet(head))
+      return fail(QCoreApplication::translate(
+          "main",
+          "--camera and --kinematics are for scenarios and recordings; a head takes its "
+          "files from its head file"));
+    try {
+      calibration = ag::EngineCalibration::Load(parser.value(camera).toStdString(),
+                                                parser.value(kinematics).toStdString());
+      const QString scenario_path = parser.isSet(scenario) ? parser.value(scenario)
+                                    : parser.isSet(recording)
+                                        ? QString()
+                                        : ResourceDir() + "/scenarios/look_at_cup.json";
+      if (!scenario_path.isEmpty()) {  // a recording's own camera is only known once it loads
+        const ag::sim::Scenario s = ag::sim::LoadScenario(scenario_path.toStdString());
+        calibration.CameraFor(ag::sim::ScenarioCamera(s));
+        calibration.KinematicsFor(ag::sim::ScenarioKinematics(s));
+      }
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(e.what()));
+    }
+  }
+
   QSettings settings;
   ag::LanguageManager languages;
   const QString lang =
@@ -140,6 +182,7 @@ int main(int argc, char** argv) {
       static_cast<ag::StereoView::Layer>(layers.indexOf(parser.value(layer))));
   window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
   window.SetVisionGaze(parser.value(gaze_source) == "vision");
+  window.SetEngineCalibration(calibration);
   window.show();
   if (parser.isSet(head)) {
     window.OpenHead(QFileInfo(parser.value(head)).absoluteFilePath(), true);

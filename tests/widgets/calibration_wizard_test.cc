@@ -2,8 +2,10 @@
 // scenario with a reduced plan (two zooms, ten stations, a six-step sweep): the live views show
 // the corners found, the coverage grows with every view, the results page shows an RMS per zoom
 // and charts with points, Save writes camera files that read back, and Apply hands over the left
-// camera. A bad board spec says what is wrong and blocks Next; closing the wizard during the
-// capture or the calibration is clean. Waits by signals, never by time.
+// camera, which the main window's scenario then restarts on (the engine's camera, named in the
+// status bar by the file it was saved as). A bad board spec says what is wrong and blocks Next;
+// closing the wizard during the capture or the calibration is clean. Waits by signals, never by
+// time.
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -17,6 +19,7 @@
 
 #include "app/gui/main_window.h"
 #include "core/geometry/camera_io.h"
+#include "core/pipeline/sim_session.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/sim/stereo_rig.h"
 #include "tests/widgets/qtest_support.h"
@@ -219,9 +222,32 @@ class CalibrationWizardTest : public QObject {
                        saved.zoom_centre_y - source.capture.TrueCamera().zoom_centre_y) < 2.0);
     QVERIFY(QFile::exists(dir.filePath("right_camera.yml")));
     QVERIFY(QFile::exists(dir.filePath("left_zoom1.00.yaml")));
+    QCOMPARE(wizard.SavedLeftCameraPath(), QDir(dir.path()).absoluteFilePath("left_camera.yml"));
+
+    // Apply: the main window's scenario restarts with the engine on the left camera's model (the
+    // simulator keeps the scenario's camera), and the status bar names the file it was saved as.
+    QTemporaryDir settings_dir;
+    QSettings settings(settings_dir.filePath("ag.ini"), QSettings::IniFormat);
+    LanguageManager languages;
+    MainWindow window(AG_RESOURCE_DIR, &languages, &settings);
+    window.OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup_offset_head.json",
+                        false);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window.Controller()->CurrentSession() && !window.Controller()->Loading(), 30000);
+    window.FollowWizard(&wizard);
+    auto sim = [&] { return dynamic_cast<SimSession*>(window.Controller()->CurrentSession()); };
+    QVERIFY(sim()->Camera().zoom_centre_x != got.zoom_centre_x);
+    QSignalSpy opened(window.Controller(), &SessionController::sessionOpened);
     QSignalSpy applied(&wizard, &CalibrationWizard::cameraApplied);
     QTest::mouseClick(results->ApplyButton(), Qt::LeftButton);
     QCOMPARE(applied.count(), 1);
+    QVERIFY(opened.wait(30000));
+    QCOMPARE(sim()->Camera().zoom_centre_x, got.zoom_centre_x);
+    QCOMPARE(sim()->Camera().fx_slope_px, got.fx_slope_px);
+    QVERIFY(sim()->TrueCamera().zoom_centre_x != got.zoom_centre_x);
+    QVERIFY2(window.CalibrationStatusText().startsWith("camera: " + wizard.SavedLeftCameraPath()),
+             qPrintable(window.CalibrationStatusText()));
+    QCOMPARE(window.AppliedCamera()->zoom_centre_x, got.zoom_centre_x);
   }
 
   void TheMainWindowOpensItFromTheFileMenu() {

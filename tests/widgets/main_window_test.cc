@@ -1,17 +1,24 @@
 // The whole window on the real engine: look_at_cup runs with the GUI up and the GUI never waits on
 // the engine; play, pause and step drive the run; the gaze-source switch reopens the scenario with
-// gaze from the images; the language menu retranslates the window.
+// gaze from the images; the engine's camera and kinematics files (File menu, the wizard's Apply)
+// restart the scenario on them and show in the status bar, a bad one changes nothing; the language
+// menu retranslates the window.
 #include <QAction>
 #include <QDockWidget>
-#include <QSettings>
 #include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <tuple>
 
 #include "app/gui/main_window.h"
+#include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/pipeline/sim_session.h"
 #include "tests/widgets/qtest_support.h"
 
@@ -66,6 +73,29 @@ class GatedSession : public Session {
   std::unique_ptr<SimSession> inner_;
   std::shared_ptr<Gate> gate_;
   int frames_;
+};
+
+// Accepts the next message box as soon as it is shown (polled on the event loop) and keeps its
+// text.
+class MessageBoxCatcher : public QObject {
+  Q_OBJECT
+
+ public:
+  MessageBoxCatcher() {
+    connect(&timer_, &QTimer::timeout, this, [this] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        text_ = box->text();
+        box->accept();
+        timer_.stop();
+      }
+    });
+    timer_.start(10);
+  }
+  QString Text() const { return text_; }
+
+ private:
+  QTimer timer_;
+  QString text_;
 };
 
 class MainWindowTest : public QObject {
@@ -234,6 +264,119 @@ class MainWindowTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("vision"), 30000);
     window_->VisionGazeAction()->trigger();
     QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("simulated"), 30000);
+  }
+
+  void ChoosingEngineFilesRestartsTheScenarioOnThem() {
+    // File > Engine camera file... and Head kinematics file...: each restarts the scenario with
+    // the engine on the file's model while the simulator keeps the scenario's truth; the status
+    // bar names the files; Use the scenario's own camera and head goes back.
+    SessionController* controller = window_->Controller();
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup_offset_head.json",
+                          false);
+    QTRY_VERIFY_WITH_TIMEOUT(controller->CurrentSession() && !controller->Loading(), 30000);
+    QCOMPARE(window_->CalibrationStatusText(),
+             QString::fromUtf8("camera: scenario · kinematics: scenario"));
+    auto sim = [&] { return dynamic_cast<SimSession*>(controller->CurrentSession()); };
+    QVERIFY(sim());
+    const ZoomCameraModel true_camera = sim()->TrueCamera();
+    const HeadGeometry true_geometry = sim()->TrueKinematics().Geometry();
+    ZoomCameraModel camera = true_camera;
+    camera.zoom_centre_x += 1.5;
+    camera.fx_slope_px *= 1.01;
+    const QString camera_path = dir_.filePath("engine_camera.yml");
+    WriteZoomCameraYaml(camera_path.toStdString(), camera);
+    HeadGeometry geometry = true_geometry;
+    geometry.baseline_m += 0.002;
+    const QString kinematics_path = dir_.filePath("engine_head.yml");
+    WriteHeadGeometryYaml(kinematics_path.toStdString(), geometry);
+
+    QSignalSpy closing(controller, &SessionController::sessionClosing);
+    QSignalSpy opened(controller, &SessionController::sessionOpened);
+    QVERIFY(window_->ChooseEngineCamera(camera_path));
+    // Ordered: the status bar at once, then the old session closes and the new one opens.
+    QVERIFY(window_->CalibrationStatusText().contains("camera: " + camera_path));
+    QCOMPARE(closing.count(), 1);
+    QVERIFY(opened.wait(30000));
+    QCOMPARE(sim()->Camera().zoom_centre_x, camera.zoom_centre_x);
+    QCOMPARE(sim()->Camera().fx_slope_px, camera.fx_slope_px);
+    QCOMPARE(sim()->TrueCamera().zoom_centre_x, true_camera.zoom_centre_x);  // the truth stays
+    QCOMPARE(sim()->Kinematics().Geometry().baseline_m, true_geometry.baseline_m);
+    QCOMPARE(sim()->Report().engine_camera, camera_path.toStdString());
+
+    QVERIFY(window_->ChooseEngineKinematics(kinematics_path));
+    QVERIFY(opened.wait(30000));
+    QCOMPARE(opened.count(), 2);
+    QCOMPARE(sim()->Kinematics().Geometry().baseline_m, geometry.baseline_m);
+    QCOMPARE(sim()->TrueKinematics().Geometry().baseline_m, true_geometry.baseline_m);
+    QCOMPARE(sim()->Camera().zoom_centre_x, camera.zoom_centre_x);  // the camera file stays
+    QCOMPARE(window_->CalibrationStatusText(),
+             QString::fromUtf8("camera: %1 · kinematics: %2").arg(camera_path, kinematics_path));
+
+    // The calibration wizard's Apply, unsaved (the wizard's own test applies a saved one).
+    camera.zoom_centre_y -= 2.0;
+    QVERIFY(window_->ApplyCalibratedCamera(camera, QString()));
+    QVERIFY(opened.wait(30000));
+    QCOMPARE(sim()->Camera().zoom_centre_y, camera.zoom_centre_y);
+    QVERIFY(window_->AppliedCamera().has_value());
+    QVERIFY2(window_->CalibrationStatusText().startsWith("camera: calibration wizard (unsaved) · "),
+             qPrintable(window_->CalibrationStatusText()));
+
+    window_->ScenarioCalibrationAction()->trigger();
+    QVERIFY(opened.wait(30000));
+    QCOMPARE(sim()->Camera().zoom_centre_y, true_camera.zoom_centre_y);
+    QCOMPARE(sim()->Kinematics().Geometry().baseline_m, true_geometry.baseline_m);
+    QCOMPARE(window_->CalibrationStatusText(),
+             QString::fromUtf8("camera: scenario · kinematics: scenario"));
+    QCOMPARE(sim()->Report().engine_camera, std::string("scenario"));
+  }
+
+  void ABadEngineFileChangesNothing() {
+    // A malformed file, and a valid one of another resolution: a message names the file and what
+    // is wrong, and the session open runs on untouched (no reload at all).
+    SessionController* controller = window_->Controller();
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", false);
+    QTRY_VERIFY_WITH_TIMEOUT(controller->CurrentSession() && !controller->Loading(), 30000);
+    Session* session = controller->CurrentSession();
+    const QString status = window_->CalibrationStatusText();
+    std::string yaml = ZoomCameraToYamlString(session->Camera());
+    const std::size_t at = yaml.find("fx_slope_px:");
+    QVERIFY(at != std::string::npos);
+    yaml.replace(at, yaml.find('\n', at) - at, "fx_slope_px: many");
+    const QString bad = dir_.filePath("bad_camera.yml");
+    {
+      QFile f(bad);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(yaml.c_str());
+    }
+    ZoomCameraModel large = session->Camera();
+    large.width = 640;
+    large.height = 480;
+    const QString other_size = dir_.filePath("camera_640x480.yml");
+    WriteZoomCameraYaml(other_size.toStdString(), large);
+    const QString not_kinematics = QString(AG_RESOURCE_DIR) + "/cameras/default_320x240.yml";
+
+    QSignalSpy loading(controller, &SessionController::loadingStarted);
+    QSignalSpy closing(controller, &SessionController::sessionClosing);
+    for (const auto& [path, kinematics, needle] :
+         {std::tuple{bad, false, QString("fx_slope_px")},
+          std::tuple{other_size, false, QString("640x480")},
+          std::tuple{not_kinematics, true, QString("camera model")}}) {
+      MessageBoxCatcher catcher;
+      QVERIFY(!(kinematics ? window_->ChooseEngineKinematics(path)
+                           : window_->ChooseEngineCamera(path)));
+      QVERIFY2(catcher.Text().contains(path) && catcher.Text().contains(needle),
+               qPrintable(catcher.Text()));
+      QVERIFY(catcher.Text().contains("nothing was changed"));
+    }
+    QCOMPARE(loading.count(), 0);
+    QCOMPARE(closing.count(), 0);
+    QCOMPARE(controller->CurrentSession(), session);
+    QVERIFY(!controller->Calibration().camera && !controller->Calibration().geometry);
+    QCOMPARE(window_->CalibrationStatusText(), status);
+    // The session still runs.
+    const auto frames = session->GetEngine().Frames();
+    controller->Step();
+    QTRY_COMPARE_WITH_TIMEOUT(session->GetEngine().Frames(), frames + 1, 30000);
   }
 
   void TheLanguageMenuRetranslatesTheWindow() {

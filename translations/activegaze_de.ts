@@ -1261,6 +1261,90 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>The camera and zoom calibration wizard</source>
         <translation>Der Assistent zur Kamera- und Zoomkalibrierung</translation>
     </message>
+    <message>
+        <source>Engine camera file</source>
+        <translation>Kameradatei der Engine</translation>
+    </message>
+    <message>
+        <source>Camera models (*.yml *.yaml)</source>
+        <translation>Kameramodelle (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Head kinematics file</source>
+        <translation>Kopfkinematik-Datei</translation>
+    </message>
+    <message>
+        <source>Head kinematics (*.yml *.yaml)</source>
+        <translation>Kopfkinematik (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Engine camera file...</source>
+        <translation>Kameradatei der Engine ...</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s camera)</source>
+        <translation>Das Kameramodell, mit dem die Engine in Szenarien und Wiedergaben arbeitet (der Simulator behält die Kamera des Szenarios)</translation>
+    </message>
+    <message>
+        <source>Head kinematics file...</source>
+        <translation>Kopfkinematik-Datei ...</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s head)</source>
+        <translation>Die Kopfgeometrie, mit der die Engine in Szenarien und Wiedergaben arbeitet (der Simulator behält den Kopf des Szenarios)</translation>
+    </message>
+    <message>
+        <source>Use the scenario&apos;s own camera and head</source>
+        <translation>Kamera und Kopf des Szenarios verwenden</translation>
+    </message>
+    <message>
+        <source>%1 cannot be used; nothing was changed:
+%2</source>
+        <translation>%1 kann nicht verwendet werden; nichts wurde geändert:
+%2</translation>
+    </message>
+    <message>
+        <source>This does not fit the session open; nothing was changed:
+%1</source>
+        <translation>Das passt nicht zur geöffneten Sitzung; nichts wurde geändert:
+%1</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <source>A live head works with the files its head file names</source>
+        <translation>Ein echter Kopf arbeitet mit den Dateien, die seine Kopfdatei nennt</translation>
+    </message>
+    <message>
+        <source>scenario</source>
+        <translation>Szenario</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>calibration wizard (unsaved)</source>
+        <translation>Kalibrierassistent (nicht gespeichert)</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>vorgegeben</translation>
+    </message>
+    <message>
+        <source>The camera model and head geometry the engine works with; the simulator keeps the scenario&apos;s own (File &gt; Engine camera file..., Head kinematics file...)</source>
+        <translation>Kameramodell und Kopfgeometrie, mit denen die Engine arbeitet; der Simulator behält die des Szenarios (Datei &gt; Kameradatei der Engine ..., Kopfkinematik-Datei ...)</translation>
+    </message>
+    <message>
+        <source>camera: %1</source>
+        <translation>Kamera: %1</translation>
+    </message>
+    <message>
+        <source>kinematics: %1</source>
+        <translation>Kinematik: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1638,6 +1722,18 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>A live session on this head file (its cameras, motors and zoom).</source>
         <translation>Eine Live-Sitzung mit dieser Kopfdatei (ihre Kameras, Motoren und Zoom).</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in the scenario or replay (YAML).</source>
+        <translation>Das Kameramodell, mit dem die Engine im Szenario oder in der Wiedergabe arbeitet (YAML).</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in the scenario or replay (YAML).</source>
+        <translation>Die Kopfgeometrie, mit der die Engine im Szenario oder in der Wiedergabe arbeitet (YAML).</translation>
+    </message>
+    <message>
+        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera und --kinematics gelten für Szenarien und Aufzeichnungen; ein Kopf nimmt seine Dateien aus seiner Kopfdatei</translation>
     </message>
 </context>
 </TS>

@@ -1253,6 +1253,90 @@ or one side-by-side stream (a file or a device number):</source>
         <source>The camera and zoom calibration wizard</source>
         <translation>カメラとズームのキャリブレーションウィザード</translation>
     </message>
+    <message>
+        <source>Engine camera file</source>
+        <translation>エンジンのカメラファイル</translation>
+    </message>
+    <message>
+        <source>Camera models (*.yml *.yaml)</source>
+        <translation>カメラモデル (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Head kinematics file</source>
+        <translation>ヘッドのキネマティクスファイル</translation>
+    </message>
+    <message>
+        <source>Head kinematics (*.yml *.yaml)</source>
+        <translation>ヘッドのキネマティクス (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Engine camera file...</source>
+        <translation>エンジンのカメラファイル...</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s camera)</source>
+        <translation>シナリオと再生でエンジンが使うカメラモデル（シミュレータはシナリオのカメラのまま）</translation>
+    </message>
+    <message>
+        <source>Head kinematics file...</source>
+        <translation>ヘッドのキネマティクスファイル...</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s head)</source>
+        <translation>シナリオと再生でエンジンが使うヘッドの幾何（シミュレータはシナリオのヘッドのまま）</translation>
+    </message>
+    <message>
+        <source>Use the scenario&apos;s own camera and head</source>
+        <translation>シナリオ自身のカメラとヘッドを使う</translation>
+    </message>
+    <message>
+        <source>%1 cannot be used; nothing was changed:
+%2</source>
+        <translation>%1 は使えません。何も変更していません:
+%2</translation>
+    </message>
+    <message>
+        <source>This does not fit the session open; nothing was changed:
+%1</source>
+        <translation>開いているセッションに合いません。何も変更していません:
+%1</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>既定</translation>
+    </message>
+    <message>
+        <source>A live head works with the files its head file names</source>
+        <translation>実機のヘッドはヘッドファイルに書かれたファイルを使います</translation>
+    </message>
+    <message>
+        <source>scenario</source>
+        <translation>シナリオ</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <source>calibration wizard (unsaved)</source>
+        <translation>校正ウィザード（未保存）</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>指定済み</translation>
+    </message>
+    <message>
+        <source>The camera model and head geometry the engine works with; the simulator keeps the scenario&apos;s own (File &gt; Engine camera file..., Head kinematics file...)</source>
+        <translation>エンジンが使うカメラモデルとヘッドの幾何。シミュレータはシナリオ自身のものを使います（ファイル &gt; エンジンのカメラファイル...、ヘッドのキネマティクスファイル...）</translation>
+    </message>
+    <message>
+        <source>camera: %1</source>
+        <translation>カメラ: %1</translation>
+    </message>
+    <message>
+        <source>kinematics: %1</source>
+        <translation>キネマティクス: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1629,6 +1713,18 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>A live session on this head file (its cameras, motors and zoom).</source>
         <translation>このヘッドファイルでライブセッション（カメラ、モーター、ズーム）。</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in the scenario or replay (YAML).</source>
+        <translation>シナリオまたは再生でエンジンが使うカメラモデル (YAML)。</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in the scenario or replay (YAML).</source>
+        <translation>シナリオまたは再生でエンジンが使うヘッドの幾何 (YAML)。</translation>
+    </message>
+    <message>
+        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera と --kinematics はシナリオと記録用です。ヘッドはヘッドファイルのファイルを使います</translation>
     </message>
 </context>
 </TS>

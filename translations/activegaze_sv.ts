@@ -1261,6 +1261,90 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>The camera and zoom calibration wizard</source>
         <translation>Guiden för kamera- och zoomkalibrering</translation>
     </message>
+    <message>
+        <source>Engine camera file</source>
+        <translation>Motorns kamerafil</translation>
+    </message>
+    <message>
+        <source>Camera models (*.yml *.yaml)</source>
+        <translation>Kameramodeller (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Head kinematics file</source>
+        <translation>Huvudets kinematikfil</translation>
+    </message>
+    <message>
+        <source>Head kinematics (*.yml *.yaml)</source>
+        <translation>Huvudkinematik (*.yml *.yaml)</translation>
+    </message>
+    <message>
+        <source>Engine camera file...</source>
+        <translation>Motorns kamerafil ...</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s camera)</source>
+        <translation>Kameramodellen som motorn arbetar med i scenarier och uppspelningar (simulatorn behåller scenariots kamera)</translation>
+    </message>
+    <message>
+        <source>Head kinematics file...</source>
+        <translation>Huvudets kinematikfil ...</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in scenarios and replays (the simulator keeps the scenario&apos;s head)</source>
+        <translation>Huvudgeometrin som motorn arbetar med i scenarier och uppspelningar (simulatorn behåller scenariots huvud)</translation>
+    </message>
+    <message>
+        <source>Use the scenario&apos;s own camera and head</source>
+        <translation>Använd scenariots egen kamera och huvud</translation>
+    </message>
+    <message>
+        <source>%1 cannot be used; nothing was changed:
+%2</source>
+        <translation>%1 kan inte användas; inget ändrades:
+%2</translation>
+    </message>
+    <message>
+        <source>This does not fit the session open; nothing was changed:
+%1</source>
+        <translation>Det passar inte den öppna sessionen; inget ändrades:
+%1</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>standard</translation>
+    </message>
+    <message>
+        <source>A live head works with the files its head file names</source>
+        <translation>Ett verkligt huvud arbetar med filerna som dess huvudfil anger</translation>
+    </message>
+    <message>
+        <source>scenario</source>
+        <translation>scenario</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>inspelning</translation>
+    </message>
+    <message>
+        <source>calibration wizard (unsaved)</source>
+        <translation>kalibreringsguiden (osparad)</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>given</translation>
+    </message>
+    <message>
+        <source>The camera model and head geometry the engine works with; the simulator keeps the scenario&apos;s own (File &gt; Engine camera file..., Head kinematics file...)</source>
+        <translation>Kameramodellen och huvudgeometrin som motorn arbetar med; simulatorn behåller scenariots egna (Arkiv &gt; Motorns kamerafil ..., Huvudets kinematikfil ...)</translation>
+    </message>
+    <message>
+        <source>camera: %1</source>
+        <translation>kamera: %1</translation>
+    </message>
+    <message>
+        <source>kinematics: %1</source>
+        <translation>kinematik: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1638,6 +1722,18 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>A live session on this head file (its cameras, motors and zoom).</source>
         <translation>En direktsession med den här huvudfilen (dess kameror, motorer och zoom).</translation>
+    </message>
+    <message>
+        <source>The camera model the engine works with in the scenario or replay (YAML).</source>
+        <translation>Kameramodellen som motorn arbetar med i scenariot eller uppspelningen (YAML).</translation>
+    </message>
+    <message>
+        <source>The head geometry the engine works with in the scenario or replay (YAML).</source>
+        <translation>Huvudgeometrin som motorn arbetar med i scenariot eller uppspelningen (YAML).</translation>
+    </message>
+    <message>
+        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera och --kinematics gäller scenarier och inspelningar; ett huvud tar sina filer från sin huvudfil</translation>
     </message>
 </context>
 </TS>

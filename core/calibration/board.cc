@@ -134,11 +134,63 @@ void RefineCorners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, int c
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.01));
 }
 
+// Drops markers that do not sit where the others put the board: a misread ID places a marker (and
+// the corners interpolated from it) at least two squares from where it is. A RANSAC homography of
+// all markers' corners, with a tolerance of half a square (the lens's distortion over the board
+// stays well inside it), finds them. Returns false when fewer than 4 markers leave no check.
+bool KeepConsistentMarkers(const cv::aruco::CharucoBoard& board, double square_over_marker,
+                           std::vector<std::vector<cv::Point2f>>* marker_corners,
+                           std::vector<int>* marker_ids) {
+  // Markers of the dictionary that are not on this board are misreads too.
+  std::map<int, std::size_t> index_of_id;
+  for (std::size_t i = 0; i < board.ids.size(); ++i) index_of_id[board.ids[i]] = i;
+  {
+    std::vector<std::vector<cv::Point2f>> on_board_corners;
+    std::vector<int> on_board_ids;
+    for (std::size_t m = 0; m < marker_ids->size(); ++m)
+      if (index_of_id.count((*marker_ids)[m])) {
+        on_board_corners.push_back((*marker_corners)[m]);
+        on_board_ids.push_back((*marker_ids)[m]);
+      }
+    *marker_corners = std::move(on_board_corners);
+    *marker_ids = std::move(on_board_ids);
+  }
+  if (marker_ids->size() < 4) return false;
+  std::vector<cv::Point2f> object, image;
+  double side = 0.0;
+  for (std::size_t m = 0; m < marker_ids->size(); ++m) {
+    const auto& o = board.objPoints[index_of_id.at((*marker_ids)[m])];
+    const auto& c = (*marker_corners)[m];
+    for (int k = 0; k < 4; ++k) {
+      object.emplace_back(o[k].x, o[k].y);
+      image.push_back(c[k]);
+      side += cv::norm(c[k] - c[(k + 1) % 4]) / 4.0;
+    }
+  }
+  const double tolerance = 0.5 * square_over_marker * side / marker_ids->size();
+  cv::Mat inliers;
+  const cv::Mat h = cv::findHomography(object, image, cv::RANSAC, tolerance, inliers);
+  if (h.empty()) return false;
+  std::vector<std::vector<cv::Point2f>> kept_corners;
+  std::vector<int> kept_ids;
+  for (std::size_t m = 0; m < marker_ids->size(); ++m) {
+    bool all = true;
+    for (int k = 0; k < 4; ++k) all = all && inliers.at<uchar>(static_cast<int>(4 * m + k)) != 0;
+    if (!all) continue;
+    kept_corners.push_back((*marker_corners)[m]);
+    kept_ids.push_back((*marker_ids)[m]);
+  }
+  *marker_corners = std::move(kept_corners);
+  *marker_ids = std::move(kept_ids);
+  return true;
+}
+
 // A misread marker puts ChArUco corners at the wrong grid positions. Each corner must agree with
 // its detected grid neighbours: an affine map fitted to them (grid -> image; local, so the lens's
-// distortion does not matter) must predict it within a quarter of the local spacing. Corners with
+// distortion does not matter) must predict it within `tolerance` of the local spacing. Corners with
 // fewer than three neighbours (on no grid at all) are dropped too.
-void KeepConsistentCorners(int cols, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
+void KeepConsistentCorners(int cols, std::vector<cv::Point2f>* corners, std::vector<int>* ids,
+                           double tolerance = 0.25) {
   std::map<int, cv::Point2f> by_id;
   for (std::size_t i = 0; i < ids->size(); ++i) by_id[(*ids)[i]] = (*corners)[i];
   std::vector<cv::Point2f> kept_corners;
@@ -173,7 +225,7 @@ void KeepConsistentCorners(int cols, std::vector<cv::Point2f>* corners, std::vec
                                     std::hypot(sx.at<double>(2), sy.at<double>(2)));
     // Three neighbours in a line determine no affine map: the SVD solution is then arbitrary
     // across the line, so such corners are judged along it only by the spacing test below.
-    if (!(spacing > 1.0) || cv::norm(predicted - (*corners)[i]) > 0.25 * spacing) continue;
+    if (!(spacing > 1.0) || cv::norm(predicted - (*corners)[i]) > tolerance * spacing) continue;
     kept_corners.push_back((*corners)[i]);
     kept_ids.push_back(id);
   }
@@ -299,7 +351,8 @@ std::vector<cv::Point3f> BoardDetection::ObjectPoints(const BoardSpec& spec) con
 
 bool DetectOptions::Check() const {
   return min_charuco_corners >= 4 && max_edge_width_px > 0 && std::isfinite(max_edge_width_px) &&
-         subpix_half_window_px >= 0 && subpix_half_window_px <= 30;
+         subpix_half_window_px >= 0 && subpix_half_window_px <= 30 &&
+         (charuco_min_markers == 1 || charuco_min_markers == 2);
 }
 
 BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
@@ -349,9 +402,19 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
     d.problem = "no ArUco marker of " + spec.dictionary + " in view";
     return d;
   }
+  // One marker per corner is enough once every marker agrees with the rest; without that check
+  // (fewer than 4 markers) a corner needs both its markers, so one misread cannot place it.
+  const bool checked =
+      KeepConsistentMarkers(*board, spec.square_m / spec.marker_m, &marker_corners, &marker_ids);
+  if (marker_ids.empty()) {
+    d.problem = "no ArUco marker of " + spec.dictionary + " agrees with the others";
+    return d;
+  }
   std::vector<cv::Point2f> corners;
   std::vector<int> ids;
-  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, board, corners, ids);
+  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, board, corners, ids,
+                                       cv::noArray(), cv::noArray(),
+                                       checked ? options.charuco_min_markers : 2);
   KeepConsistentCorners(spec.CornerCols(), &corners, &ids);
   if (static_cast<int>(ids.size()) < options.min_charuco_corners) {
     d.problem = std::to_string(ids.size()) + " ChArUco corners in view (at least " +
@@ -362,6 +425,14 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& spec,
   // pixel off on a clean image); refine them as a chessboard's.
   RefineCorners(grey, corners, 0, options.subpix_half_window_px,
                 0.9 * (1.0 - spec.marker_m / spec.square_m) / 2);
+  // A corner interpolated from one marker starts further off; where the refinement did not reach
+  // the true corner it now disagrees with its refined neighbours by more than the noise.
+  KeepConsistentCorners(spec.CornerCols(), &corners, &ids, 0.12);
+  if (static_cast<int>(ids.size()) < options.min_charuco_corners) {
+    d.problem = std::to_string(ids.size()) + " ChArUco corners agree with their neighbours (at " +
+                "least " + std::to_string(options.min_charuco_corners) + " needed)";
+    return d;
+  }
   d.image_points = corners;
   d.ids = ids;
   return d;

@@ -71,6 +71,10 @@ struct DetectOptions {
   // (a third of it, at most 11). OpenCV's calibration sample uses a fixed 11, which on small
   // boards reaches the neighbouring corners (docs/calibration.md has the figures).
   int subpix_half_window_px = 0;
+  // Detected markers a ChArUco corner needs next to it (OpenCV's interpolateCornersCharuco
+  // minMarkers, 1 or 2). With 2 (OpenCV's default) a corner needs both its diagonal markers,
+  // which small markers at a wide zoom seldom give.
+  int charuco_min_markers = 1;
   bool Check() const;
 };
 

@@ -1,5 +1,6 @@
 #include "core/calibration/joint_readings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -53,9 +54,14 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
                                   std::to_string(f.size()));
     JointReading r;
     r.image = f[0];
+    const bool control = std::any_of(r.image.begin(), r.image.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
     if (r.image.empty() || r.image.size() > 255 || r.image == "." || r.image == ".." ||
-        r.image.find_first_of("/\\") != std::string::npos)
-      throw std::invalid_argument(where + "column 'image': give a file name without folders");
+        r.image.find_first_of("/\\") != std::string::npos || control)
+      throw std::invalid_argument(where +
+                                  "column 'image': give a file name without folders or control "
+                                  "characters");
     if (!images.insert(r.image).second)
       throw std::invalid_argument(where + "column 'image': '" + r.image + "' is listed twice");
     const auto station = ParseStrictDouble(f[1]);
@@ -80,11 +86,11 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
 std::string JointReadingsCsv(const std::vector<JointReading>& readings) {
   std::string out = std::string(kJointReadingsHeader) + "\n";
   for (const auto& r : readings) {
-    char row[320];
-    std::snprintf(row, sizeof row, "%s,%d,%.17g,%.17g,%.17g,%.17g\n", r.image.c_str(), r.station,
+    char row[160];
+    std::snprintf(row, sizeof row, ",%d,%.17g,%.17g,%.17g,%.17g\n", r.station,
                   RadToDeg(r.joints.pan_rad), RadToDeg(r.joints.tilt_rad),
                   RadToDeg(r.joints.left_vergence_rad), RadToDeg(r.joints.right_vergence_rad));
-    out += row;
+    out += r.image + row;
   }
   return out;
 }

@@ -2,7 +2,7 @@
 // DIR): DIR/joints.csv names each stereo view and the joint angles the encoders read when it was
 // taken, with the header
 //   image,station,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg
-// `image` is a file name (no folders) found in both DIR/left and DIR/right; `station` a whole
+// `image` is a file name (no folders, no control characters) found in both DIR/left and DIR/right; `station` a whole
 // number 0-999 (views of one station share the board's pose); angles in degrees, -180..180, in the
 // head's joint convention (docs/geometry.md). Parsing is strict: a bad row is an error naming the
 // file, the line and the column. Pure functions; thread-safe.

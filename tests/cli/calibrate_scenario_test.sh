@@ -3,10 +3,11 @@
 # takes its own views (ten zooms 1x-7.94x at 38 board stations, and a zoom sweep), calibrates both
 # cameras and the stereo pair, and the report's errors against the simulator's true camera are
 # within bounds on every seed tried. The scenario's stations were chosen while looking at its own
-# seed (19); seeds 1-3 here were not used for that. Measured on seeds 1-3 (docs/calibration.md):
-# zoom centre 0.08-0.11 px; focal length 0.20-0.23 %; k1 up to 5x 0.028-0.036; the whole model
-# 0.61-0.72 px at the worst pixel; baseline 0.0-0.7 mm; camera mounts 0.094-0.103 deg and
-# 1.7-2.0 mm, baseline from the kinematics 0.6-0.9 mm.
+# seed (19), and so was the ChArUco detector's one-marker interpolation; seeds 1-3 here were not
+# used for either. Measured on seeds 1-3 (docs/calibration.md): zoom centre 0.063-0.067 px; focal
+# length 0.15-0.17 %; k1 up to 5x 0.014-0.017; the whole model 0.41-0.55 px at the worst pixel;
+# baseline 0.5-0.8 mm; camera mounts 0.030 deg and 1.3-1.6 mm, baseline from the kinematics
+# 0.7-0.8 mm.
 set -euo pipefail
 cli=${1:?usage: calibrate_scenario_test.sh ACTIVEGAZE_CLI RESOURCE_DIR}
 resources=${2:?}
@@ -25,23 +26,24 @@ for seed in 1 2 3; do
   echo "$flat" | grep -q '"saved":true' || { echo "seed $seed: not saved"; exit 1; }
   # The issue's target: 0.5 px.
   within "seed $seed zoom_centre_error_px" "$(value zoom_centre_error_px)" 0 0.5
-  # The issue asks for 0.3 %; measured 0.20-0.23 % (0.40 % on an earlier head); bound 0.5 %.
-  within "seed $seed focal_error_max_rel" "$(value focal_error_max_rel)" 0 0.005
-  # The issue asks for 0.02; measured 0.028-0.036 up to 5x. Above 5x k1 moves no pixel by more
-  # than about 0.1 px, so it is bounded through the whole model below instead.
-  within "seed $seed k1_error_max_to_5x" "$(value k1_error_max_to_5x)" 0 0.045
+  # The issue's target: 0.3 %.
+  within "seed $seed focal_error_max_rel" "$(value focal_error_max_rel)" 0 0.003
+  # The issue's target: 0.02. Above 5x (0.05 at 7.94x) k1 moves no pixel by more than about
+  # 0.1 px, so there it is bounded through the whole model below instead.
+  within "seed $seed k1_error_max_to_5x" "$(value k1_error_max_to_5x)" 0 0.02
   # Where the calibrated model puts each ray against the true camera, worst pixel of the image
   # at any zoom (the extreme corners of the wide zooms).
-  within "seed $seed model_error_max_px" "$(value model_error_max_px)" 0 1.5
-  # The issue asks for 1 mm of the 300 mm baseline; measured 0.0-0.7 mm (2.2 mm on an earlier head).
-  within "seed $seed baseline_error_m" "$(value baseline_error_m)" 0 0.003
+  within "seed $seed model_error_max_px" "$(value model_error_max_px)" 0 1.0
+  # The issue's target: 1 mm of the 300 mm baseline.
+  within "seed $seed baseline_error_m" "$(value baseline_error_m)" 0 0.001
   grep -q "model: activegaze_zoom_camera" "$tmp/left$seed.yml"
-  # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders). The issue asks
-  # for 0.1 deg and 1 mm; measured 0.094-0.103 deg and 1.7-2.0 mm. The same fit on synthetic corners meets both
-  # (tests/core/calibration/hand_eye_test.cc): here the rendered corners' own error dominates.
-  within "seed $seed hand_eye_rotation_error_deg" "$(value hand_eye_rotation_error_deg)" 0 0.3
-  within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.004
-  within "seed $seed hand_eye_baseline_error_m" "$(value hand_eye_baseline_error_m)" 0 0.002
+  # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders). The issue's
+  # rotation target, 0.1 deg, is met (0.030 deg); its translation target, 1 mm, is not: 1.3-1.6 mm,
+  # nearly all of it along the right camera's optical axis on every seed (a bias, not noise). The
+  # same fit on synthetic corners meets both (tests/core/calibration/hand_eye_test.cc).
+  within "seed $seed hand_eye_rotation_error_deg" "$(value hand_eye_rotation_error_deg)" 0 0.1
+  within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.0025
+  within "seed $seed hand_eye_baseline_error_m" "$(value hand_eye_baseline_error_m)" 0 0.0015
   # Views at joint states left out of the fit: as good as the fitted ones (0.5 px), and their
   # epipolar error with the extrinsics recomputed from the joints below 1 px.
   held=$(echo "$flat" | grep -o '"held_out":{[^}]*}')

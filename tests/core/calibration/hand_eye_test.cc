@@ -112,7 +112,7 @@ std::vector<KinematicView> Both(const Synthetic& s) {
 TEST(HandEyeTest, RecoversTheMountsAndTheBaselineFromNoisyViews) {
   const HeadGeometry truth = TrueHead();
   // The targets: camera-to-joint rotation within 0.1 deg and translation within 1 mm.
-  // Three seeds of 0.3 px corner noise (the rendered corners' measured noise is 0.22-0.45 px).
+  // Three seeds of 0.3 px corner noise (the rendered corners' measured noise is 0.28-0.50 px).
   for (unsigned seed : {1u, 2u, 3u}) {
     const Synthetic s = MakeViews(truth, 0.3, seed);
     const HandEyeResult r =

@@ -49,6 +49,9 @@ TEST(JointReadingsTest, BadInputNamesTheLineAndTheColumn) {
   EXPECT_NE(ErrorOf(kHeader + "a.png,1.5,0,0,0,0\n").find("column 'station'"),
             std::string::npos);
   EXPECT_NE(ErrorOf(kHeader + "../a.png,1,0,0,0,0\n").find("column 'image'"), std::string::npos);
+  // A name with a control character (found by fuzz_joint_readings: it did not write back).
+  EXPECT_NE(ErrorOf(kHeader + std::string("a.png\x01\0,1,0,0,0,0\n", 18)).find("column 'image'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(kHeader + "a.png,1,0,0,0,0\na.png,2,0,0,0,0\n").find("joints.csv:3:"),
             std::string::npos);
 }

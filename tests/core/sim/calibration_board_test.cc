@@ -55,8 +55,9 @@ Errors Measure(double zoom, Eye eye) {
   return e;
 }
 
-// Measured: RMS 0.39-0.45 px at 1x and 0.34 px at 4x, means within 0.03 px, worst corner 1.7 px
-// (the texture's aliasing and 2 grey levels of sensor noise on 320x240). The bounds: RMS 0.6 px,
+// Measured: RMS 0.45-0.50 px at 1x and 0.28-0.30 px at 4x, means within 0.04 px, worst corner
+// 2.6 px at 1x, 0.7 px at 4x (the texture's aliasing and 2 grey levels of sensor noise on 320x240;
+// at 1x most corners come from one marker each, whose 10 px markers are barely decodable). The bounds: RMS 0.6 px,
 // a mean of 0.1 px (a half-pixel convention slip would show as 0.5), no corner beyond 3 px.
 TEST(CalibrationBoardTest, DetectedCornersAreWhereTheTrueCameraSeesThem) {
   for (double zoom : {1.0, 3.98}) {

@@ -75,31 +75,40 @@ Boards BoardsOf(const Params& p, const Boards& layout) {
   return out;
 }
 
-// Reprojection residuals (x, y per corner) of every view; a corner that does not project (behind
-// the camera, beyond the distortion's fold) counts 50 px.
+// One view's reprojection residuals (x, y per corner) with its joint reading corrected by
+// `correction`; a corner that does not project (behind the camera, beyond the distortion's fold)
+// counts 50 px.
+Eigen::VectorXd ViewResiduals(const KinematicView& v, const HeadKinematics& kin,
+                              const CameraIntrinsics& k, const Eigen::Isometry3d& base_from_board,
+                              const Eigen::Vector4d& correction) {
+  const JointState q = JointState::FromVector(v.joints.AsVector() + correction);
+  const Eigen::Isometry3d camera_from_board =
+      kin.WorldFromCamera(q, v.eye).inverse() * base_from_board;
+  Eigen::VectorXd r(2 * v.image_points.size());
+  for (std::size_t c = 0; c < v.image_points.size(); ++c) {
+    const cv::Point3f& o = v.object_points[c];
+    const auto px = k.Project(camera_from_board * Eigen::Vector3d(o.x, o.y, o.z));
+    r(2 * c) = px ? px->x() - v.image_points[c].x : 50.0;
+    r(2 * c + 1) = px ? px->y() - v.image_points[c].y : 50.0;
+  }
+  return r;
+}
+
+// Every view's residuals, with the readings as read.
 Eigen::VectorXd Residuals(const std::vector<KinematicView>& views,
                           const std::array<CameraIntrinsics, 2>& k, const HeadGeometry& g,
                           const Boards& boards) {
   std::size_t n = 0;
   for (const auto& v : views) n += v.image_points.size();
-  Eigen::VectorXd r(2 * n);
   if (!g.Check()) return Eigen::VectorXd::Constant(2 * n, 50.0);
   const HeadKinematics kin(g);
-  std::size_t i = 0;
+  Eigen::VectorXd r(2 * n);
+  Eigen::Index at = 0;
   for (const auto& v : views) {
-    const Eigen::Isometry3d camera_from_board =
-        kin.WorldFromCamera(v.joints, v.eye).inverse() * boards.at(v.station);
-    const CameraIntrinsics& ki = k[static_cast<int>(v.eye)];
-    for (std::size_t c = 0; c < v.image_points.size(); ++c, i += 2) {
-      const cv::Point3f& o = v.object_points[c];
-      const auto px = ki.Project(camera_from_board * Eigen::Vector3d(o.x, o.y, o.z));
-      if (!px) {
-        r(i) = r(i + 1) = 50.0;
-        continue;
-      }
-      r(i) = px->x() - v.image_points[c].x;
-      r(i + 1) = px->y() - v.image_points[c].y;
-    }
+    const Eigen::VectorXd rv = ViewResiduals(v, kin, k[static_cast<int>(v.eye)],
+                                             boards.at(v.station), Eigen::Vector4d::Zero());
+    r.segment(at, rv.size()) = rv;
+    at += rv.size();
   }
   return r;
 }
@@ -180,22 +189,6 @@ std::vector<int> GroupByJoints(const std::vector<KinematicView>& views, int* cou
   }
   *count = static_cast<int>(index.size());
   return of_view;
-}
-
-Eigen::VectorXd ViewResiduals(const KinematicView& v, const HeadKinematics& kin,
-                              const CameraIntrinsics& k, const Eigen::Isometry3d& base_from_board,
-                              const Eigen::Vector4d& correction) {
-  const JointState q = JointState::FromVector(v.joints.AsVector() + correction);
-  const Eigen::Isometry3d camera_from_board =
-      kin.WorldFromCamera(q, v.eye).inverse() * base_from_board;
-  Eigen::VectorXd r(2 * v.image_points.size());
-  for (std::size_t c = 0; c < v.image_points.size(); ++c) {
-    const cv::Point3f& o = v.object_points[c];
-    const auto px = k.Project(camera_from_board * Eigen::Vector3d(o.x, o.y, o.z));
-    r(2 * c) = px ? px->x() - v.image_points[c].x : 50.0;
-    r(2 * c + 1) = px ? px->y() - v.image_points[c].y : 50.0;
-  }
-  return r;
 }
 
 // Levenberg-Marquardt over the shared parameters, the boards' poses and, when joint_weight > 0, a

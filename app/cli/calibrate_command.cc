@@ -7,8 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +23,9 @@
 #include "core/calibration/procedure.h"
 #include "core/geometry/camera_io.h"
 #include "core/geometry/kinematics_io.h"
+#include "core/pipeline/live_calibration_capture.h"
+#include "core/pipeline/live_head.h"
+#include "core/sensors/opencv_camera_source.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/sim/stereo_rig.h"
 #include "core/util/file_io.h"
@@ -33,7 +39,15 @@ const char kCalibrateUsage[] =
     "  --scenario FILE        a scenario with a calibration_board: the simulated head takes the\n"
     "                         views itself, and the report adds the errors against the truth\n"
     "  --seed N               with --scenario: the sensor noise's seed\n"
-    "  --zooms LIST           with --scenario: the zooms, e.g. 1,2,4 (default the paper's ten)\n"
+    "  --zooms LIST           with --scenario or live: the zooms, e.g. 1,2,4 (default the\n"
+    "                         paper's ten; live without a zoom lens: 1)\n"
+    "  --head HEAD.yml        live, on a real head (docs/devices.md): its cameras, zoom and\n"
+    "                         motors; the operator places the board at each station\n"
+    "  --cameras SPEC         live, on two cameras of a fixed head at 1x: 0,1 (devices),\n"
+    "                         left.avi,right.avi or left_%04d.png,right_%04d.png (files)\n"
+    "  --stations N           live: board placements (default 10)\n"
+    "  --kinematic-stations N live with --out-head: placements of a still board while the head\n"
+    "                         moves through 45 joint states at each (default 3)\n"
     "  --images DIR           the left (or only) camera's views: images, or one folder per zoom\n"
     "                         named zoom_FACTOR (zoom_1, zoom_1.26, ...) and a zoom_sweep folder\n"
     "  --right-images DIR     the right camera's views, laid out and named as the left's\n"
@@ -50,8 +64,9 @@ const char kCalibrateUsage[] =
     "  --out-right-camera FILE.yml  the right camera's model\n"
     "  --kinematics DIR       with --images/--right-images: views of a still board at known\n"
     "                         joint angles, DIR/joints.csv naming DIR/left and DIR/right images\n"
-    "  --out-head FILE.yml    the head kinematics (needs --kinematics, or a --scenario whose\n"
-    "                         board has kinematic_stations: the head moves itself)\n"
+    "  --out-head FILE.yml    the head kinematics (needs --kinematics, a --head with motors, or\n"
+    "                         a --scenario whose board has kinematic_stations: the head moves\n"
+    "                         itself)\n"
     "  --export-views DIR     with --scenario: also write every view taken, laid out for\n"
     "                         --images DIR/left --right-images DIR/right --kinematics\n"
     "                         DIR/kinematics\n"
@@ -176,6 +191,26 @@ std::vector<double> ParseZoomList(const std::string& text) {
   return zooms;
 }
 
+// Live: tells the operator what to do at a station and waits for Enter (on a terminal) or the
+// next line of the standard input (its end: at once), so that a script can pace the stations.
+void AskForBoard(bool moves, int station, int count, std::size_t zooms) {
+  if (moves)
+    std::fprintf(stderr,
+                 "calibrate: head-motion station %d of %d: place the board about 1 m in front of "
+                 "the head, centred in both images, and hold it still while the head moves "
+                 "through 45 joint states",
+                 station + 1, count);
+  else
+    std::fprintf(stderr,
+                 "calibrate: station %d of %d: hold the board still in view of both cameras, at "
+                 "a new distance and tilt (%zu zoom%s, then the next station)",
+                 station + 1, count, zooms, zooms == 1 ? "" : "s");
+  if (isatty(STDIN_FILENO)) std::fprintf(stderr, "; press Enter when it is in place");
+  std::fprintf(stderr, "\n");
+  std::string line;
+  std::getline(std::cin, line);
+}
+
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
 }  // namespace
@@ -185,15 +220,42 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       args,
       {"images", "right-images", "scenario", "seed", "board", "zooms", "distortion", "zoom-max",
        "max-rms-px", "min-views", "out-camera", "out-right-camera", "out-head", "ros-dir",
-       "report", "kinematics", "export-views"},
+       "report", "kinematics", "export-views", "head", "cameras", "stations",
+       "kinematic-stations"},
       {"fix-aspect-ratio"});
   const auto images = cl.Value("images"), right_images = cl.Value("right-images");
   const auto scenario_path = cl.Value("scenario");
+  const auto head_path = cl.Value("head"), camera_spec = cl.Value("cameras");
   const auto out_camera = cl.Value("out-camera"), report_path = cl.Value("report");
-  if (images.has_value() == scenario_path.has_value() || !out_camera || !report_path)
+  const int sources = images.has_value() + scenario_path.has_value() + head_path.has_value() +
+                      camera_spec.has_value();
+  if (sources != 1 || !out_camera || !report_path)
     throw std::invalid_argument(
-        "calibrate needs (--images DIR | --scenario FILE) --out-camera FILE.yml "
-        "--report REPORT.json");
+        "calibrate needs (--images DIR | --scenario FILE | --head HEAD.yml | --cameras SPEC) "
+        "--out-camera FILE.yml --report REPORT.json");
+  const bool live = head_path || camera_spec;
+  if (!live && (cl.Has("stations") || cl.Has("kinematic-stations")))
+    throw std::invalid_argument("--stations and --kinematic-stations go with --head or --cameras");
+  if (live && right_images)
+    throw std::invalid_argument("--right-images goes with --images (a live head has both cameras)");
+  // A live head: its devices, described by a head file or (a fixed head) by the cameras alone.
+  std::optional<LiveHeadPlan> live_plan;
+  if (head_path) live_plan = PlanLiveHead(*head_path, "none");
+  if (camera_spec) {
+    live_plan.emplace();
+    live_plan->cameras = ParseCameraSpec(*camera_spec);
+    for (const std::string& f : {live_plan->cameras.left_file, live_plan->cameras.right_file})
+      if (!f.empty()) live_plan->inputs.push_back(f);
+  }
+  const bool live_motors = live_plan && live_plan->devices.motors.driver == "dynamixel";
+  const bool live_zoom = live_plan && live_plan->devices.zoom.driver == "visca";
+  const double live_stations = cl.Number("stations", 10);
+  if (!(live_stations >= 1 && live_stations <= 1000 && live_stations == std::floor(live_stations)))
+    throw std::invalid_argument("--stations: give a whole number 1-1000");
+  const double kinematic_count = cl.Number("kinematic-stations", 3);
+  if (!(kinematic_count >= 1 && kinematic_count <= 20 &&
+        kinematic_count == std::floor(kinematic_count)))
+    throw std::invalid_argument("--kinematic-stations: give a whole number 1-20");
   if (scenario_path && right_images)
     throw std::invalid_argument("--right-images goes with --images (a scenario has both cameras)");
   std::optional<sim::Scenario> scenario;
@@ -213,10 +275,18 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   if (!board) throw std::invalid_argument("calibrate --images needs --board SPEC");
   const BoardSpec spec = calib::ParseBoardSpec(*board);
   if (cl.Has("seed") && !scenario) throw std::invalid_argument("--seed goes with --scenario");
-  if (cl.Has("zooms") && !scenario)
-    throw std::invalid_argument("--zooms goes with --scenario (with --images the folders say)");
+  if (cl.Has("zooms") && images)
+    throw std::invalid_argument("--zooms goes with --scenario or a live head (with --images the "
+                                "folders say)");
   calib::CapturePlan plan;
+  if (live && !live_zoom) plan.zooms = {1.0};
   if (const auto zooms = cl.Value("zooms")) plan.zooms = ParseZoomList(*zooms);
+  if (live && !live_zoom && plan.zooms != std::vector<double>{1.0})
+    throw std::invalid_argument("--zooms " + *cl.Value("zooms") +
+                                ": this head has no zoom driver (a head file's zoom: visca), so "
+                                "only 1x can be calibrated");
+  // Live, the zoom sweeps at the first station (with a lens and more than one zoom).
+  if (live) plan.sweep_station = live_zoom && plan.zooms.size() > 1 ? 0 : -1;
   calib::MonoCalibrationOptions o;
   const std::string distortion = cl.Value("distortion").value_or("k1");
   if (distortion == "opencv5")
@@ -234,20 +304,24 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   if (cl.Has("zoom-max") && !(zoom_max >= 1 && zoom_max <= 100))
     throw std::invalid_argument("--zoom-max: give 1-100");
   const auto out_right = cl.Value("out-right-camera");
-  if (out_right && !right_images && !scenario)
+  if (out_right && !right_images && !scenario && !live)
     throw std::invalid_argument("--out-right-camera needs --right-images");
   const auto out_head = cl.Value("out-head");
   const auto kinematics_dir = cl.Value("kinematics");
   if (kinematics_dir && !right_images)
     throw std::invalid_argument("--kinematics goes with --images and --right-images");
   const bool kinematic = kinematics_dir.has_value() ||
-                         (scenario && !scenario->calibration_board->kinematic_stations.empty());
+                         (scenario && !scenario->calibration_board->kinematic_stations.empty()) ||
+                         (out_head && live_motors);
   if (out_head && !kinematic)
     throw std::invalid_argument(
-        "--out-head needs views taken at known joint angles: --kinematics DIR, or a --scenario "
-        "whose calibration_board has kinematic_stations");
+        "--out-head needs views taken at known joint angles: --kinematics DIR, a --head whose "
+        "motors are dynamixel, or a --scenario whose calibration_board has kinematic_stations");
+  if (cl.Has("kinematic-stations") && !(out_head && live_motors))
+    throw std::invalid_argument("--kinematic-stations goes with --out-head on a --head with motors");
   const auto export_dir = cl.Value("export-views");
-  if (export_dir && !scenario) throw std::invalid_argument("--export-views goes with --scenario");
+  if (export_dir && !scenario && !live)
+    throw std::invalid_argument("--export-views goes with --scenario or a live head");
   if (export_dir && std::filesystem::exists(*export_dir) &&
       !(std::filesystem::is_directory(*export_dir) &&
         std::filesystem::is_empty(*export_dir)))
@@ -271,6 +345,8 @@ int CalibrateCommand(const std::vector<std::string>& args) {
         for (const auto& l : Levels(*sweep, &none))
           inputs.insert(inputs.end(), l.files.begin(), l.files.end());
       }
+  } else if (live_plan) {
+    inputs = live_plan->inputs;
   } else {
     inputs = {*scenario_path};
   }
@@ -291,6 +367,9 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   std::map<std::string, calib::CameraViews> views;
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::SimCalibrationCapture> capture;
+  std::unique_ptr<LiveCalibrationHead> live_head;
+  std::unique_ptr<LiveCalibrationCapture> live_capture;
+  bool live_moves = false;  // live: the board placements for the head's moves
   // --export-views: every frame the simulated head takes, in the folder layout --images,
   // --right-images and --kinematics read.
   std::vector<calib::JointReading> exported_joints;
@@ -328,6 +407,26 @@ int CalibrateCommand(const std::vector<std::string>& args) {
     capture = std::make_unique<sim::SimCalibrationCapture>(
         *world, sim::InitialJoints(*world, sim::ScenarioKinematics(*scenario)));
     calib::Captured captured = calib::CaptureViews(*capture, spec, plan, {}, sink);
+    views["left"] = std::move(captured.left);
+    views["right"] = std::move(captured.right);
+    rejections = std::move(captured.rejected);
+    report["frames"] = captured.frames;
+  } else if (live_plan) {
+    live_head = std::make_unique<LiveCalibrationHead>(
+        live_plan->cameras, live_plan->devices,
+        HeadKinematics(live_plan->kinematics.value_or(HeadGeometry::Default())),
+        plan.zooms.back());
+    std::fprintf(stderr, "calibrate: live on %s\n", live_head->Describe().c_str());
+    LiveCaptureOptions lo;
+    lo.stations = static_cast<int>(live_stations);
+    live_capture = std::make_unique<LiveCalibrationCapture>(
+        &live_head->Cameras(), &live_head->GetClock(), live_head->Motors(), live_head->Zoom(),
+        [&](int station, int count) { AskForBoard(live_moves, station, count, plan.zooms.size()); },
+        lo, live_head->LiveCameras());
+    calib::Captured captured = calib::CaptureViews(*live_capture, spec, plan, {}, sink);
+    report["live"] = {{"head", live_head->Describe()},
+                      {"stations", static_cast<int>(live_stations)},
+                      {"frames_dropped", live_capture->FramesDropped()}};
     views["left"] = std::move(captured.left);
     views["right"] = std::move(captured.right);
     rejections = std::move(captured.rejected);
@@ -457,10 +556,20 @@ int CalibrateCommand(const std::vector<std::string>& args) {
     const ZoomCameraModel& l = cameras["left"].zoom.model;
     const ZoomCameraModel& r = cameras["right"].zoom.model;
     const double zoom = std::max(l.zoom_min, r.zoom_min);
-    const KinematicSet set =
-        capture ? CaptureKinematicSet(*capture, scenario->calibration_board->kinematic_stations,
-                                      spec, zoom, sink, &problems)
-                : LoadKinematicSet(*kinematics_dir, spec);
+    KinematicSet set;
+    if (capture) {
+      set = CaptureKinematicSet(*capture, scenario->calibration_board->kinematic_stations, spec,
+                                zoom, sink, &problems);
+    } else if (live_capture) {
+      // New placements of the board, each held still while the head moves.
+      live_moves = true;
+      live_capture->SetStationCount(static_cast<int>(kinematic_count));
+      std::vector<int> stations;
+      for (int i = 0; i < static_cast<int>(kinematic_count); ++i) stations.push_back(i);
+      set = CaptureKinematicSet(*live_capture, stations, spec, zoom, sink, &problems);
+    } else {
+      set = LoadKinematicSet(*kinematics_dir, spec);
+    }
     if (export_dir)
       ReplaceTextFile((std::filesystem::path(*export_dir) / "kinematics" / "joints.csv").string(),
                       calib::JointReadingsCsv(exported_joints), "joint readings");

@@ -53,7 +53,7 @@ std::vector<calib::JointReading> ReadJoints(const std::string& dir) {
 
 }  // namespace
 
-KinematicSet CaptureKinematicSet(sim::SimCalibrationCapture& capture,
+KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
                                  const std::vector<int>& stations, const calib::BoardSpec& spec,
                                  double zoom, const calib::FrameSink& sink,
                                  std::vector<std::string>* problems) {

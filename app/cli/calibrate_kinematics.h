@@ -26,7 +26,7 @@ struct KinematicSet {
 
 // The simulated head at `zoom` through calib::KinematicJointPlan at each station; every frame goes
 // to `sink` too (when set).
-KinematicSet CaptureKinematicSet(sim::SimCalibrationCapture& capture,
+KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
                                  const std::vector<int>& stations, const calib::BoardSpec& spec,
                                  double zoom, const calib::FrameSink& sink,
                                  std::vector<std::string>* problems);

@@ -510,22 +510,12 @@ void MainWindow::ChooseCameras() {
                                "or one side-by-side stream (a file or a device number):"),
                             QLineEdit::Normal, "0,1", &ok);
   if (!ok || text.trimmed().isEmpty()) return;
-  const QStringList parts = text.split(',', Qt::SkipEmptyParts);
   OpenCvStereoSpec spec;
-  bool left_number = false, right_number = false;
-  if (parts.size() == 2) {
-    spec.left_device = parts[0].trimmed().toInt(&left_number);
-    spec.right_device = parts[1].trimmed().toInt(&right_number);
-    if (left_number && right_number) {
-      spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;
-    } else {
-      spec.kind = OpenCvStereoSpec::Kind::kTwoFiles;
-      spec.left_file = parts[0].trimmed().toStdString();
-      spec.right_file = parts[1].trimmed().toStdString();
-    }
-  } else {
-    spec.kind = OpenCvStereoSpec::Kind::kSideBySide;
-    spec.left_file = text.trimmed().toStdString();
+  try {
+    spec = ParseCameraSpec(text.trimmed().toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cameras"), QString::fromStdString(e.what()));
+    return;
   }
   play_when_loaded_ = true;
   head_camera_file_.clear();

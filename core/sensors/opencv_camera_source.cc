@@ -2,16 +2,48 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
 #include <filesystem>
 
 #include "core/util/check.h"
 #include "core/util/logging.h"
+#include "core/util/strict_number.h"
 
 namespace ag {
 namespace {
 
+// "left_%04d.png": an image sequence's printf pattern, with exactly one %d conversion (a flag 0
+// and a width allowed) and no other '%'. nullopt for a plain path.
+std::optional<std::string> SequenceFirstFile(const std::string& path) {
+  const std::size_t at = path.find('%');
+  if (at == std::string::npos) return std::nullopt;
+  std::size_t i = at + 1;
+  while (i < path.size() && i - at <= 3 && std::isdigit(static_cast<unsigned char>(path[i]))) ++i;
+  THROW_CHECK_MSG(i < path.size() && path[i] == 'd' && path.find('%', i) == std::string::npos,
+                  path << ": an image sequence is named by one %d pattern (e.g. left_%04d.png); "
+                          "no other '%' is allowed");
+  const std::string spec = path.substr(at, i + 1 - at);
+  for (int first : {0, 1}) {
+    char number[32];
+    std::snprintf(number, sizeof number, spec.c_str(), first);
+    const std::string file = path.substr(0, at) + number + path.substr(i + 1);
+    if (std::filesystem::is_regular_file(file)) return file;
+  }
+  THROW_CHECK_MSG(false, path << ": image sequence not found (its first image, numbered 0 or 1, "
+                                 "does not exist)");
+  return std::nullopt;
+}
+
 cv::VideoCapture OpenFile(const std::string& path) {
+  if (SequenceFirstFile(path)) {
+    cv::VideoCapture cap(path, cv::CAP_IMAGES);
+    THROW_CHECK_MSG(cap.isOpened(), path << ": cannot open as an image sequence");
+    return cap;
+  }
   THROW_CHECK_MSG(std::filesystem::exists(path), path << ": video file not found");
   const auto type = std::filesystem::status(path).type();
   THROW_CHECK_MSG(type == std::filesystem::file_type::regular ||
@@ -57,6 +89,40 @@ void ApplyCapture(cv::VideoCapture& cap, const CaptureSettings& want, const std:
 }
 
 }  // namespace
+
+OpenCvStereoSpec ParseCameraSpec(const std::string& text) {
+  const auto trim = [](const std::string& s) {
+    const std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : s.substr(a, b + 1 - a);
+  };
+  const auto number = [](const std::string& s) {
+    return !s.empty() && s.size() < 6 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  OpenCvStereoSpec spec;
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) {
+    spec.kind = OpenCvStereoSpec::Kind::kSideBySide;
+    spec.left_file = trim(text);
+    if (spec.left_file.empty())
+      throw std::invalid_argument("cameras: give two device numbers (0,1), two video files or "
+                                  "one side-by-side stream");
+    return spec;
+  }
+  const std::string left = trim(text.substr(0, comma)), right = trim(text.substr(comma + 1));
+  if (left.empty() || right.empty() || right.find(',') != std::string::npos)
+    throw std::invalid_argument("cameras " + QuoteForError(text) +
+                                ": give two devices or files separated by one comma");
+  if (number(left) && number(right)) {
+    spec.kind = OpenCvStereoSpec::Kind::kTwoDevices;
+    spec.left_device = std::stoi(left);
+    spec.right_device = std::stoi(right);
+  } else {
+    spec.kind = OpenCvStereoSpec::Kind::kTwoFiles;
+    spec.left_file = left;
+    spec.right_file = right;
+  }
+  return spec;
+}
 
 OpenCvCameraSource::OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* clock,
                                        MotorDriver* motors, ZoomDriver* zoom,

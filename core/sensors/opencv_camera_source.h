@@ -45,6 +45,13 @@ struct OpenCvStereoSpec {
   CaptureSettings left_capture, right_capture;  // for camera devices (right: kTwoDevices/Files)
 };
 
+// The cameras as one text, as the GUI's Cameras... dialog and `calibrate --cameras` take them:
+// two device numbers "0,1", two video files or image sequences "left.avi,right.avi" (an image
+// sequence is a printf pattern, "left_%04d.png", numbered from 0 or 1 without gaps), or one
+// side-by-side stream (a file or a device number). Throws std::invalid_argument when empty or
+// with more than two parts.
+OpenCvStereoSpec ParseCameraSpec(const std::string& text);
+
 class OpenCvCameraSource : public CameraSource {
  public:
   OpenCvCameraSource(const OpenCvStereoSpec& spec, Clock* clock, MotorDriver* motors = nullptr,

@@ -17,6 +17,11 @@ set_tests_properties(cli/devices_test PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME cli/calibrate_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh
                  $<TARGET_FILE:activegaze-cli> ${PROJECT_SOURCE_DIR}/tests/data)
+# Real time (emulated servos and lens): alone, like the other real-time tests.
+add_test(NAME cli/calibrate_live_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_live_test.sh
+                 $<TARGET_FILE:activegaze-cli> ${PROJECT_SOURCE_DIR}/tests/data)
+set_tests_properties(cli/calibrate_live_test PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME cli/calibrate_scenario_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_scenario_test.sh
                  $<TARGET_FILE:activegaze-cli> ${AG_RESOURCE_DIR})

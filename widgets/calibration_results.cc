@@ -400,7 +400,7 @@ void CalibrationResultsPage::Show() {
   problems_label_->setStyleSheet(problems.isEmpty() ? QString()
                                                     : QStringLiteral("QLabel { color: #c62828; }"));
   save_->setEnabled(o && problems.isEmpty());
-  apply_->setEnabled(o && problems.isEmpty());
+  apply_->setEnabled(o && problems.isEmpty() && wizard_->Options().can_apply);
 }
 
 void CalibrationResultsPage::changeEvent(QEvent* event) {
@@ -445,7 +445,10 @@ void CalibrationResultsPage::Retranslate() {
       tr("left_camera.yml and right_camera.yml (ActiveGaze camera YAML) into a "
          "folder"));
   apply_->setText(tr("Apply"));
-  apply_->setToolTip(tr("Use the left camera's model in the running session"));
+  apply_->setToolTip(wizard_->Options().can_apply
+                         ? tr("Use the left camera's model in the running session")
+                         : tr("A live head takes its camera file from its head file: save, then "
+                              "name the file as calibration.camera there"));
   Show();
 }
 

@@ -36,6 +36,7 @@ struct CalibrationWizardOptions {
   QString board = "chessboard:9x6:0.025";  // the board spec shown first
   QString source;                          // what the capture is, for the board page
   bool automatic = false;   // step the board stations without waiting for the operator
+  bool can_apply = true;    // Apply hands the camera to the running session (not a live head's)
   int min_views = 8;        // fewer usable views at a zoom refuse a save (the held-out check)
   double max_rms_px = 1.0;  // a larger reprojection RMS refuses a save
 };

@@ -20,6 +20,8 @@
 #include <cmath>
 
 #include "core/pipeline/head_config.h"
+#include "core/pipeline/live_calibration_capture.h"
+#include "core/pipeline/live_head.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/util/logging.h"
 
@@ -380,6 +382,7 @@ void MainWindow::OpenScenario(const QString& path, bool play) {
 void MainWindow::OpenHead(const QString& path, bool play) {
   play_when_loaded_ = play;
   head_ports_.clear();
+  head_path_ = path;
   head_camera_file_.clear();
   head_kinematics_file_.clear();
   try {  // the ports for the device dialog and the files for the status bar; the session's own
@@ -402,8 +405,11 @@ void MainWindow::OpenDeviceDialog() {
 }
 
 void MainWindow::OpenCalibrationWizard() {
-  // The simulated head of the calibration scenario is the source today; a live head's capture
-  // will implement the same interface (calib::CalibrationCapture).
+  if (LiveSession() && !head_path_.isEmpty()) {
+    CalibrateLiveHead();
+    return;
+  }
+  // Otherwise the simulated head of the calibration scenario.
   const QString path = resource_dir_ + "/scenarios/calibration.json";
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::SimCalibrationCapture> capture;
@@ -426,6 +432,46 @@ void MainWindow::OpenCalibrationWizard() {
   CalibrationWizard wizard(*capture, options, this);
   FollowWizard(&wizard);
   wizard.exec();
+}
+
+void MainWindow::CalibrateLiveHead() {
+  // The head's devices serve one owner at a time: the session closes, the wizard opens them
+  // itself (no engine: only the wizard moves the head), and the head's session opens again after.
+  const QString head_path = head_path_;
+  const bool was_playing = controller_.Mode() && *controller_.Mode() == SessionRunner::Mode::kPlaying;
+  controller_.Close();
+  std::unique_ptr<LiveCalibrationHead> head;
+  std::unique_ptr<LiveCalibrationCapture> capture;
+  QString name;
+  try {
+    const LiveHeadPlan plan = PlanLiveHead(head_path.toStdString(), "none");
+    name = QString::fromStdString(plan.head.name);
+    head = std::make_unique<LiveCalibrationHead>(
+        plan.cameras, plan.devices, HeadKinematics(plan.kinematics.value_or(HeadGeometry::Default())),
+        10.0);
+    LiveCaptureOptions options;
+    options.stations = 12;  // the board page's "all"; the operator may choose fewer
+    // The wizard waits for the operator itself (Next station).
+    capture = std::make_unique<LiveCalibrationCapture>(&head->Cameras(), &head->GetClock(),
+                                                       head->Motors(), head->Zoom(), BoardPlacer(),
+                                                       options, head->LiveCameras());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Calibrate cameras"),
+                         tr("The head could not be opened for calibration:\n%1").arg(e.what()));
+    OpenHead(head_path, was_playing);
+    return;
+  }
+  CalibrationWizardOptions options;
+  options.source = tr("the live head %1 (%2)").arg(name, QString::fromStdString(head->Describe()));
+  options.automatic = false;  // the operator moves the board
+  options.can_apply = false;  // the head's files are named in its head file
+  {
+    CalibrationWizard wizard(*capture, options, this);
+    wizard.exec();
+  }
+  capture.reset();
+  head.reset();  // the devices are free again
+  OpenHead(head_path, was_playing);
 }
 
 QString MainWindow::DeviceStatusText() const { return device_label_->text(); }

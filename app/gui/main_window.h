@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
   void OpenDeviceDialog();
   // The camera calibration wizard (modal) on the simulated head of the calibration scenario.
   void OpenCalibrationWizard();
+  // The wizard on the live head's own devices (its session closed meanwhile).
+  void CalibrateLiveHead();
   QAction* CalibrateAction() { return calibrate_; }
   // The camera model the calibration wizard applied last (nullopt before any).
   const std::optional<ZoomCameraModel>& AppliedCamera() const { return applied_camera_; }
@@ -157,6 +159,7 @@ class MainWindow : public QMainWindow {
   QLabel* calibration_label_;  // the engine's camera and kinematics files
   QTimer device_timer_;
   QStringList head_ports_;  // the serial ports of the head file last opened
+  QString head_path_;       // that head file
   // The head file's calibration files, last opened ("" for the defaults; for cameras alone too).
   QString head_camera_file_, head_kinematics_file_;
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run

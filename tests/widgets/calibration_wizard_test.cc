@@ -272,6 +272,66 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(languages.SetLanguage("en"));
   }
 
+  void ALiveHeadIsCalibratedOnItsOwnDevices() {
+    // A head file with emulated servos and lens (in this process, through the real drivers) and
+    // OpenCV's real chessboard pairs as its cameras (image sequences, 5 rounds of the 13 pairs).
+    QTemporaryDir dir;
+    const QString data = QString(AG_TEST_DATA_DIR) + "/stereo_calibration/";
+    const QStringList names = QDir(data).entryList({"left*.jpg"}, QDir::Files, QDir::Name);
+    QCOMPARE(names.size(), 13);
+    for (int i = 0; i < 5 * names.size(); ++i) {
+      const QString left = names[i % names.size()];
+      const QString n = QString("%1").arg(i, 3, 10, QChar('0'));
+      QVERIFY(QFile::copy(data + left, dir.filePath("left_" + n + ".jpg")));
+      QVERIFY(QFile::copy(data + QString(left).replace("left", "right"),
+                          dir.filePath("right_" + n + ".jpg")));
+    }
+    QFile head(dir.filePath("head.yml"));
+    QVERIFY(head.open(QIODevice::WriteOnly));
+    head.write(QString("%YAML:1.0\n---\nname: \"bench head\"\nmotors:\n  driver: dynamixel\n"
+                       "  port: \"emulated\"\n"
+                       "  pan: { id: 1, direction: 1, offset_deg: 0.0 }\n"
+                       "  tilt: { id: 2, direction: 1, offset_deg: 0.0 }\n"
+                       "  left_vergence: { id: 3, direction: 1, offset_deg: 0.0 }\n"
+                       "  right_vergence: { id: 4, direction: 1, offset_deg: 0.0 }\n"
+                       "zoom:\n  driver: visca\n  port: \"emulated\"\ncameras:\n"
+                       "  left: { device: \"%1\" }\n  right: { device: \"%2\" }\n")
+                   .arg(dir.filePath("left_%03d.jpg"), dir.filePath("right_%03d.jpg"))
+                   .toUtf8());
+    head.close();
+    QSettings settings(dir.filePath("ag.ini"), QSettings::IniFormat);
+    LanguageManager languages;
+    MainWindow window(AG_RESOURCE_DIR, &languages, &settings);
+    QSignalSpy opened(window.Controller(), &SessionController::sessionOpened);
+    window.OpenHead(dir.filePath("head.yml"), false);
+    QVERIFY(opened.wait(30000));
+    QString source;
+    bool can_apply = true;
+    int corners = 0;
+    QTimer::singleShot(0, &window, [&] {
+      auto* wizard = qobject_cast<CalibrationWizard*>(QApplication::activeModalWidget());
+      if (!wizard) return;
+      source = wizard->Options().source;
+      can_apply = wizard->Options().can_apply;
+      QSignalSpy frames(wizard->Capture(), &CalibrationCapturePage::frameShown);
+      wizard->next();
+      while (frames.count() < 20 &&
+             wizard->Capture()->LeftView()->Overlay().board_corners_px.empty())
+        if (!frames.wait(20000)) break;
+      corners = static_cast<int>(wizard->Capture()->LeftView()->Overlay().board_corners_px.size());
+      Shot(wizard, "live");
+      wizard->reject();
+    });
+    window.CalibrateAction()->trigger();  // returns when the wizard is closed
+    QVERIFY2(source.contains("live head bench head"), qPrintable(source));
+    QVERIFY2(source.contains("VISCA zoom"), qPrintable(source));
+    QVERIFY(!can_apply);  // the head's files are named in its head file
+    QCOMPARE(corners, 54);  // 9x6: the whole board found in a real image, through the live head
+    // The head's session opens again once the wizard has let go of the devices.
+    QVERIFY(opened.count() >= 2 || opened.wait(30000));
+    QVERIFY(window.Controller()->CurrentSession() != nullptr);
+  }
+
   void ClosingDuringTheCaptureIsClean() {
     SimSource source;
     auto wizard = std::make_unique<CalibrationWizard>(source.capture, source.Options());

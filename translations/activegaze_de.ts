@@ -666,6 +666,10 @@
         <source>held-out (px)</source>
         <translation>zurückgehalten (px)</translation>
     </message>
+    <message>
+        <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
+        <translation>Ein Live-Kopf nimmt seine Kameradatei aus seiner Kopfdatei: speichern, dann die Datei dort als calibration.camera eintragen</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -1344,6 +1348,16 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>kinematics: %1</source>
         <translation>Kinematik: %1</translation>
+    </message>
+    <message>
+        <source>The head could not be opened for calibration:
+%1</source>
+        <translation>Der Kopf konnte nicht zur Kalibrierung geöffnet werden:
+%1</translation>
+    </message>
+    <message>
+        <source>the live head %1 (%2)</source>
+        <translation>der Live-Kopf %1 (%2)</translation>
     </message>
 </context>
 <context>

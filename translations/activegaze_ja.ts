@@ -662,6 +662,10 @@
         <source>held-out (px)</source>
         <translation>検証用 (px)</translation>
     </message>
+    <message>
+        <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
+        <translation>ライブヘッドはカメラファイルをヘッドファイルから読み込みます。保存してから、そのファイルを calibration.camera に指定してください</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -1336,6 +1340,16 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>kinematics: %1</source>
         <translation>キネマティクス: %1</translation>
+    </message>
+    <message>
+        <source>The head could not be opened for calibration:
+%1</source>
+        <translation>キャリブレーションのためにヘッドを開けませんでした:
+%1</translation>
+    </message>
+    <message>
+        <source>the live head %1 (%2)</source>
+        <translation>ライブヘッド %1 (%2)</translation>
     </message>
 </context>
 <context>

@@ -666,6 +666,10 @@
         <source>held-out (px)</source>
         <translation>utelämnade (px)</translation>
     </message>
+    <message>
+        <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
+        <translation>Ett live-huvud tar sin kamerafil från sin huvudfil: spara, och ange sedan filen som calibration.camera där</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -1344,6 +1348,16 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>kinematics: %1</source>
         <translation>kinematik: %1</translation>
+    </message>
+    <message>
+        <source>The head could not be opened for calibration:
+%1</source>
+        <translation>Huvudet kunde inte öppnas för kalibrering:
+%1</translation>
+    </message>
+    <message>
+        <source>the live head %1 (%2)</source>
+        <translation>live-huvudet %1 (%2)</translation>
     </message>
 </context>
 <context>

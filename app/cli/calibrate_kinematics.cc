@@ -172,6 +172,14 @@ std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
                    {"epipolar_rms_px", v.pairs ? finite(v.epipolar_rms_px) : nullptr},
                    {"triangulation_rms_m", v.pairs ? finite(v.triangulation_rms_m) : nullptr}};
   h["geometry"] = GeometryJson(r.geometry);
+  // The focal lengths refined with the kinematics, and how far they moved from the camera files'.
+  for (int e = 0; e < 2; ++e) {
+    const CameraIntrinsics& k = r.intrinsics[e];
+    h["focal"][e == 0 ? "left" : "right"] = {{"fx_px", k.fx},
+                                             {"fy_px", k.fy},
+                                             {"fx_change_rel", k.fx / intrinsics[e].fx - 1},
+                                             {"fy_change_rel", k.fy / intrinsics[e].fy - 1}};
+  }
   std::fprintf(stderr,
                "calibrate: kinematics: %zu views, RMS %.3f px (start %.3f), held out %.3f px, "
                "epipolar %.3f px\n",

@@ -75,6 +75,20 @@ Boards BoardsOf(const Params& p, const Boards& layout) {
   return out;
 }
 
+// With the focal lengths refined too, the last 4 parameters are fx, fy of the left and of the
+// right camera.
+constexpr int kIntrinsics = 2;
+
+std::array<CameraIntrinsics, 2> IntrinsicsOf(const Params& p, int at,
+                                             std::array<CameraIntrinsics, 2> k) {
+  if (at < 0) return k;
+  for (int e = 0; e < 2; ++e) {
+    k[e].fx = p(at + kIntrinsics * e);
+    k[e].fy = p(at + kIntrinsics * e + 1);
+  }
+  return k;
+}
+
 // One view's reprojection residuals (x, y per corner) with its joint reading corrected by
 // `correction`; a corner that does not project (behind the camera, beyond the distortion's fold)
 // counts 50 px.
@@ -195,9 +209,12 @@ std::vector<int> GroupByJoints(const std::vector<KinematicView>& views, int* cou
 // correction of every joint reading held near zero by a prior of weight joint_weight (px per
 // rad). The normal equations are assembled per view: a view's residuals depend on the shared
 // parameters, its station's board and its own reading's correction only. Returns the iterations.
-int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntrinsics, 2>& k,
+// With `intrinsics_at` >= 0 the parameters end with both cameras' focal lengths (IntrinsicsOf),
+// refined with the rest; `k0` gives their start and the rest of the intrinsics.
+int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntrinsics, 2>& k0,
            const HeadGeometry& nominal, const Boards& layout, int max_iterations,
-           double joint_weight, Params* p, std::vector<Eigen::Vector4d>* corrections) {
+           double joint_weight, int intrinsics_at, Params* p,
+           std::vector<Eigen::Vector4d>* corrections) {
   int states = 0;
   const std::vector<int> state_of = GroupByJoints(views, &states);
   corrections->assign(states, Eigen::Vector4d::Zero());
@@ -210,6 +227,7 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
     const HeadGeometry g = GeometryOf(x, nominal);
     if (!g.Check()) return std::numeric_limits<double>::infinity();
     const HeadKinematics kin(g);
+    const std::array<CameraIntrinsics, 2> k = IntrinsicsOf(x, intrinsics_at, k0);
     double c = 0.0;
     for (std::size_t v = 0; v < views.size(); ++v)
       c += ViewResiduals(views[v], kin, k[static_cast<int>(views[v].eye)],
@@ -223,6 +241,7 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
   int it = 0;
   for (; it < max_iterations; ++it) {
     const HeadKinematics kin(GeometryOf(*p, nominal));
+    const std::array<CameraIntrinsics, 2> k = IntrinsicsOf(*p, intrinsics_at, k0);
     std::vector<std::optional<HeadKinematics>> plus(kShared), minus(kShared);
     for (int j = 0; j < kShared; ++j) {
       Params xp = *p, xm = *p;
@@ -240,8 +259,9 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
       const int b = board_index.at(view.station);
       const Eigen::Isometry3d board = BoardAt(*p, b);
       const Eigen::VectorXd r = ViewResiduals(view, kin, ki, board, dq);
-      // Columns: the shared parameters, this station's board, this reading's correction.
-      Eigen::MatrixXd jac(r.size(), kShared + 10);
+      // Columns: the shared parameters, this station's board, this reading's correction, this
+      // camera's focal lengths.
+      Eigen::MatrixXd jac(r.size(), kShared + 10 + kIntrinsics);
       std::vector<int> index;
       for (int j = 0; j < kShared; ++j) {
         index.push_back(j);
@@ -271,6 +291,22 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
                                      (2.0 * h);
         }
         cols += 4;
+      }
+      if (intrinsics_at >= 0) {
+        const int e = static_cast<int>(view.eye);
+        for (int j = 0; j < kIntrinsics; ++j) {
+          const int g = intrinsics_at + kIntrinsics * e + j;
+          index.push_back(g);
+          Params xp = *p, xm = *p;
+          const double hj = 1e-4;  // px
+          xp(g) += hj, xm(g) -= hj;
+          jac.col(cols) = (ViewResiduals(view, kin, IntrinsicsOf(xp, intrinsics_at, k0)[e], board,
+                                         dq) -
+                           ViewResiduals(view, kin, IntrinsicsOf(xm, intrinsics_at, k0)[e], board,
+                                         dq)) /
+                          (2.0 * hj);
+          ++cols;
+        }
       }
       const Eigen::MatrixXd jl = jac.leftCols(cols);
       const Eigen::MatrixXd jtj = jl.transpose() * jl;
@@ -396,17 +432,26 @@ HandEyeResult CalibrateHandEye(const std::vector<KinematicView>& all,
     if (!boards.count(views[i].station))
       boards[views[i].station] = start_kin.WorldFromCamera(views[i].joints, views[i].eye) * pnp[i];
   Params p = Pack(result.geometry, boards);
+  int intrinsics_at = -1;
+  if (options.refine_focal) {
+    intrinsics_at = static_cast<int>(p.size());
+    p.conservativeResize(p.size() + 2 * kIntrinsics);
+    for (int e = 0; e < 2; ++e) {
+      const CameraIntrinsics& k = intrinsics[e];
+      p.segment<kIntrinsics>(intrinsics_at + kIntrinsics * e) << k.fx, k.fy;
+    }
+  }
   result.start_rms_px = Rms(Residuals(views, intrinsics, result.geometry, boards));
   const double joint_weight = options.joint_reading_sigma_rad > 0.0
                                   ? options.corner_sigma_px / options.joint_reading_sigma_rad
                                   : 0.0;
   std::vector<Eigen::Vector4d> corrections;
   result.iterations = Refine(views, intrinsics, nominal, boards, options.max_iterations,
-                             joint_weight, &p, &corrections);
+                             joint_weight, intrinsics_at, &p, &corrections);
 
   // Views far worse than the rest: dropped, and the fit repeated once from where it is.
-  std::vector<double> rms =
-      ViewRms(views, intrinsics, GeometryOf(p, nominal), BoardsOf(p, boards));
+  std::vector<double> rms = ViewRms(views, IntrinsicsOf(p, intrinsics_at, intrinsics),
+                                    GeometryOf(p, nominal), BoardsOf(p, boards));
   std::vector<double> sorted = rms;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double bound = std::max(1.0, options.outlier_factor * sorted[sorted.size() / 2]);
@@ -423,19 +468,21 @@ HandEyeResult CalibrateHandEye(const std::vector<KinematicView>& all,
   if (kept.size() < views.size()) {
     views = std::move(kept);
     result.iterations += Refine(views, intrinsics, nominal, boards, options.max_iterations,
-                                joint_weight, &p, &corrections);
+                                joint_weight, intrinsics_at, &p, &corrections);
   }
   result.geometry = GeometryOf(p, nominal);
   result.base_from_board = BoardsOf(p, boards);
+  result.intrinsics = IntrinsicsOf(p, intrinsics_at, intrinsics);
   // The RMS through the readings as the engine will use them (no corrections).
-  result.rms_px = Rms(Residuals(views, intrinsics, result.geometry, result.base_from_board));
-  result.view_rms_px = ViewRms(views, intrinsics, result.geometry, result.base_from_board);
+  const std::array<CameraIntrinsics, 2>& fitted = result.intrinsics;
+  result.rms_px = Rms(Residuals(views, fitted, result.geometry, result.base_from_board));
+  result.view_rms_px = ViewRms(views, fitted, result.geometry, result.base_from_board);
   for (int e = 0; e < 2; ++e) {
     std::vector<KinematicView> eye_views;
     for (const auto& v : views)
       if (static_cast<int>(v.eye) == e) eye_views.push_back(v);
     result.camera_rms_px[e] =
-        Rms(Residuals(eye_views, intrinsics, result.geometry, result.base_from_board));
+        Rms(Residuals(eye_views, fitted, result.geometry, result.base_from_board));
   }
   for (const auto& v : views) result.views_used.push_back(v.name);
   double sq = 0.0;

@@ -48,6 +48,12 @@ struct HandEyeOptions {
   // whole view at once and would otherwise dominate the corner noise. 0: readings taken as exact.
   double joint_reading_sigma_rad = 4.4e-4;
   double corner_sigma_px = 0.3;  // the corners' noise, to weigh the prior against them
+  // Each camera's focal lengths at the views' zoom refined with the rest: a focal length off by
+  // 0.1 % (what the zoom calibration leaves) moves the camera along its optical axis in the fit by
+  // about a millimetre; views from many joint states pin the two apart. The principal point and
+  // k1 stay the zoom calibration's (its sweep and its zooms measure them better; refining them
+  // too made the mounts worse on the simulator).
+  bool refine_focal = true;
   bool Check() const {
     return max_iterations > 0 && outlier_factor > 1 && min_views_per_camera >= 3 &&
            joint_reading_sigma_rad >= 0 && corner_sigma_px > 0;
@@ -61,6 +67,9 @@ struct HandEyeResult {
   double rms_px = 0.0;                // after the refinement, over all views used
   double joint_correction_rms_deg = 0.0;  // how far the refinement moved the joint readings
   std::array<double, 2> camera_rms_px{};  // per camera (left, right)
+  // The intrinsics the geometry was fitted with: the given ones, their focal lengths refined with
+  // HandEyeOptions::refine_focal.
+  std::array<CameraIntrinsics, 2> intrinsics;
   std::vector<std::string> views_used;
   std::vector<double> view_rms_px;  // in the order of views_used
   std::vector<std::pair<std::string, std::string>> dropped;  // view, reason

@@ -37,12 +37,12 @@ for seed in 1 2 3; do
   # The target: 1 mm of the 300 mm baseline.
   within "seed $seed baseline_error_m" "$(value baseline_error_m)" 0 0.001
   grep -q "model: activegaze_zoom_camera" "$tmp/left$seed.yml"
-  # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders). The issue's
-  # rotation target, 0.1 deg, is met (0.030 deg); its translation target, 1 mm, is not: 1.3-1.6 mm,
-  # nearly all of it along the right camera's optical axis on every seed (a bias, not noise). The
-  # same fit on synthetic corners meets both (tests/core/calibration/hand_eye_test.cc).
+  # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders, each camera's
+  # focal lengths refined with it). The targets: 0.1 deg and 1 mm. Measured on seeds 1-3:
+  # 0.037-0.044 deg, 0.69-0.82 mm (with the zoom calibration's focal lengths held: 1.3-1.6 mm,
+  # along the right camera's optical axis).
   within "seed $seed hand_eye_rotation_error_deg" "$(value hand_eye_rotation_error_deg)" 0 0.1
-  within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.0025
+  within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.001
   within "seed $seed hand_eye_baseline_error_m" "$(value hand_eye_baseline_error_m)" 0 0.0015
   # Views at joint states left out of the fit: as good as the fitted ones (0.5 px), and their
   # epipolar error with the extrinsics recomputed from the joints below 1 px.

@@ -132,6 +132,40 @@ TEST(HandEyeTest, RecoversTheMountsAndTheBaselineFromNoisyViews) {
   }
 }
 
+TEST(HandEyeTest, AFocalLengthOffByAFewTenthsOfAPercentIsRefinedNotBlamedOnTheMount) {
+  // The zoom calibration leaves each camera's focal length 0.08-0.17 % off on the simulator (the
+  // target is 0.3 %), the left and the right in different directions. Given such focal lengths,
+  // the fit that holds them moves the cameras along their optical axes; refining them pins them.
+  const HeadGeometry truth = TrueHead();
+  const Synthetic s = MakeViews(truth, 0.3, 1);
+  CameraIntrinsics left = Camera(), right = Camera();
+  left.fx *= 1.0015, left.fy *= 1.0015;
+  right.fx *= 0.9985, right.fy *= 0.9985;
+  HandEyeOptions held;
+  held.refine_focal = false;
+  const HandEyeResult h = CalibrateHandEye(Both(s), {left, right}, HeadGeometry::Default(), held);
+  const HandEyeResult r = CalibrateHandEye(Both(s), {left, right}, HeadGeometry::Default());
+  double held_worst = 0, refined_worst = 0;
+  for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+    held_worst = std::max(held_worst, CameraMountError(h.geometry, truth, eye).translation_m);
+    refined_worst = std::max(refined_worst, CameraMountError(r.geometry, truth, eye).translation_m);
+  }
+  // Measured: 1.68 mm held, 0.53 mm refined (seed 1); the target is 1 mm.
+  EXPECT_GT(held_worst, 2 * refined_worst);
+  EXPECT_LT(refined_worst, 0.8e-3);
+  // The focal lengths move toward the truth (measured: from 0.15 % off to 0.04 % and 0.09 %): they
+  // are only weakly observable against the boards' distances, but what is left no longer moves
+  // the mounts.
+  for (int e = 0; e < 2; ++e) {
+    const double given = (e == 0 ? left : right).fx / Camera().fx - 1;
+    EXPECT_LT(std::abs(r.intrinsics[e].fx / Camera().fx - 1), 0.7 * std::abs(given)) << e;
+    EXPECT_LT(std::abs(r.intrinsics[e].fy / Camera().fy - 1), 0.7 * std::abs(given)) << e;
+    EXPECT_EQ(r.intrinsics[e].cx, Camera().cx);  // the principal point and k1 are held
+    EXPECT_EQ(r.intrinsics[e].k1, Camera().k1);
+  }
+  EXPECT_EQ(h.intrinsics[0].fx, left.fx);
+}
+
 TEST(HandEyeTest, ValidationAtNewJointsSeesTheCalibratedHeadAsConsistent) {
   const HeadGeometry truth = TrueHead();
   const Synthetic fit = MakeViews(truth, 0.3, 4);

@@ -10,6 +10,7 @@
 #include "core/pipeline/replay_session.h"
 #include "core/pipeline/sim_session.h"
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/sim/scenario.h"
 #include "core/sim/world.h"
 #include "core/util/bounded_text.h"
@@ -237,6 +238,7 @@ QString SessionController::StartRecording(const QString& dir, bool overwrite) {
       writer->WriteScenario(scenario_text, world->GetScenario().seed, camera.width, camera.height);
     } else {
       writer->WriteCameraModel(ZoomCameraToYamlString(camera), camera.width, camera.height);
+      writer->WriteHeadKinematics(HeadGeometryToYamlString(session_->Kinematics().Geometry()));
     }
     recording_from_frame_ = session_->GetEngine().Frames();
     session_->GetEngine().SetRecorder(writer.get());

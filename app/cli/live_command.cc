@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/pipeline/live_head.h"
 #include "core/sensors/recording.h"
 #include "core/util/file_io.h"
@@ -60,7 +61,8 @@ int LiveCommand(const std::vector<std::string>& args) {
   std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record")) {
     // The recording's files never replace an input (the calibration as DIR/camera.yml).
-    for (const char* f : {"/camera.yml", "/telemetry.csv", "/events.json", "/recording.json"})
+    for (const char* f :
+         {"/camera.yml", "/kinematics.yml", "/telemetry.csv", "/events.json", "/recording.json"})
       for (const std::string& input : plan.inputs) {
         std::error_code ec;
         if (std::filesystem::equivalent(*dir + f, input, ec))
@@ -80,6 +82,7 @@ int LiveCommand(const std::vector<std::string>& args) {
   if (recorder) {
     recorder->WriteCameraModel(ZoomCameraToYamlString(session.Camera()), session.Camera().width,
                                session.Camera().height);
+    recorder->WriteHeadKinematics(HeadGeometryToYamlString(session.Kinematics().Geometry()));
     session.GetEngine().SetRecorder(recorder.get());
   }
   std::fprintf(stderr, "live session on %s: %s, motors %s, zoom %s\n", head.name.c_str(),

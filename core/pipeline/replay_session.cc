@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/sim/stereo_rig.h"
 #include "core/sim/world.h"
 #include "core/util/bounded_text.h"
@@ -41,6 +42,12 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     if (std::filesystem::exists(camera_path)) {
       camera_ = ReadZoomCameraYaml(camera_path);
       camera_name_ = camera_path;
+    }
+    // ... and the head kinematics (recordings made before it was kept: the default head).
+    const std::string kinematics_path = dir + "/kinematics.yml";
+    if (std::filesystem::exists(kinematics_path)) {
+      kinematics_ = HeadKinematics(ReadHeadGeometryYaml(kinematics_path));
+      kinematics_name_ = kinematics_path;
     }
   }
   UseShippedSkinChart(&options_.behaviour, face_photo_path);  // attention as the run had it

@@ -137,7 +137,8 @@ RecordingWriter::RecordingWriter(const std::string& dir, bool overwrite) : dir_(
     const bool own_camera = fs::exists(dir_ + "/recording.json", ec);
     for (const auto& e : fs::directory_iterator(dir_, ec)) {
       const std::string name = e.path().filename().string();
-      if (IsRecordingFile(name) || (own_camera && name == "camera.yml")) fs::remove(e.path(), ec);
+      if (IsRecordingFile(name) || (own_camera && (name == "camera.yml" || name == "kinematics.yml")))
+        fs::remove(e.path(), ec);
     }
   }
   fs::create_directories(dir_, ec);
@@ -172,6 +173,13 @@ void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image
   m.image_width = image_width;
   m.image_height = image_height;
   WriteManifest(m);
+}
+
+void RecordingWriter::WriteHeadKinematics(const std::string& kinematics_yaml) {
+  THROW_CHECK_MSG(!std::filesystem::exists(dir_ + "/kinematics.yml"),
+                  dir_ << "/kinematics.yml is not a recording's (a calibration?); record into "
+                          "another folder");
+  ReplaceTextFile(dir_ + "/kinematics.yml", kinematics_yaml, "head kinematics");
 }
 
 void RecordingWriter::WriteManifest(const RecordingManifest& m) {

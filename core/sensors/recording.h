@@ -60,6 +60,9 @@ class RecordingWriter {
   // A live session's camera model (camera.yml, the calibration it ran on: a replay without a
   // scenario uses it) and the manifest with the image size.
   void WriteCameraModel(const std::string& camera_yaml, int image_width, int image_height);
+  // A live session's head kinematics (kinematics.yml, the geometry it ran on: a replay without a
+  // scenario uses it). Refuses a kinematics.yml that is not a recording's.
+  void WriteHeadKinematics(const std::string& kinematics_yaml);
   // A simulated run's truth: scenario.json (`scenario_json` as the run parsed it) and the
   // manifest with its fingerprint, the run's seed and image size.
   void WriteScenario(const std::string& scenario_json, std::uint32_t seed, int image_width,

@@ -97,6 +97,13 @@ awk -F, 'NR > 2 { g = $2 - t; if (g > max) max = g; if (min == "" || g < min) mi
 grep -q '"mode": "replay"' "$tmp/live-replay.json" || fail "not a replay report"
 grep -q '"scored": false' "$tmp/live-replay.json" || fail "the replay of a live session must be unscored"
 grep -q '"success_rate": null' "$tmp/live-replay.json" || fail "success_rate is not null without truth"
+# The recording keeps the camera model and the head kinematics the session ran on, and the replay
+# runs the engine on them.
+grep -q "model: activegaze_head_kinematics" "$tmp/live-rec/kinematics.yml" || fail "no kinematics.yml recorded"
+grep -q "\"engine_kinematics\": \"$tmp/live-rec/kinematics.yml\"" "$tmp/live-replay.json" ||
+  fail "the replay did not use the recorded kinematics"
+grep -q "\"engine_camera\": \"$tmp/live-rec/camera.yml\"" "$tmp/live-replay.json" ||
+  fail "the replay did not use the recorded camera"
 replayed=$(grep -o '"frames": [0-9]*' "$tmp/live-replay.json" | grep -o '[0-9]*$')
 [ "$replayed" -eq "$rows" ] || fail "replayed $replayed of the $rows recorded frames"
 grep -q "replayed $rows frames of $tmp/live-rec: .* not scored" "$tmp/live-replay.log" \

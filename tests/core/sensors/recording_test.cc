@@ -209,8 +209,22 @@ TEST(RecordingTest, ALiveRecordingsCameraModelNeverReplacesACalibration) {
   }
   EXPECT_TRUE(RecordingWriter::HoldsRecording(live));
   EXPECT_THROW(RecordingWriter(live, false), CheckError);  // never replaced unasked
-  RecordingWriter again(live, true);
-  EXPECT_NO_THROW(again.WriteCameraModel("%YAML:1.0\n---\nfx: 4\n", 320, 240));
+  {
+    RecordingWriter again(live, true);
+    EXPECT_NO_THROW(again.WriteCameraModel("%YAML:1.0\n---\nfx: 4\n", 320, 240));
+    EXPECT_NO_THROW(again.WriteHeadKinematics("%YAML:1.0\n---\nbaseline_m: 0.3\n"));
+  }
+  // ... and so does its kinematics.yml; one that is not a recording's stays.
+  {
+    RecordingWriter again(live, true);
+    EXPECT_FALSE(fs::exists(live + "/kinematics.yml"));
+    EXPECT_NO_THROW(again.WriteHeadKinematics("%YAML:1.0\n---\nbaseline_m: 0.25\n"));
+  }
+  { std::ofstream(dir + "/kinematics.yml") << "%YAML:1.0\n---\nbaseline_m: 1\n"; }
+  RecordingWriter other(dir, true);
+  EXPECT_THROW(other.WriteHeadKinematics("%YAML:1.0\n---\nbaseline_m: 2\n"), CheckError);
+  std::ifstream kin(dir + "/kinematics.yml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kin), {}), "%YAML:1.0\n---\nbaseline_m: 1\n");
 }
 
 }  // namespace

@@ -371,6 +371,29 @@
         <source>a zoom sweep of %1 steps at station %2</source>
         <translation>ein Zoomdurchlauf in %1 Schritten an Station %2</translation>
     </message>
+    <message>
+        <source>the source&apos;s zoom goes to %1x only</source>
+        <translation>der Zoom der Quelle reicht nur bis %1x</translation>
+    </message>
+    <message>
+        <source>Head-motion stations: %1</source>
+        <translation>Kopfbewegungs-Stationen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>the head moving through %1 joint states at each of %n station(s)</source>
+        <translation>
+            <numerusform>der Kopf bewegt sich durch %1 Gelenkstellungen an %n Station</numerusform>
+            <numerusform>der Kopf bewegt sich durch %1 Gelenkstellungen an jeder von %n Stationen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Head-motion stations</source>
+        <translation>Kopfbewegungs-Stationen</translation>
+    </message>
+    <message>
+        <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
+        <translation>none, oder die Stationen, an denen das Brett stillsteht, während der Kopf durch 45 Gelenkstellungen schwenkt, neigt und vergiert (die kinematische Kalibrierung)</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -503,6 +526,40 @@
     <message>
         <source>Zoom sweep at %1x: the board is not found (%2)</source>
         <translation>Zoomdurchlauf bei %1x: das Muster wird nicht gefunden (%2)</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
+        <translation>Station %1, Gelenkstellung %2: der Kopf kann sich nicht dorthin bewegen (%3)</translation>
+    </message>
+    <message>
+        <source>this capture cannot move the head</source>
+        <translation>diese Aufnahme kann den Kopf nicht bewegen</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the board is not found in both images</source>
+        <translation>Station %1, Gelenkstellung %2: das Brett wurde nicht in beiden Bildern gefunden</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1</source>
+        <translation>Die Aufnahme wurde beendet: %1</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: joint state %2 of %3 (%4 kept)</source>
+        <translation>Kopfbewegungs-Station %1: Gelenkstellung %2 von %3 (%4 behalten)</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1
+Fix it, then press Back and Next to start again.</source>
+        <translation>Die Aufnahme wurde beendet: %1
+Beheben Sie das, dann Zurück und Weiter drücken, um neu zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Put the board about 1 m in front of the head, centred in both images, and hold it still while the head moves (station %1); then press Next station.</source>
+        <translation>Stellen Sie das Brett etwa 1 m vor den Kopf, mittig in beiden Bildern, und halten Sie es still, während sich der Kopf bewegt (Station %1); dann Nächste Station drücken.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
+        <translation>Halten Sie das Brett still: der Kopf schwenkt, neigt und vergiert durch seine Gelenkstellungen.</translation>
     </message>
 </context>
 <context>
@@ -670,6 +727,10 @@
         <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
         <translation>Ein Live-Kopf nimmt seine Kameradatei aus seiner Kopfdatei: speichern, dann die Datei dort als calibration.camera eintragen</translation>
     </message>
+    <message>
+        <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
+        <translation>Kopfkinematik bei %1x: %2 Ansichten, RMS %3 px (ausgelassene Gelenkstellungen: %4 px, epipolar %5 px), Basislinie %6 m</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -736,6 +797,26 @@
     <message>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint state gave the board in both images</source>
+        <translation>Kopfkinematik: keine Gelenkstellung zeigte das Brett in beiden Bildern</translation>
+    </message>
+    <message>
+        <source>Head kinematics: %1</source>
+        <translation>Kopfkinematik: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: RMS %1 px is above %2 px (did the board move while the head moved?)</source>
+        <translation>Kopfkinematik: RMS %1 px liegt über %2 px (hat sich das Brett bewegt, während sich der Kopf bewegte?)</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint states left to check the fit with</source>
+        <translation>Kopfkinematik: keine Gelenkstellungen übrig, um die Anpassung zu prüfen</translation>
+    </message>
+    <message>
+        <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
+        <translation>Kopfkinematik: ausgelassene Gelenkstellungen reprojizieren mit %1 px: die Gelenkstellungen bestimmen den Kopf nicht</translation>
     </message>
 </context>
 <context>

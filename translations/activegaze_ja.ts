@@ -370,6 +370,28 @@
         <source>a zoom sweep of %1 steps at station %2</source>
         <translation>ステーション %2 で %1 ステップのズーム掃引</translation>
     </message>
+    <message>
+        <source>the source&apos;s zoom goes to %1x only</source>
+        <translation>ソースのズームは %1x までです</translation>
+    </message>
+    <message>
+        <source>Head-motion stations: %1</source>
+        <translation>ヘッド動作ステーション: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>the head moving through %1 joint states at each of %n station(s)</source>
+        <translation>
+            <numerusform>%n ステーションそれぞれでヘッドが %1 の関節状態を動きます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Head-motion stations</source>
+        <translation>ヘッド動作ステーション</translation>
+    </message>
+    <message>
+        <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
+        <translation>none、またはヘッドが 45 の関節状態をパン・チルト・輻輳する間ボードを静止させるステーション(運動学キャリブレーション)</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -500,6 +522,40 @@
     <message>
         <source>Zoom sweep at %1x: the board is not found (%2)</source>
         <translation>ズーム掃引 %1x: ボードが見つかりません（%2）</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
+        <translation>ステーション %1、関節状態 %2: ヘッドはそこへ動けません (%3)</translation>
+    </message>
+    <message>
+        <source>this capture cannot move the head</source>
+        <translation>このキャプチャはヘッドを動かせません</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the board is not found in both images</source>
+        <translation>ステーション %1、関節状態 %2: 両方の画像でボードが見つかりません</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1</source>
+        <translation>キャプチャが停止しました: %1</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: joint state %2 of %3 (%4 kept)</source>
+        <translation>ヘッド動作ステーション %1: 関節状態 %2 / %3 (%4 件保持)</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1
+Fix it, then press Back and Next to start again.</source>
+        <translation>キャプチャが停止しました: %1
+問題を直してから「戻る」と「次へ」を押して再開してください。</translation>
+    </message>
+    <message>
+        <source>Put the board about 1 m in front of the head, centred in both images, and hold it still while the head moves (station %1); then press Next station.</source>
+        <translation>ボードをヘッドの約 1 m 前、両方の画像の中央に置き、ヘッドが動く間静止させてください (ステーション %1)。その後「次のステーション」を押してください。</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
+        <translation>ボードを静止させてください: ヘッドが関節状態をパン・チルト・輻輳します。</translation>
     </message>
 </context>
 <context>
@@ -666,6 +722,10 @@
         <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
         <translation>ライブヘッドはカメラファイルをヘッドファイルから読み込みます。保存してから、そのファイルを calibration.camera に指定してください</translation>
     </message>
+    <message>
+        <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
+        <translation>%1x でのヘッド運動学: %2 ビュー、RMS %3 px (除外した関節状態: %4 px、エピポーラ %5 px)、基線長 %6 m</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -732,6 +792,26 @@
     <message>
         <source>Not saved: %1</source>
         <translation>保存されていません: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint state gave the board in both images</source>
+        <translation>ヘッド運動学: 両方の画像にボードが写った関節状態がありません</translation>
+    </message>
+    <message>
+        <source>Head kinematics: %1</source>
+        <translation>ヘッド運動学: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: RMS %1 px is above %2 px (did the board move while the head moved?)</source>
+        <translation>ヘッド運動学: RMS %1 px が %2 px を超えています (ヘッドが動く間にボードが動きましたか?)</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint states left to check the fit with</source>
+        <translation>ヘッド運動学: フィットを確認する関節状態が残っていません</translation>
+    </message>
+    <message>
+        <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
+        <translation>ヘッド運動学: フィットから除外した関節状態の再投影誤差が %1 px です: 関節状態がヘッドを拘束していません</translation>
     </message>
 </context>
 <context>

@@ -371,6 +371,29 @@
         <source>a zoom sweep of %1 steps at station %2</source>
         <translation>ett zoomsvep i %1 steg vid station %2</translation>
     </message>
+    <message>
+        <source>the source&apos;s zoom goes to %1x only</source>
+        <translation>källans zoom når bara %1x</translation>
+    </message>
+    <message>
+        <source>Head-motion stations: %1</source>
+        <translation>Huvudrörelsestationer: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>the head moving through %1 joint states at each of %n station(s)</source>
+        <translation>
+            <numerusform>huvudet rör sig genom %1 ledlägen vid %n station</numerusform>
+            <numerusform>huvudet rör sig genom %1 ledlägen vid var och en av %n stationer</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Head-motion stations</source>
+        <translation>Huvudrörelsestationer</translation>
+    </message>
+    <message>
+        <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
+        <translation>none, eller stationerna där brädet står still medan huvudet panorerar, tiltar och vergerar genom 45 ledlägen (den kinematiska kalibreringen)</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -503,6 +526,40 @@
     <message>
         <source>Zoom sweep at %1x: the board is not found (%2)</source>
         <translation>Zoomsvep vid %1x: mönstret hittas inte (%2)</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
+        <translation>Station %1, ledläge %2: huvudet kan inte röra sig dit (%3)</translation>
+    </message>
+    <message>
+        <source>this capture cannot move the head</source>
+        <translation>denna källa kan inte röra huvudet</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2: the board is not found in both images</source>
+        <translation>Station %1, ledläge %2: brädet hittades inte i båda bilderna</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1</source>
+        <translation>Inspelningen stoppades: %1</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: joint state %2 of %3 (%4 kept)</source>
+        <translation>Huvudrörelsestation %1: ledläge %2 av %3 (%4 behållna)</translation>
+    </message>
+    <message>
+        <source>The capture stopped: %1
+Fix it, then press Back and Next to start again.</source>
+        <translation>Inspelningen stoppades: %1
+Åtgärda det och tryck sedan Tillbaka och Nästa för att börja om.</translation>
+    </message>
+    <message>
+        <source>Put the board about 1 m in front of the head, centred in both images, and hold it still while the head moves (station %1); then press Next station.</source>
+        <translation>Ställ brädet ungefär 1 m framför huvudet, centrerat i båda bilderna, och håll det still medan huvudet rör sig (station %1); tryck sedan Nästa station.</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
+        <translation>Håll brädet still: huvudet panorerar, tiltar och vergerar genom sina ledlägen.</translation>
     </message>
 </context>
 <context>
@@ -670,6 +727,10 @@
         <source>A live head takes its camera file from its head file: save, then name the file as calibration.camera there</source>
         <translation>Ett live-huvud tar sin kamerafil från sin huvudfil: spara, och ange sedan filen som calibration.camera där</translation>
     </message>
+    <message>
+        <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
+        <translation>Huvudkinematik vid %1x: %2 vyer, RMS %3 px (utelämnade ledlägen: %4 px, epipolärt %5 px), baslinje %6 m</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -736,6 +797,26 @@
     <message>
         <source>Not saved: %1</source>
         <translation>Inte sparad: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint state gave the board in both images</source>
+        <translation>Huvudkinematik: inget ledläge visade brädet i båda bilderna</translation>
+    </message>
+    <message>
+        <source>Head kinematics: %1</source>
+        <translation>Huvudkinematik: %1</translation>
+    </message>
+    <message>
+        <source>Head kinematics: RMS %1 px is above %2 px (did the board move while the head moved?)</source>
+        <translation>Huvudkinematik: RMS %1 px är över %2 px (rörde sig brädet medan huvudet rörde sig?)</translation>
+    </message>
+    <message>
+        <source>Head kinematics: no joint states left to check the fit with</source>
+        <translation>Huvudkinematik: inga ledlägen kvar att kontrollera anpassningen med</translation>
+    </message>
+    <message>
+        <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
+        <translation>Huvudkinematik: utelämnade ledlägen återprojiceras med %1 px: ledlägena bestämmer inte huvudet</translation>
     </message>
 </context>
 <context>

@@ -108,6 +108,8 @@ void CalibrationCapturePage::initializePage() {
   wizard_->SetPlan(wizard_->Board()->Plan());
   steps_ = PlanSteps(wizard_->Plan());
   step_ = 0;
+  failed_.clear();
+  moved_generation_ = -1;
   bars_zoom_ = 0;
   station_ = -1;
   zoom_ = -1;
@@ -150,18 +152,32 @@ void CalibrationCapturePage::BeginStep() {
     zoom_ = s.zoom;
     calib::CalibrationCapture& capture = wizard_->Source();
     const double z = zoom_;
-    wizard_->CaptureThread().Post([&capture, z] { capture.SetZoom(z); });
+    wizard_->CaptureThread().Post([this, &capture, z] {
+      try {
+        capture.SetZoom(z);
+      } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        QMetaObject::invokeMethod(this, [this, why] { Fail(why); }, Qt::QueuedConnection);
+      }
+    });
   }
   ShowState();
 }
 
 void CalibrationCapturePage::MoveBoard() {
-  if (done_ || step_ >= StepCount()) return;
+  if (done_ || !failed_.isEmpty() || step_ >= StepCount()) return;
   waiting_for_board_ = false;
   station_ = steps_[step_].station;
   calib::CalibrationCapture& capture = wizard_->Source();
   const int station = station_;
-  wizard_->CaptureThread().Post([&capture, station] { capture.GoToStation(station); });
+  wizard_->CaptureThread().Post([this, &capture, station] {
+    try {
+      capture.GoToStation(station);
+    } catch (const std::exception& e) {
+      const QString why = QString::fromStdString(e.what());
+      QMetaObject::invokeMethod(this, [this, why] { Fail(why); }, Qt::QueuedConnection);
+    }
+  });
   log_->addItem(tr("Board at station %1").arg(station));
   log_->scrollToBottom();
   BeginStep();
@@ -172,11 +188,24 @@ void CalibrationCapturePage::RequestFrame() {
   calib::CalibrationCapture& capture = wizard_->Source();
   const calib::BoardSpec spec = wizard_->Plan().spec;
   const int generation = generation_;
+  // A head-motion step moves the head once, before its frame.
+  const bool move = !waiting_for_board_ && !done_ && step_ < StepCount() &&
+                    steps_[step_].kind == CaptureStep::Kind::kMove &&
+                    moved_generation_ != generation_;
+  const int station = move ? steps_[step_].station : 0, index = move ? steps_[step_].zoom_index : 0;
+  if (move) moved_generation_ = generation_;
   // The page lives until the wizard has stopped the capture thread, so `this` outlives the task.
-  wizard_->CaptureThread().Post([this, &capture, spec, generation] {
+  wizard_->CaptureThread().Post([this, &capture, spec, generation, move, station, index] {
     CalibrationFrame f;
     f.generation = generation;
     try {
+      if (move) {
+        f.moved = true;
+        if (const auto home = capture.HomeJoints(station)) {
+          const std::vector<JointState> plan = calib::KinematicJointPlan(*home);
+          if (index < static_cast<int>(plan.size())) f.reading = capture.MoveJoints(plan[index]);
+        }
+      }
       const std::array<cv::Mat, 2> images = capture.Grab();
       const auto t0 = std::chrono::steady_clock::now();
       for (int side = 0; side < 2; ++side) {
@@ -186,6 +215,7 @@ void CalibrationCapturePage::RequestFrame() {
       f.detect_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     } catch (const std::exception& e) {
+      f.error = e.what();
       for (auto& d : f.detections) d.problem = std::string("the capture failed: ") + e.what();
     }
     QMetaObject::invokeMethod(
@@ -209,12 +239,37 @@ void CalibrationCapturePage::OnFrame(const CalibrationFrame& frame) {
   }
   timing_->setText(tr("Board detection: %1 ms for both images").arg(frame.detect_ms, 0, 'f', 1));
   emit frameShown();
+  if (!frame.error.empty() && active_) {
+    Fail(QString::fromStdString(frame.error));
+    return;
+  }
   if (!active_ || done_ || waiting_for_board_ || frame.generation != generation_) {
     ShowState();
     return;
   }
   const CaptureStep& s = steps_[step_];
   const cv::Size size = frame.images[0].size();
+  if (s.kind == CaptureStep::Kind::kMove) {
+    if (!frame.moved) {  // a frame grabbed before this step's move
+      ShowState();
+      return;
+    }
+    QString note;
+    if (!frame.reading)
+      note = tr("Station %1, joint state %2: the head cannot move there (%3)")
+                 .arg(s.station)
+                 .arg(s.zoom_index + 1)
+                 .arg(frame.detections[0].problem.empty()
+                          ? tr("this capture cannot move the head")
+                          : QString::fromStdString(frame.detections[0].problem));
+    else if (!wizard_->Views().AddMove(s.station, s.zoom_index, *frame.reading,
+                                       frame.detections))
+      note = tr("Station %1, joint state %2: the board is not found in both images")
+                 .arg(s.station)
+                 .arg(s.zoom_index + 1);
+    Advance(note);
+    return;
+  }
   if (s.kind == CaptureStep::Kind::kSweep) {
     QStringList missing;
     for (int side = 0; side < 2; ++side) {
@@ -286,6 +341,17 @@ void CalibrationCapturePage::Advance(const QString& note) {
   BeginStep();
 }
 
+void CalibrationCapturePage::Fail(const QString& why) {
+  if (!active_ || done_) return;
+  failed_ = why;
+  active_ = false;
+  timer_.stop();
+  ++generation_;
+  log_->addItem(tr("The capture stopped: %1").arg(why));
+  log_->scrollToBottom();
+  ShowState();
+}
+
 void CalibrationCapturePage::Finish() {
   done_ = true;
   active_ = false;
@@ -321,6 +387,12 @@ void CalibrationCapturePage::ShowState() {
                              .arg(s->zoom_index + 1)
                              .arg(wizard_->Plan().sweep_steps)
                              .arg(s->zoom, 0, 'f', 2));
+  } else if (s->kind == CaptureStep::Kind::kMove) {
+    step_label_->setText(tr("Head-motion station %1: joint state %2 of %3 (%4 kept)")
+                             .arg(s->station)
+                             .arg(s->zoom_index + 1)
+                             .arg(wizard_->Plan().moves_per_station)
+                             .arg(wizard_->Views().MoveCount()));
   } else {
     step_label_->setText(tr("Station %1 (%2 of %3), zoom %4x (%5 of %6)")
                              .arg(s->station)
@@ -337,12 +409,21 @@ void CalibrationCapturePage::ShowState() {
         tr("Left camera's coverage at %1x").arg(wizard_->Plan().zooms[zoom_index], 0, 'g', 3));
   }
   QString text;
-  if (done_) {
+  if (!failed_.isEmpty()) {
+    text = tr("The capture stopped: %1\nFix it, then press Back and Next to start again.")
+               .arg(failed_);
+  } else if (done_) {
     text = tr("All views are taken (%n view(s)). The cameras are being calibrated: press Next.", "",
               wizard_->Views().TotalViews());
+  } else if (waiting_for_board_ && s && s->kind == CaptureStep::Kind::kMove) {
+    text = tr("Put the board about 1 m in front of the head, centred in both images, and hold it "
+              "still while the head moves (station %1); then press Next station.")
+               .arg(s->station);
   } else if (waiting_for_board_ && s) {
     text = tr("Put the board at station %1 and hold it still, then press Next station.")
                .arg(s->station);
+  } else if (s && s->kind == CaptureStep::Kind::kMove) {
+    text = tr("Hold the board still: the head pans, tilts and verges through its joint states.");
   } else if (s && s->kind == CaptureStep::Kind::kSweep) {
     text = tr("Hold the board still: the head sweeps the zoom.");
   } else if (s) {
@@ -352,11 +433,12 @@ void CalibrationCapturePage::ShowState() {
     if (!advice.isEmpty()) text += "\n" + tr("Still missing at this zoom: %1").arg(advice);
   }
   instruction_->setText(text);
-  const bool view_step = s && s->kind == CaptureStep::Kind::kView && !waiting_for_board_;
+  const bool view_step =
+      s && s->kind == CaptureStep::Kind::kView && !waiting_for_board_ && failed_.isEmpty();
   capture_->setEnabled(view_step && latest_.generation == generation_ &&
                        (latest_.detections[0].Found() || latest_.detections[1].Found()));
-  skip_->setEnabled(view_step);
-  next_station_->setEnabled(waiting_for_board_ && !done_);
+  skip_->setEnabled(view_step && failed_.isEmpty());
+  next_station_->setEnabled(waiting_for_board_ && !done_ && failed_.isEmpty());
 }
 
 void CalibrationCapturePage::changeEvent(QEvent* event) {

@@ -5,7 +5,9 @@
 // soon as the board, found in both images, stands in a pose not yet seen at that zoom (or when
 // the operator presses Capture); at the sweep station it then sweeps the zoom. Between stations
 // it waits for the operator to move the board (Next station), or, stepping automatically, moves
-// to the next station itself (the simulator's board). GUI thread only.
+// to the next station itself (the simulator's board). At the head-motion stations that follow,
+// the board stands still while the head moves through the kinematic joint plan, one stereo view
+// at each joint state with the encoders' reading. GUI thread only.
 #pragma once
 
 #include <QCheckBox>
@@ -17,6 +19,7 @@
 #include <QWizardPage>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -35,6 +38,9 @@ struct CalibrationFrame {
   std::array<cv::Mat, 2> images;
   std::array<calib::BoardDetection, 2> detections;
   double detect_ms = 0.0;  // both images' DetectBoard
+  bool moved = false;      // grabbed after a head-motion step's move
+  std::string error;       // the capture failed (the camera, the lens or the motors): why
+  std::optional<JointState> reading;  // the encoders after that move (nullopt: cannot move)
 };
 
 class CalibrationCapturePage : public QWizardPage {
@@ -77,6 +83,8 @@ class CalibrationCapturePage : public QWizardPage {
   void TakeView(bool manual);
   void Advance(const QString& note);
   void Finish();
+  // A capture task failed: the capture stops, saying why (Back starts it again).
+  void Fail(const QString& why);
   void ShowState();
   void Retranslate();
 
@@ -84,6 +92,7 @@ class CalibrationCapturePage : public QWizardPage {
   std::vector<CaptureStep> steps_;
   int step_ = 0;
   int generation_ = 0;
+  int moved_generation_ = -1;  // the head-motion step whose move was asked for
   int station_ = -1;  // where the capture's board is
   double zoom_ = -1;  // the zoom set last
   int idle_frames_ = 0;
@@ -91,6 +100,7 @@ class CalibrationCapturePage : public QWizardPage {
   bool in_flight_ = false;
   bool waiting_for_board_ = false;
   bool done_ = false;
+  QString failed_;  // why the capture stopped ("" while it runs)
   bool active_ = false;
   double last_detect_ms_ = 0.0;
   CalibrationFrame latest_;

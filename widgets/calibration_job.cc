@@ -1,10 +1,13 @@
 #include "widgets/calibration_job.h"
 
+#include <algorithm>
 #include <exception>
 
 namespace ag {
 
-CalibrationOutcome RunCalibration(const calib::Captured& views, const calib::BoardSpec& spec,
+CalibrationOutcome RunCalibration(const calib::Captured& views,
+                                  const calib::KinematicSet& kinematic_views,
+                                  const calib::BoardSpec& spec,
                                   const calib::MonoCalibrationOptions& options,
                                   const std::atomic<bool>& cancelled,
                                   const std::function<void(CalibrationStage)>& stage_started) {
@@ -39,6 +42,22 @@ CalibrationOutcome RunCalibration(const calib::Captured& views, const calib::Boa
     out.stereo_check = calib::ValidateStereo(pairs, left, right, *out.stereo, spec);
   } catch (const std::exception& e) {
     out.stereo_error = e.what();
+  }
+  if (kinematic_views.fit.empty() && kinematic_views.check_left.empty()) return out;
+  if (cancelled) {
+    out.cancelled = true;
+    return out;
+  }
+  if (stage_started) stage_started(CalibrationStage::kKinematics);
+  try {
+    // At the widest zoom both models cover, with each camera's calibrated intrinsics there.
+    const ZoomCameraModel& l = out.cameras[0]->zoom.model;
+    const ZoomCameraModel& r = out.cameras[1]->zoom.model;
+    out.kinematics_zoom = std::max(l.zoom_min, r.zoom_min);
+    out.kinematics = calib::FitKinematicSet(
+        kinematic_views, {l.AtZoom(out.kinematics_zoom), r.AtZoom(out.kinematics_zoom)});
+  } catch (const std::exception& e) {
+    out.kinematics_error = e.what();
   }
   return out;
 }

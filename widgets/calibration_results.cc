@@ -380,6 +380,17 @@ void CalibrationResultsPage::Show() {
       text += "; " + tr("epipolar error %1 px, triangulated square sides within %2 mm")
                          .arg(o->stereo_check->epipolar_rms_px, 0, 'f', 3)
                          .arg(o->stereo_check->triangulation_rms_m * 1000, 0, 'f', 2);
+    if (o->kinematics) {
+      const calib::KinematicFit& k = *o->kinematics;
+      text += "\n" + tr("Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 "
+                        "px, epipolar %5 px), baseline %6 m")
+                         .arg(o->kinematics_zoom, 0, 'g', 3)
+                         .arg(k.result.views_used.size())
+                         .arg(k.result.rms_px, 0, 'f', 3)
+                         .arg(k.held_out_rms_px, 0, 'f', 3)
+                         .arg(k.check.epipolar_rms_px, 0, 'f', 3)
+                         .arg(k.result.geometry.baseline_m, 0, 'f', 4);
+    }
     stereo_->setText(text);
   } else {
     stereo_->setText(tr("No stereo calibration."));

@@ -22,6 +22,9 @@ std::vector<CaptureStep> PlanSteps(const WizardPlan& plan) {
                          lo * std::pow(hi / lo, k / double(plan.sweep_steps - 1))});
     }
   }
+  for (int station : plan.move_stations)
+    for (int i = 0; i < plan.moves_per_station && !plan.zooms.empty(); ++i)
+      steps.push_back({CaptureStep::Kind::kMove, station, i, plan.zooms.front()});
   return steps;
 }
 
@@ -155,6 +158,36 @@ void ViewCollection::AddSweep(int side, const calib::BoardDetection& detection,
   calib::CameraViews& camera = Camera(side);
   if (camera.image_size.area() == 0) camera.image_size = image_size;
   camera.sweep.push_back(detection);
+}
+
+bool ViewCollection::AddMove(int station, int index, const JointState& reading,
+                             const std::array<calib::BoardDetection, 2>& detections) {
+  if (!detections[0].Found() || !detections[1].Found()) return false;
+  for (int side = 0; side < 2; ++side) {
+    calib::KinematicView v;
+    v.name = std::string(side == 0 ? "left" : "right") + " station " + std::to_string(station) +
+             " joints " + std::to_string(index);
+    v.eye = side == 0 ? Eye::kLeft : Eye::kRight;
+    v.station = station;
+    v.joints = reading;
+    v.image_points = detections[side].image_points;
+    v.object_points = detections[side].ObjectPoints(spec_);
+    moves_[station][side].push_back(std::move(v));
+  }
+  return true;
+}
+
+int ViewCollection::MoveCount() const {
+  int n = 0;
+  for (const auto& [station, sides] : moves_) n += static_cast<int>(sides[0].size());
+  return n;
+}
+
+calib::KinematicSet ViewCollection::KinematicViews() const {
+  calib::KinematicSet set;
+  for (const auto& [station, sides] : moves_)
+    calib::AddKinematicStation(station, sides[0], sides[1], &set);
+  return set;
 }
 
 bool ViewCollection::HasView(int side, int zoom_index, int station) const {

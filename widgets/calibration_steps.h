@@ -5,6 +5,8 @@
 // add to them. Plain values; not thread-safe.
 #pragma once
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,17 +20,25 @@ struct WizardPlan {
   std::vector<int> stations;                                // the board stations to visit, in order
   int sweep_station = 0;  // the station of the zoom sweep (-1: no sweep)
   int sweep_steps = 16;   // zooms of the sweep, geometric from the first to the last zoom
+  // The kinematic calibration: at each of these stations (after the views) the head moves
+  // through the kinematic joint plan around its home (calib::KinematicJointPlan) at the widest
+  // zoom and takes a stereo view at each joint state. Empty: no kinematic calibration.
+  std::vector<int> move_stations;
+  int moves_per_station = 45;  // the joint plan's size
 };
 
 struct CaptureStep {
-  enum class Kind { kView, kSweep };
+  enum class Kind { kView, kSweep, kMove };
   Kind kind = Kind::kView;
   int station = 0;
-  int zoom_index = 0;  // kView: index into WizardPlan::zooms; kSweep: the sweep step
+  // kView: index into WizardPlan::zooms; kSweep: the sweep step; kMove: the joint state's index
+  // in the station's joint plan
+  int zoom_index = 0;
   double zoom = 1.0;
 };
 
-// At each station in order: a view at every zoom, then (at the sweep station) the sweep.
+// At each station in order: a view at every zoom, then (at the sweep station) the sweep; then at
+// each move station the joint plan's states, at the widest zoom.
 std::vector<CaptureStep> PlanSteps(const WizardPlan& plan);
 
 // "all", or station numbers and ranges ("0-9,12"), each below `station_count`, none twice.
@@ -61,6 +71,13 @@ class ViewCollection {
   void AddView(int side, int zoom_index, int station, const calib::BoardDetection& detection,
                cv::Size image_size);
   void AddSweep(int side, const calib::BoardDetection& detection, cv::Size image_size);
+  // Keeps the stereo view at a move station's joint state `index`, read as `reading`, when the
+  // board was found in both images (false otherwise: the joint state is lost).
+  bool AddMove(int station, int index, const JointState& reading,
+               const std::array<calib::BoardDetection, 2>& detections);
+  int MoveCount() const;  // joint states kept
+  // The kept views, split for the fit and its check (calib::AddKinematicStation).
+  calib::KinematicSet KinematicViews() const;
   bool HasView(int side, int zoom_index, int station) const;
   int ViewCount(int side, int zoom_index) const;
   calib::Coverage CoverageAt(int side, int zoom_index) const;
@@ -76,6 +93,7 @@ class ViewCollection {
 
   calib::BoardSpec spec_;
   calib::Captured captured_;
+  std::map<int, std::array<std::vector<calib::KinematicView>, 2>> moves_;  // by station
   std::vector<std::vector<calib::ViewPose>> poses_[2];  // per side, per zoom, as the views
 };
 

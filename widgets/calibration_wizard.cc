@@ -11,6 +11,7 @@
 
 #include "core/calibration/stereo_calibration.h"
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/util/file_io.h"
 #include "widgets/calibration_capture_page.h"
 #include "widgets/calibration_results.h"
@@ -40,16 +41,22 @@ QString CoverageAdvice(const calib::Coverage& coverage) {
 BoardPage::BoardPage(int station_count, const CalibrationWizardOptions& options, QWidget* parent)
     : QWizardPage(parent),
       station_count_(station_count),
+      zoom_max_(options.zoom_max),
       board_(new QLineEdit(options.board, this)),
-      zooms_(
-          new QLineEdit(QString::fromStdString(FormatZoomList(calib::PaperZoomFactors(10))), this)),
+      zooms_(new QLineEdit(options.zooms.isEmpty()
+                               ? QString::fromStdString(FormatZoomList(calib::PaperZoomFactors(10)))
+                               : options.zooms,
+                           this)),
       stations_(new QLineEdit(QStringLiteral("all"), this)),
+      moves_(new QLineEdit(options.can_move ? options.move_stations : QStringLiteral("none"),
+                           this)),
       sweep_(new QSpinBox(this)),
       source_(new QLabel(options.source, this)),
       board_label_(new QLabel(this)),
       zooms_label_(new QLabel(this)),
       stations_label_(new QLabel(this)),
       sweep_label_(new QLabel(this)),
+      moves_label_(new QLabel(this)),
       source_label_(new QLabel(this)),
       help_(new QLabel(this)),
       error_(new QLabel(this)),
@@ -63,6 +70,8 @@ BoardPage::BoardPage(int station_count, const CalibrationWizardOptions& options,
   form->addRow(zooms_label_, zooms_);
   form->addRow(stations_label_, stations_);
   form->addRow(sweep_label_, sweep_);
+  form->addRow(moves_label_, moves_);
+  moves_->setEnabled(options.can_move);
   help_->setWordWrap(true);
   error_->setWordWrap(true);
   error_->setStyleSheet(QStringLiteral("QLabel { color: #c62828; font-weight: bold; }"));
@@ -73,7 +82,7 @@ BoardPage::BoardPage(int station_count, const CalibrationWizardOptions& options,
   layout->addWidget(summary_);
   layout->addWidget(help_);
   layout->addStretch(1);
-  for (QLineEdit* e : {board_, zooms_, stations_})
+  for (QLineEdit* e : {board_, zooms_, stations_, moves_})
     connect(e, &QLineEdit::textChanged, this, [this] { Validate(); });
   connect(sweep_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] { Validate(); });
   Retranslate();
@@ -96,6 +105,9 @@ void BoardPage::Validate() {
   }
   if (error.isEmpty()) try {
       plan.zooms = ParseZoomList(zooms_->text().toStdString());
+      if (plan.zooms.back() > zoom_max_ + 1e-9)
+        throw std::invalid_argument(
+            tr("the source's zoom goes to %1x only").arg(zoom_max_, 0, 'g', 3).toStdString());
     } catch (const std::exception& e) {
       error = tr("Zooms: %1").arg(QString::fromStdString(e.what()));
     }
@@ -103,6 +115,13 @@ void BoardPage::Validate() {
       plan.stations = ParseStationList(stations_->text().toStdString(), station_count_);
     } catch (const std::exception& e) {
       error = tr("Stations: %1").arg(QString::fromStdString(e.what()));
+    }
+  if (error.isEmpty()) try {
+      const std::string moves = moves_->text().trimmed().toStdString();
+      if (!moves.empty() && moves != "none")
+        plan.move_stations = ParseStationList(moves, station_count_);
+    } catch (const std::exception& e) {
+      error = tr("Head-motion stations: %1").arg(QString::fromStdString(e.what()));
     }
   if (error.isEmpty()) {
     plan.sweep_steps = sweep_->value();
@@ -127,6 +146,10 @@ void BoardPage::Validate() {
       summary += "; " + tr("a zoom sweep of %1 steps at station %2")
                             .arg(plan.sweep_steps)
                             .arg(plan.sweep_station);
+    if (!plan.move_stations.empty())
+      summary += "; " + tr("the head moving through %1 joint states at each of %n station(s)", "",
+                           static_cast<int>(plan.move_stations.size()))
+                            .arg(plan.moves_per_station);
     summary_->setText(summary + ".");
   } else {
     summary_->clear();
@@ -150,6 +173,10 @@ void BoardPage::Retranslate() {
   zooms_label_->setText(tr("Zooms"));
   stations_label_->setText(tr("Stations"));
   sweep_label_->setText(tr("Zoom sweep steps"));
+  moves_label_->setText(tr("Head-motion stations"));
+  moves_->setToolTip(
+      tr("none, or the stations at which the board stands still while the head pans, tilts and "
+         "verges through 45 joint states (the kinematic calibration)"));
   board_->setToolTip(
       tr("chessboard:COLSxROWS:SQUARE_M (inner corners) or "
          "charuco:COLSxROWS:SQUARE_M:MARKER_M:DICT (squares)"));
@@ -209,12 +236,13 @@ void CalibrationWizard::StartCalibration() {
   saved_left_.clear();
   running_ = true;
   auto views = std::make_shared<const calib::Captured>(views_.Views());
+  auto moves = std::make_shared<const calib::KinematicSet>(views_.KinematicViews());
   const calib::BoardSpec spec = plan_.spec;
   std::shared_ptr<ResultMailbox> mailbox = mailbox_;
   std::shared_ptr<std::atomic<bool>> cancel = cancel_;
-  RunDetached([this, views, spec, mailbox, cancel] {
+  RunDetached([this, views, moves, spec, mailbox, cancel] {
     auto outcome = std::make_shared<CalibrationOutcome>(RunCalibration(
-        *views, spec, calib::MonoCalibrationOptions{}, *cancel, [&](CalibrationStage stage) {
+        *views, *moves, spec, calib::MonoCalibrationOptions{}, *cancel, [&](CalibrationStage stage) {
           mailbox->Deliver([this, stage, cancel] {
             if (!*cancel) emit calibrationStageStarted(static_cast<int>(stage));
           });
@@ -270,6 +298,24 @@ QStringList CalibrationWizard::Problems() const {
                       .arg(outcome_->stereo->rms_px, 0, 'f', 3)
                       .arg(options_.max_rms_px);
   }
+  if (!plan_.move_stations.empty() && outcome_->cameras[0] && outcome_->cameras[1]) {
+    const auto& k = outcome_->kinematics;
+    if (!k && outcome_->kinematics_error.empty())
+      problems << tr("Head kinematics: no joint state gave the board in both images");
+    else if (!k)
+      problems << tr("Head kinematics: %1").arg(QString::fromStdString(outcome_->kinematics_error));
+    else if (k->result.rms_px > options_.max_rms_px)
+      problems << tr("Head kinematics: RMS %1 px is above %2 px (did the board move while the "
+                     "head moved?)")
+                      .arg(k->result.rms_px, 0, 'f', 3)
+                      .arg(options_.max_rms_px);
+    else if (k->held_out_views == 0)
+      problems << tr("Head kinematics: no joint states left to check the fit with");
+    else if (!(k->held_out_rms_px <= 2 * options_.max_rms_px))
+      problems << tr("Head kinematics: joint states left out of the fit reproject at %1 px: the "
+                     "joint states do not constrain the head")
+                      .arg(k->held_out_rms_px, 0, 'f', 2);
+  }
   return problems;
 }
 
@@ -285,6 +331,9 @@ bool CalibrationWizard::SaveTo(const QString& dir, bool ros, QString* error) {
                         outcome_->cameras[0]->zoom.model);
     WriteZoomCameraYaml(d.filePath("right_camera.yml").toStdString(),
                         outcome_->cameras[1]->zoom.model);
+    if (outcome_->kinematics)
+      WriteHeadGeometryYaml(d.filePath("head_kinematics.yml").toStdString(),
+                            outcome_->kinematics->result.geometry);
     if (ros)
       for (int side = 0; side < 2; ++side)
         for (const auto& level : outcome_->cameras[side]->zoom.levels) {

@@ -3,7 +3,8 @@
 // zooms; the board stations; the zoom sweep), a capture page (the live pair with the corners found,
 // coverage bars per zoom, views taken automatically while the head steps the zoom itself), a
 // zoom-centre page (the sweep's corner orbits and the fitted centre) and a results page (f(z),
-// k1(z), the RMS per camera and zoom, the baseline, what refuses a save; Save and Apply).
+// k1(z), the RMS per camera and zoom, the baseline, the head kinematics when the head moved, what
+// refuses a save; Save and Apply).
 // It works on any calib::CalibrationCapture (the simulator's today), which only its capture
 // thread touches; the calibration runs on a detached job (widgets/background_job.h) and its result
 // arrives queued, so closing the wizard at any time neither waits for it nor receives it.
@@ -37,6 +38,10 @@ struct CalibrationWizardOptions {
   QString source;                          // what the capture is, for the board page
   bool automatic = false;   // step the board stations without waiting for the operator
   bool can_apply = true;    // Apply hands the camera to the running session (not a live head's)
+  bool can_move = false;    // the capture moves the head: the kinematic calibration is offered
+  QString move_stations = "none";  // the head-motion stations shown first
+  QString zooms;            // the zooms shown first ("": the paper's ten)
+  double zoom_max = 100.0;  // the largest zoom the capture can set (a fixed lens: 1)
   int min_views = 8;        // fewer usable views at a zoom refuse a save (the held-out check)
   double max_rms_px = 1.0;  // a larger reprojection RMS refuses a save
 };
@@ -52,6 +57,7 @@ class BoardPage : public QWizardPage {
   QLineEdit* BoardEdit() { return board_; }
   QLineEdit* ZoomsEdit() { return zooms_; }
   QLineEdit* StationsEdit() { return stations_; }
+  QLineEdit* MovesEdit() { return moves_; }
   QSpinBox* SweepStepsBox() { return sweep_; }
   QString ErrorText() const { return error_->text(); }
 
@@ -63,11 +69,13 @@ class BoardPage : public QWizardPage {
   void Retranslate();
 
   int station_count_;
+  double zoom_max_;
   WizardPlan plan_;
   bool valid_ = false;
-  QLineEdit *board_, *zooms_, *stations_;
+  QLineEdit *board_, *zooms_, *stations_, *moves_;
   QSpinBox* sweep_;
-  QLabel *source_, *board_label_, *zooms_label_, *stations_label_, *sweep_label_, *source_label_;
+  QLabel *source_, *board_label_, *zooms_label_, *stations_label_, *sweep_label_, *moves_label_,
+      *source_label_;
   QLabel *help_, *error_, *summary_;
   QString source_text_;
 };
@@ -101,8 +109,9 @@ class CalibrationWizard : public QWizard {
   const CalibrationOutcome* Outcome() const { return outcome_.get(); }
   // The refusals of the outcome, in words (empty: it may be saved).
   QStringList Problems() const;
-  // Writes left_camera.yml and right_camera.yml (ActiveGaze camera YAML) and, with `ros`, a ROS
-  // camera_info file per camera and zoom into `dir`, each whole or not at all. False with `error`
+  // Writes left_camera.yml and right_camera.yml (ActiveGaze camera YAML), head_kinematics.yml
+  // when the head moved (the kinematic calibration) and, with `ros`, a ROS camera_info file per
+  // camera and zoom into `dir`, each whole or not at all. False with `error`
   // when the outcome has problems or a file cannot be written.
   bool SaveTo(const QString& dir, bool ros, QString* error);
   // The left camera file SaveTo wrote for the outcome shown ("" before a save, and once a new

@@ -92,12 +92,14 @@ void SessionController::OpenHead(const QString& head_path) {
   const EngineOptions options = LiveOptions();
   Open(tr("head %1").arg(head_path),
        [p, options] { return OpenLiveHead(PlanLiveHead(p, "vision"), options); });
+  head_path_ = head_path;
 }
 
 void SessionController::Open(const QString& description, Factory factory) {
   Close();
-  scenario_path_.clear();  // OpenScenario (OpenRecording) sets it (replay_dir_) after this
-  replay_dir_.clear();
+  scenario_path_.clear();  // OpenScenario (OpenRecording, OpenHead) sets it (replay_dir_,
+  replay_dir_.clear();     // head_path_) after this
+  head_path_.clear();
   loading_ = true;
   const int generation = ++generation_;
   emit loadingStarted(description);

@@ -60,6 +60,8 @@ class SessionController : public QObject {
   // The scenario file or the recording of the session open or loading ("" for other sessions).
   QString ScenarioPath() const { return scenario_path_; }
   QString ReplayDir() const { return replay_dir_; }
+  // The head file of the live head session open or loading ("" for other sessions).
+  QString HeadPath() const { return head_path_; }
 
   void Play();
   void Pause();
@@ -120,6 +122,7 @@ class SessionController : public QObject {
   std::thread load_thread_;
   QString scenario_path_;  // the scenario file of the session (empty: not a scenario)
   QString replay_dir_;     // the recording replayed (empty: not a replay)
+  QString head_path_;      // the head file of a live head session (empty: not one)
   EngineCalibration calibration_;
   std::unique_ptr<RecordingWriter> recorder_;
   QString recording_dir_;

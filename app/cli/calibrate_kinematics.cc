@@ -29,23 +29,6 @@ nlohmann::json GeometryJson(const HeadGeometry& g) {
             {"rotation_deg", Vec(g.right_camera_rotation, 180.0 / kPi)}}}};
 }
 
-// One station's stereo views, paired by index: every fifth pair is left out of the fit.
-void AddStation(int station, const std::vector<calib::KinematicView>& left,
-                const std::vector<calib::KinematicView>& right, KinematicSet* set) {
-  set->stations.push_back(station);
-  for (std::size_t i = 0; i < left.size(); ++i) {
-    calib::KinematicView l = left[i], r = right[i];
-    l.station = r.station = station;
-    if (i % 5 == 2) {
-      set->check_left.push_back(std::move(l));
-      set->check_right.push_back(std::move(r));
-    } else {
-      set->fit.push_back(std::move(l));
-      set->fit.push_back(std::move(r));
-    }
-  }
-}
-
 std::vector<calib::JointReading> ReadJoints(const std::string& dir) {
   const std::string csv = (std::filesystem::path(dir) / "joints.csv").string();
   return calib::ParseJointReadings(ReadBoundedText(csv, "joint readings"), csv);
@@ -72,7 +55,7 @@ KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
       set.rejected.push_back({{"camera", r.camera}, {"view", prefix + r.view}, {"reason", r.reason}});
     for (auto* views : {&c.left, &c.right})
       for (auto& v : *views) v.name = prefix + v.name;
-    AddStation(station, c.left, c.right, &set);
+    calib::AddKinematicStation(station, c.left, c.right, &set);
   }
   return set;
 }
@@ -129,7 +112,7 @@ KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& sp
     lists[0].push_back(std::move(pair[0]));
     lists[1].push_back(std::move(pair[1]));
   }
-  for (const auto& [station, lists] : by_station) AddStation(station, lists[0], lists[1], &set);
+  for (const auto& [station, lists] : by_station) calib::AddKinematicStation(station, lists[0], lists[1], &set);
   return set;
 }
 
@@ -141,23 +124,19 @@ std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
   h["stations"] = set.stations;
   h["zoom"] = zoom;
   h["views_rejected"] = set.rejected;
-  calib::HandEyeResult r;
+  calib::KinematicFit fit;
   try {
-    r = calib::CalibrateHandEye(set.fit, intrinsics, HeadGeometry::Default());
+    fit = calib::FitKinematicSet(set, intrinsics);
   } catch (const std::exception& e) {
     problems->push_back(e.what());
     return std::nullopt;
   }
+  const calib::HandEyeResult& r = fit.result;
+  const calib::KinematicValidation& v = fit.check;
+  const double held_out = fit.held_out_rms_px;
   nlohmann::json dropped = nlohmann::json::array();
   for (const auto& [view, reason] : r.dropped)
     dropped.push_back({{"view", view}, {"reason", reason}});
-  const calib::KinematicValidation v = calib::ValidateKinematics(
-      set.check_left, set.check_right, intrinsics, r.geometry, r.base_from_board);
-  std::vector<calib::KinematicView> check = set.check_left;
-  check.insert(check.end(), set.check_right.begin(), set.check_right.end());
-  const double held_out =
-      check.empty() ? std::nan("")
-                    : calib::KinematicRmsPx(check, intrinsics, r.geometry, r.base_from_board);
   auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; };
   h["views_used"] = r.views_used.size();
   h["views_dropped"] = dropped;
@@ -166,7 +145,7 @@ std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
   h["camera_rms_px"] = {{"left", r.camera_rms_px[0]}, {"right", r.camera_rms_px[1]}};
   h["joint_correction_rms_deg"] = r.joint_correction_rms_deg;
   h["iterations"] = r.iterations;
-  h["held_out"] = {{"views", check.size()},
+  h["held_out"] = {{"views", fit.held_out_views},
                    {"rms_px", finite(held_out)},
                    {"pairs", v.pairs},
                    {"epipolar_rms_px", v.pairs ? finite(v.epipolar_rms_px) : nullptr},
@@ -187,7 +166,7 @@ std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
   if (r.rms_px > max_rms_px)
     problems->push_back("kinematic calibration RMS " + std::to_string(r.rms_px) +
                         " px is above --max-rms-px (did the head move while a view was taken?)");
-  if (check.empty())
+  if (fit.held_out_views == 0)
     problems->push_back("kinematic calibration: no views left to check the fit with (at least "
                         "three joint states per station are needed)");
   else if (!(held_out <= 2 * max_rms_px))

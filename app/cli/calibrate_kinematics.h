@@ -17,11 +17,10 @@
 
 namespace ag::cli {
 
-// Views for the fit, and stereo pairs left out of it (every fifth joint state of each station).
-struct KinematicSet {
-  std::vector<calib::KinematicView> fit, check_left, check_right;
+// Views for the fit, and stereo pairs left out of it (every fifth joint state of each station),
+// with the views rejected on the way.
+struct KinematicSet : calib::KinematicSet {
   nlohmann::json rejected = nlohmann::json::array();
-  std::vector<int> stations;
 };
 
 // The simulated head at `zoom` through calib::KinematicJointPlan at each station; every frame goes

@@ -382,7 +382,6 @@ void MainWindow::OpenScenario(const QString& path, bool play) {
 void MainWindow::OpenHead(const QString& path, bool play) {
   play_when_loaded_ = play;
   head_ports_.clear();
-  head_path_ = path;
   head_camera_file_.clear();
   head_kinematics_file_.clear();
   try {  // the ports for the device dialog and the files for the status bar; the session's own
@@ -405,7 +404,7 @@ void MainWindow::OpenDeviceDialog() {
 }
 
 void MainWindow::OpenCalibrationWizard() {
-  if (LiveSession() && !head_path_.isEmpty()) {
+  if (LiveSession() && !controller_.HeadPath().isEmpty()) {
     CalibrateLiveHead();
     return;
   }
@@ -429,6 +428,10 @@ void MainWindow::OpenCalibrationWizard() {
   options.board = QString::fromStdString(world->GetScenario().calibration_board->board);
   options.source = tr("the simulated head (%1)").arg(QFileInfo(path).fileName());
   options.automatic = true;  // the simulator's board moves itself
+  options.can_move = true;
+  QStringList moves;
+  for (int s : world->GetScenario().calibration_board->kinematic_stations) moves << QString::number(s);
+  options.move_stations = moves.isEmpty() ? QStringLiteral("none") : moves.join(", ");
   CalibrationWizard wizard(*capture, options, this);
   FollowWizard(&wizard);
   wizard.exec();
@@ -437,7 +440,7 @@ void MainWindow::OpenCalibrationWizard() {
 void MainWindow::CalibrateLiveHead() {
   // The head's devices serve one owner at a time: the session closes, the wizard opens them
   // itself (no engine: only the wizard moves the head), and the head's session opens again after.
-  const QString head_path = head_path_;
+  const QString head_path = controller_.HeadPath();
   const bool was_playing = controller_.Mode() && *controller_.Mode() == SessionRunner::Mode::kPlaying;
   controller_.Close();
   std::unique_ptr<LiveCalibrationHead> head;
@@ -465,6 +468,14 @@ void MainWindow::CalibrateLiveHead() {
   options.source = tr("the live head %1 (%2)").arg(name, QString::fromStdString(head->Describe()));
   options.automatic = false;  // the operator moves the board
   options.can_apply = false;  // the head's files are named in its head file
+  options.can_move = head->Motors() != nullptr;
+  if (!head->Zoom()) {
+    options.zooms = QStringLiteral("1");  // a fixed lens
+    options.zoom_max = 1.0;
+  } else {
+    options.zoom_max = 10.0;  // the lens range LiveCalibrationHead opened the driver with
+  }
+  options.move_stations = QStringLiteral("0, 1, 2");  // three placements of the board
   {
     CalibrationWizard wizard(*capture, options, this);
     wizard.exec();

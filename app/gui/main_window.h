@@ -159,7 +159,6 @@ class MainWindow : public QMainWindow {
   QLabel* calibration_label_;  // the engine's camera and kinematics files
   QTimer device_timer_;
   QStringList head_ports_;  // the serial ports of the head file last opened
-  QString head_path_;       // that head file
   // The head file's calibration files, last opened ("" for the defaults; for cameras alone too).
   QString head_camera_file_, head_kinematics_file_;
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run

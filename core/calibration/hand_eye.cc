@@ -213,8 +213,24 @@ std::vector<int> GroupByJoints(const std::vector<KinematicView>& views, int* cou
 // refined with the rest; `k0` gives their start and the rest of the intrinsics.
 int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntrinsics, 2>& k0,
            const HeadGeometry& nominal, const Boards& layout, int max_iterations,
-           double joint_weight, int intrinsics_at, Params* p,
+           double joint_weight, int intrinsics_at, double focal_weight_rel, Params* p,
            std::vector<Eigen::Vector4d>* corrections) {
+  // The focal lengths' prior: held to the given ones with a weight of focal_weight_rel px of
+  // residual per relative change (corner sigma over the focal length's relative sigma).
+  std::vector<std::pair<int, double>> focal;  // parameter, given value
+  if (intrinsics_at >= 0)
+    for (int e = 0; e < 2; ++e) {
+      focal.emplace_back(intrinsics_at + kIntrinsics * e, k0[e].fx);
+      focal.emplace_back(intrinsics_at + kIntrinsics * e + 1, k0[e].fy);
+    }
+  auto focal_cost = [&](const Params& x) {
+    double c = 0.0;
+    for (const auto& [i, f0] : focal) {
+      const double w = focal_weight_rel / f0;
+      c += w * w * (x(i) - f0) * (x(i) - f0);
+    }
+    return c;
+  };
   int states = 0;
   const std::vector<int> state_of = GroupByJoints(views, &states);
   corrections->assign(states, Eigen::Vector4d::Zero());
@@ -234,6 +250,7 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
                          BoardAt(x, board_index.at(views[v].station)), dq[state_of[v]])
                .squaredNorm();
     for (const auto& d : dq) c += joint_weight * joint_weight * d.squaredNorm();
+    c += focal_cost(x);
     return c;
   };
   double cost = cost_of(*p, *corrections), lambda = 1e-3;
@@ -320,6 +337,11 @@ int Refine(const std::vector<KinematicView>& views, const std::array<CameraIntri
       hess.block<4, 4>(globals + 4 * s, globals + 4 * s).diagonal().array() +=
           joint_weight * joint_weight;
       grad.segment<4>(globals + 4 * s) += joint_weight * joint_weight * (*corrections)[s];
+    }
+    for (const auto& [i, f0] : focal) {
+      const double w = focal_weight_rel / f0;
+      hess(i, i) += w * w;
+      grad(i) += w * w * ((*p)(i) - f0);
     }
     bool improved = false;
     double gain = 0.0;
@@ -445,9 +467,10 @@ HandEyeResult CalibrateHandEye(const std::vector<KinematicView>& all,
   const double joint_weight = options.joint_reading_sigma_rad > 0.0
                                   ? options.corner_sigma_px / options.joint_reading_sigma_rad
                                   : 0.0;
+  const double focal_weight = options.corner_sigma_px / options.focal_sigma_rel;
   std::vector<Eigen::Vector4d> corrections;
   result.iterations = Refine(views, intrinsics, nominal, boards, options.max_iterations,
-                             joint_weight, intrinsics_at, &p, &corrections);
+                             joint_weight, intrinsics_at, focal_weight, &p, &corrections);
 
   // Views far worse than the rest: dropped, and the fit repeated once from where it is.
   std::vector<double> rms = ViewRms(views, IntrinsicsOf(p, intrinsics_at, intrinsics),
@@ -468,21 +491,21 @@ HandEyeResult CalibrateHandEye(const std::vector<KinematicView>& all,
   if (kept.size() < views.size()) {
     views = std::move(kept);
     result.iterations += Refine(views, intrinsics, nominal, boards, options.max_iterations,
-                                joint_weight, intrinsics_at, &p, &corrections);
+                                joint_weight, intrinsics_at, focal_weight, &p, &corrections);
   }
   result.geometry = GeometryOf(p, nominal);
   result.base_from_board = BoardsOf(p, boards);
   result.intrinsics = IntrinsicsOf(p, intrinsics_at, intrinsics);
-  // The RMS through the readings as the engine will use them (no corrections).
-  const std::array<CameraIntrinsics, 2>& fitted = result.intrinsics;
-  result.rms_px = Rms(Residuals(views, fitted, result.geometry, result.base_from_board));
-  result.view_rms_px = ViewRms(views, fitted, result.geometry, result.base_from_board);
+  // The RMS as the engine will see it: through the readings as read (no corrections) and the
+  // given intrinsics (the camera files'), not the refined focal lengths.
+  result.rms_px = Rms(Residuals(views, intrinsics, result.geometry, result.base_from_board));
+  result.view_rms_px = ViewRms(views, intrinsics, result.geometry, result.base_from_board);
   for (int e = 0; e < 2; ++e) {
     std::vector<KinematicView> eye_views;
     for (const auto& v : views)
       if (static_cast<int>(v.eye) == e) eye_views.push_back(v);
     result.camera_rms_px[e] =
-        Rms(Residuals(eye_views, fitted, result.geometry, result.base_from_board));
+        Rms(Residuals(eye_views, intrinsics, result.geometry, result.base_from_board));
   }
   for (const auto& v : views) result.views_used.push_back(v.name);
   double sq = 0.0;

@@ -54,9 +54,14 @@ struct HandEyeOptions {
   // k1 stay the zoom calibration's (its sweep and its zooms measure them better; refining them
   // too made the mounts worse on the simulator).
   bool refine_focal = true;
+  // ... held to the given ones by a prior of this relative standard deviation (the zoom
+  // calibration's focal lengths are within 0.1-0.2 % on the simulator): with one board station
+  // the focal length and the cameras' offsets along their axes trade off, and without the prior
+  // the fit moved a focal length by 1.8 % and a camera by 19 mm.
+  double focal_sigma_rel = 0.002;
   bool Check() const {
     return max_iterations > 0 && outlier_factor > 1 && min_views_per_camera >= 3 &&
-           joint_reading_sigma_rad >= 0 && corner_sigma_px > 0;
+           joint_reading_sigma_rad >= 0 && corner_sigma_px > 0 && focal_sigma_rel > 0;
   }
 };
 
@@ -64,7 +69,9 @@ struct HandEyeResult {
   HeadGeometry geometry;              // the nominal one with the measured parts replaced
   std::map<int, Eigen::Isometry3d> base_from_board;  // each still board in the base frame
   double start_rms_px = 0.0;          // after cv::calibrateHandEye on the nominal chain
-  double rms_px = 0.0;                // after the refinement, over all views used
+  // After the refinement, over all views used, through the joint readings as read and the given
+  // intrinsics (not the refined focal lengths): what the engine will see. So is camera_rms_px.
+  double rms_px = 0.0;
   double joint_correction_rms_deg = 0.0;  // how far the refinement moved the joint readings
   std::array<double, 2> camera_rms_px{};  // per camera (left, right)
   // The intrinsics the geometry was fitted with: the given ones, their focal lengths refined with

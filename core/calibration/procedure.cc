@@ -326,4 +326,36 @@ KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const Board
   return c;
 }
 
+void AddKinematicStation(int station, const std::vector<KinematicView>& left,
+                         const std::vector<KinematicView>& right, KinematicSet* set) {
+  set->stations.push_back(station);
+  for (std::size_t i = 0; i < std::min(left.size(), right.size()); ++i) {
+    KinematicView l = left[i], r = right[i];
+    l.station = r.station = station;
+    if (i % 5 == 2) {
+      set->check_left.push_back(std::move(l));
+      set->check_right.push_back(std::move(r));
+    } else {
+      set->fit.push_back(std::move(l));
+      set->fit.push_back(std::move(r));
+    }
+  }
+}
+
+KinematicFit FitKinematicSet(const KinematicSet& set,
+                             const std::array<CameraIntrinsics, 2>& intrinsics) {
+  KinematicFit f;
+  f.result = CalibrateHandEye(set.fit, intrinsics, HeadGeometry::Default());
+  // The checks with the intrinsics the engine will use (the camera files'), not the refined ones.
+  f.check = ValidateKinematics(set.check_left, set.check_right, intrinsics, f.result.geometry,
+                               f.result.base_from_board);
+  std::vector<KinematicView> check = set.check_left;
+  check.insert(check.end(), set.check_right.begin(), set.check_right.end());
+  f.held_out_views = static_cast<int>(check.size());
+  f.held_out_rms_px =
+      check.empty() ? std::nan("")
+                    : KinematicRmsPx(check, intrinsics, f.result.geometry, f.result.base_from_board);
+  return f;
+}
+
 }  // namespace ag::calib

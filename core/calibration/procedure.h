@@ -119,6 +119,28 @@ KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const Board
                                         const DetectOptions& detect = {},
                                         const FrameSink& sink = {});
 
+// Kinematic views split for the fit and its check: at each station every fifth joint state (the
+// third, the eighth, ...) is left out of the fit, its stereo pair kept to check it.
+struct KinematicSet {
+  std::vector<KinematicView> fit, check_left, check_right;
+  std::vector<int> stations;
+};
+// Adds one station's stereo views, `left[i]` and `right[i]` taken at the same joint state.
+void AddKinematicStation(int station, const std::vector<KinematicView>& left,
+                         const std::vector<KinematicView>& right, KinematicSet* set);
+
+// The hand-eye fit (CalibrateHandEye from the default head) and its checks on the views left
+// out: their RMS through the fitted head (nan without any), the epipolar and triangulation errors
+// of their stereo pairs. Throws std::runtime_error as CalibrateHandEye does.
+struct KinematicFit {
+  HandEyeResult result;
+  KinematicValidation check;
+  int held_out_views = 0;
+  double held_out_rms_px = 0.0;
+};
+KinematicFit FitKinematicSet(const KinematicSet& set,
+                             const std::array<CameraIntrinsics, 2>& intrinsics);
+
 // Stereo pairs at the widest zoom: left and right views of the same station (or, without
 // stations, the same index).
 std::vector<StereoPair> WidestZoomPairs(const CameraViews& left, const CameraViews& right);

@@ -84,8 +84,11 @@ void LiveCalibrationCapture::SetZoom(double zoom) {
   const double start = clock_->NowSeconds();
   double still_since = -1;
   for (;;) {
-    if (zoom_->Status() == DriverStatus::kDisconnected)
-      throw std::runtime_error("live calibration: the zoom lens stopped answering: " +
+    if (zoom_->Status() != DriverStatus::kOk)
+      throw std::runtime_error("live calibration: the zoom lens " +
+                               std::string(zoom_->Status() == DriverStatus::kFault
+                                               ? "reports a fault: "
+                                               : "stopped answering: ") +
                                zoom_->StatusMessage());
     const double now = clock_->NowSeconds(), read = zoom_->Read().zoom;
     if (std::abs(read / zoom - 1.0) <= options_.zoom_tolerance_rel) {
@@ -131,9 +134,10 @@ std::array<cv::Mat, 2> LiveCalibrationCapture::Grab() {
 std::optional<JointState> LiveCalibrationCapture::MoveJoints(const JointState& target) {
   if (!motors_) return std::nullopt;
   if (!target.AllFinite()) throw std::invalid_argument("live calibration: a non-finite joint target");
+  const JointState from = motors_->Read().position;
   motors_->CommandPosition(target);
   const double start = clock_->NowSeconds();
-  JointState last = motors_->Read().position;
+  JointState last = from;
   double still_since = start;
   for (;;) {
     Sleep();
@@ -152,6 +156,15 @@ std::optional<JointState> LiveCalibrationCapture::MoveJoints(const JointState& t
     // which the safety layer clamps to: the reading is what counts).
     const bool near = MaxDifference(now_at, target) <= 0.01;
     if (now - still_since >= options_.still_s && (near || now - start >= 2 * options_.still_s)) {
+      // Standing still where it started, far from the target: the command did not arrive or the
+      // torque is off; a view there would carry the wrong joint state's meaning.
+      if (!near && MaxDifference(now_at, from) <= options_.joint_still_rad &&
+          MaxDifference(from, target) > 0.01) {
+        motors_->Stop();
+        throw std::runtime_error("live calibration: the head did not move toward " +
+                                 Degrees(target) + " (it stays at " + Degrees(now_at) +
+                                 "): a joint limit, or the torque off?");
+      }
       at_ = now_at;
       break;
     }

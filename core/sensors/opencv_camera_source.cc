@@ -39,7 +39,9 @@ std::optional<std::string> SequenceFirstFile(const std::string& path) {
 }
 
 cv::VideoCapture OpenFile(const std::string& path) {
-  if (SequenceFirstFile(path)) {
+  // A file named with a '%' ("clip%20a.avi") is that file; otherwise a '%' names a sequence.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && SequenceFirstFile(path)) {
     cv::VideoCapture cap(path, cv::CAP_IMAGES);
     THROW_CHECK_MSG(cap.isOpened(), path << ": cannot open as an image sequence");
     return cap;

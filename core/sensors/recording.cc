@@ -165,9 +165,12 @@ void RecordingWriter::WriteScenario(const std::string& scenario_json, std::uint3
 void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image_width,
                                        int image_height) {
   // A camera.yml still here was not an old recording's (that was removed): a calibration, say.
-  THROW_CHECK_MSG(!std::filesystem::exists(dir_ + "/camera.yml"),
-                  dir_ << "/camera.yml is not a recording's (a calibration?); record into "
-                          "another folder");
+  // The same for kinematics.yml (WriteHeadKinematics comes after): refused before anything is
+  // written, so that the folder never becomes a recording holding someone's file.
+  for (const char* f : {"/camera.yml", "/kinematics.yml"})
+    THROW_CHECK_MSG(!std::filesystem::exists(dir_ + f),
+                    dir_ << f << " is not a recording's (a calibration?); record into another "
+                                 "folder");
   ReplaceTextFile(dir_ + "/camera.yml", camera_yaml, "camera model");
   RecordingManifest m;
   m.image_width = image_width;

@@ -46,6 +46,7 @@ done
 grep -q '"frames": 13' "$tmp/live.json" || { echo "live: not 13 frames"; exit 1; }
 grep -q '"stations": 13' "$tmp/live.json" || { echo "live: no live.stations"; exit 1; }
 cmp -s "$tmp/files_l.yml" "$tmp/live_l.yml" || { echo "the left camera files differ"; exit 1; }
+cmp -s "$tmp/files_r.yml" "$tmp/live_r.yml" || { echo "the right camera files differ"; exit 1; }
 
 # A head file: the same cameras, emulated servos and lens (in this process, over
 # pseudo-terminals, through the real drivers); the lens is waited for at 1x.
@@ -70,6 +71,7 @@ EOF
 "$cli" calibrate --head "$tmp/head.yml" --zooms 1 --stations 13 --board $board \
   --out-camera "$tmp/head_l.yml" --report "$tmp/head.json" </dev/null 2>"$tmp/log" ||
   { cat "$tmp/log"; exit 1; }
+cmp -s "$tmp/files_l.yml" "$tmp/head_l.yml" || { echo "head: the left camera file differs"; exit 1; }
 grep -q "Dynamixel motors on" "$tmp/head.json" && grep -q "a VISCA zoom" "$tmp/head.json" ||
   { echo "head: the devices are not named"; cat "$tmp/head.json"; exit 1; }
 [ "$(key "$tmp/files.json" rms_px)" = "$(key "$tmp/head.json" rms_px)" ] ||

@@ -38,9 +38,9 @@ for seed in 1 2 3; do
   within "seed $seed baseline_error_m" "$(value baseline_error_m)" 0 0.001
   grep -q "model: activegaze_zoom_camera" "$tmp/left$seed.yml"
   # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders, each camera's
-  # focal lengths refined with it). The targets: 0.1 deg and 1 mm. Measured on seeds 1-3:
-  # 0.037-0.044 deg, 0.69-0.82 mm (with the zoom calibration's focal lengths held: 1.3-1.6 mm,
-  # along the right camera's optical axis).
+  # focal lengths refined with it, held by a 0.2 % prior). The targets: 0.1 deg and 1 mm.
+  # Measured on seeds 1-3: 0.037-0.043 deg, 0.73-0.86 mm (with the zoom calibration's focal
+  # lengths held: 1.3-1.6 mm, along the right camera's optical axis).
   within "seed $seed hand_eye_rotation_error_deg" "$(value hand_eye_rotation_error_deg)" 0 0.1
   within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.001
   within "seed $seed hand_eye_baseline_error_m" "$(value hand_eye_baseline_error_m)" 0 0.0015

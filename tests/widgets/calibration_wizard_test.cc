@@ -19,6 +19,7 @@
 
 #include "app/gui/main_window.h"
 #include "core/geometry/camera_io.h"
+#include "core/geometry/kinematics_io.h"
 #include "core/pipeline/sim_session.h"
 #include "core/sim/sim_calibration_capture.h"
 #include "core/sim/stereo_rig.h"
@@ -41,6 +42,7 @@ struct SimSource {
     o.board = QString::fromStdString(world.GetScenario().calibration_board->board);
     o.source = "calibration.json";
     o.automatic = true;
+    o.can_move = true;
     return o;
   }
   sim::World world;
@@ -58,7 +60,10 @@ void ReducePlan(CalibrationWizard& wizard) {
   // screenshots' plan takes every station.
   wizard.Board()->StationsEdit()->setText(Screenshots() ? "all" : "0-9");
   wizard.Board()->SweepStepsBox()->setValue(6);
+  // The kinematic calibration at the scenario's three head-motion stations.
+  wizard.Board()->MovesEdit()->setText("0, 5, 6");
 }
+int MoveStations() { return 3; }
 
 // Pixels of the corner overlay's green (the board and the scene are grey) in a widget's picture.
 int OverlayPixels(QWidget* w) {
@@ -131,6 +136,28 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(!next->isEnabled());
     wizard.Board()->StationsEdit()->setText("0-3");
     QVERIFY(next->isEnabled());
+    wizard.Board()->MovesEdit()->setText("0, 0");
+    QVERIFY(!next->isEnabled());
+    QVERIFY2(wizard.Board()->ErrorText().contains("Head-motion"),
+             qPrintable(wizard.Board()->ErrorText()));
+    wizard.Board()->MovesEdit()->setText("none");
+    QVERIFY(next->isEnabled());
+  }
+
+  void AFixedLensOffersOneTimesOnly() {
+    SimSource source;
+    CalibrationWizardOptions options = source.Options();
+    options.zooms = "1";
+    options.zoom_max = 1.0;
+    options.can_move = false;
+    CalibrationWizard wizard(source.capture, options);
+    QCOMPARE(wizard.Board()->ZoomsEdit()->text(), QString("1"));
+    QVERIFY(!wizard.Board()->MovesEdit()->isEnabled());
+    QCOMPARE(wizard.Board()->MovesEdit()->text(), QString("none"));
+    wizard.Board()->ZoomsEdit()->setText("1, 2");
+    QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
+    QVERIFY2(wizard.Board()->ErrorText().contains("1x only"),
+             qPrintable(wizard.Board()->ErrorText()));
   }
 
   void DrivesEveryPage() {
@@ -155,7 +182,7 @@ class CalibrationWizardTest : public QObject {
     wizard.next();
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::kCapturePage));
     QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
-    QCOMPARE(capture->StepCount(), ZoomCount() * (Screenshots() ? 38 : 10) + 6);
+    QCOMPARE(capture->StepCount(), ZoomCount() * (Screenshots() ? 38 : 10) + 6 + 45 * MoveStations());
     // The first frames: the board at station 0, its corners drawn on both views.
     while (frames.count() < 2 || capture->LeftView()->Overlay().board_corners_px.empty())
       QVERIFY(frames.wait(20000));
@@ -207,6 +234,20 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(results->K1Points(), ZoomCount());
     QCOMPARE(results->ResidualPoints(), 2 * ZoomCount());
     QVERIFY2(results->StereoText().contains("baseline 0.3"), qPrintable(results->StereoText()));
+    // The head kinematics from the three head-motion stations: every joint state's view kept (the
+    // board fixated, all 45 in view at each), fitted within the RMS bound, near the true mounts.
+    QVERIFY2(results->StereoText().contains("Head kinematics"), qPrintable(results->StereoText()));
+    QCOMPARE(wizard.Views().MoveCount(), 45 * MoveStations());
+    QVERIFY(wizard.Outcome()->kinematics.has_value());
+    QVERIFY(wizard.Outcome()->kinematics->result.rms_px < 1.0);
+    for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+      const calib::MountError e = calib::CameraMountError(
+          wizard.Outcome()->kinematics->result.geometry, source.capture.TrueGeometry(), eye);
+      // The targets, 0.1 deg and 1 mm: measured 0.028 deg and 0.78 mm (the cameras from
+      // this reduced plan: 10 stations at 1x and 2x).
+      QVERIFY2(e.rotation_deg < 0.1, qPrintable(QString::number(e.rotation_deg)));
+      QVERIFY2(e.translation_m < 1e-3, qPrintable(QString::number(e.translation_m)));
+    }
     QVERIFY(results->SaveButton()->isEnabled());
     Shot(&wizard, "results");
 
@@ -221,6 +262,8 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(std::hypot(saved.zoom_centre_x - source.capture.TrueCamera().zoom_centre_x,
                        saved.zoom_centre_y - source.capture.TrueCamera().zoom_centre_y) < 2.0);
     QVERIFY(QFile::exists(dir.filePath("right_camera.yml")));
+    const HeadGeometry head = ReadHeadGeometryYaml(dir.filePath("head_kinematics.yml").toStdString());
+    QCOMPARE(head.baseline_m, wizard.Outcome()->kinematics->result.geometry.baseline_m);
     QVERIFY(QFile::exists(dir.filePath("left_zoom1.00.yaml")));
     QCOMPARE(wizard.SavedLeftCameraPath(), QDir(dir.path()).absoluteFilePath("left_camera.yml"));
 
@@ -308,6 +351,7 @@ class CalibrationWizardTest : public QObject {
     QString source;
     bool can_apply = true;
     int corners = 0;
+    QString moves, stopped;
     QTimer::singleShot(0, &window, [&] {
       auto* wizard = qobject_cast<CalibrationWizard*>(QApplication::activeModalWidget());
       if (!wizard) return;
@@ -320,6 +364,11 @@ class CalibrationWizardTest : public QObject {
         if (!frames.wait(20000)) break;
       corners = static_cast<int>(wizard->Capture()->LeftView()->Overlay().board_corners_px.size());
       Shot(wizard, "live");
+      moves = wizard->Board()->MovesEdit()->text();
+      // The sequence's 65 frames run out (the live view grabs on): the capture stops, saying why.
+      while (!wizard->Capture()->InstructionText().contains("The capture stopped"))
+        if (!frames.wait(20000)) break;
+      stopped = wizard->Capture()->InstructionText();
       wizard->reject();
     });
     window.CalibrateAction()->trigger();  // returns when the wizard is closed
@@ -327,6 +376,8 @@ class CalibrationWizardTest : public QObject {
     QVERIFY2(source.contains("VISCA zoom"), qPrintable(source));
     QVERIFY(!can_apply);  // the head's files are named in its head file
     QCOMPARE(corners, 54);  // 9x6: the whole board found in a real image, through the live head
+    QCOMPARE(moves, QString("0, 1, 2"));  // the head has motors: the kinematic calibration
+    QVERIFY2(stopped.contains("stream ended"), qPrintable(stopped));
     // The head's session opens again once the wizard has let go of the devices.
     QVERIFY(opened.count() >= 2 || opened.wait(30000));
     QVERIFY(window.Controller()->CurrentSession() != nullptr);

@@ -153,7 +153,7 @@ TEST(HandEyeTest, AFocalLengthOffByAFewTenthsOfAPercentIsRefinedNotBlamedOnTheMo
   // Measured: 1.68 mm held, 0.53 mm refined (seed 1); the target is 1 mm.
   EXPECT_GT(held_worst, 2 * refined_worst);
   EXPECT_LT(refined_worst, 0.8e-3);
-  // The focal lengths move toward the truth (measured: from 0.15 % off to 0.04 % and 0.09 %): they
+  // The focal lengths move toward the truth (measured: from 0.15 % off to 0.02 % and 0.08 %): they
   // are only weakly observable against the boards' distances, but what is left no longer moves
   // the mounts.
   for (int e = 0; e < 2; ++e) {

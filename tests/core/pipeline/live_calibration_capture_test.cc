@@ -170,6 +170,49 @@ TEST(LiveCalibrationCapture, WithoutAZoomDriverOnlyOneTimesIsPossible) {
   fs::remove_all(dir);
 }
 
+// Frames numbered in their order, as a camera device delivers them (its buffer included).
+class CountingSource : public CameraSource {
+ public:
+  std::optional<StereoFrame> Grab() override {
+    StereoFrame f;
+    f.index = next_++;
+    f.left = f.right = cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(double(f.index % 256)));
+    return f;
+  }
+  double FrameRateHz() const override { return 30.0; }
+  std::string Describe() const override { return "counting"; }
+  bool Live() const override { return true; }
+
+ private:
+  std::uint64_t next_ = 0;
+};
+
+TEST(LiveCalibrationCapture, DropsACameraDevicesBufferedFramesAfterEachStation) {
+  CountingSource source;
+  VirtualClock clock;
+  LiveCaptureOptions options;
+  options.stations = 3;
+  int placed = 0;
+  LiveCalibrationCapture live(&source, &clock, nullptr, nullptr, [&](int, int) { ++placed; },
+                              options, /*live_cameras=*/true);
+  const auto value = [](const std::array<cv::Mat, 2>& f) { return int(f[0].at<cv::Vec3b>(0)[0]); };
+  live.GoToStation(0);
+  EXPECT_EQ(value(live.Grab()), 4);  // frames 0-3 were in the buffer before the board was placed
+  EXPECT_EQ(value(live.Grab()), 5);  // nothing moved since: the next frame
+  live.SetZoom(1.0);                 // no lens: nothing moves, nothing dropped
+  EXPECT_EQ(value(live.Grab()), 6);
+  live.GoToStation(1);
+  EXPECT_EQ(value(live.Grab()), 11);
+  EXPECT_EQ(live.FramesDropped(), 8);
+  EXPECT_EQ(live.FramesGrabbed(), 4);
+  EXPECT_EQ(placed, 2);
+  EXPECT_THROW(live.GoToStation(3), std::invalid_argument);
+  // Files are not buffered: nothing is dropped.
+  LiveCalibrationCapture files(&source, &clock, nullptr, nullptr, {}, options, false);
+  files.GoToStation(0);
+  EXPECT_EQ(value(files.Grab()), 12);
+}
+
 TEST(ParseCameraSpec, DevicesFilesSequencesAndSideBySide) {
   EXPECT_EQ(ParseCameraSpec("0,1").kind, OpenCvStereoSpec::Kind::kTwoDevices);
   EXPECT_EQ(ParseCameraSpec(" 2 , 3 ").right_device, 3);
@@ -177,6 +220,12 @@ TEST(ParseCameraSpec, DevicesFilesSequencesAndSideBySide) {
   EXPECT_EQ(files.kind, OpenCvStereoSpec::Kind::kTwoFiles);
   EXPECT_EQ(files.right_file, "b_%04d.png");
   EXPECT_EQ(ParseCameraSpec("stereo.avi").kind, OpenCvStereoSpec::Kind::kSideBySide);
+  // A file whose name has a '%' is that file, not a sequence.
+  const std::string odd = testing::TempDir() + "/clip%20a.png";
+  cv::imwrite(odd, cv::Mat(16, 32, CV_8UC3, cv::Scalar(1, 2, 3)));
+  VirtualClock clock;
+  OpenCvStereoSpec s = ParseCameraSpec(odd);
+  EXPECT_NO_THROW(OpenCvCameraSource(s, &clock));
   EXPECT_THROW(ParseCameraSpec(""), std::invalid_argument);
   EXPECT_THROW(ParseCameraSpec("a,b,c"), std::invalid_argument);
   EXPECT_THROW(ParseCameraSpec(",b"), std::invalid_argument);

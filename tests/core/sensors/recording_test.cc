@@ -220,10 +220,19 @@ TEST(RecordingTest, ALiveRecordingsCameraModelNeverReplacesACalibration) {
     EXPECT_FALSE(fs::exists(live + "/kinematics.yml"));
     EXPECT_NO_THROW(again.WriteHeadKinematics("%YAML:1.0\n---\nbaseline_m: 0.25\n"));
   }
-  { std::ofstream(dir + "/kinematics.yml") << "%YAML:1.0\n---\nbaseline_m: 1\n"; }
-  RecordingWriter other(dir, true);
-  EXPECT_THROW(other.WriteHeadKinematics("%YAML:1.0\n---\nbaseline_m: 2\n"), CheckError);
-  std::ifstream kin(dir + "/kinematics.yml");
+  // A folder holding someone's kinematics.yml only: refused before anything is written, so it
+  // never becomes a recording whose replacement would delete that file.
+  const std::string kin_dir = ::testing::TempDir() + "/ag_recording_user_kinematics";
+  fs::remove_all(kin_dir);
+  fs::create_directories(kin_dir);
+  { std::ofstream(kin_dir + "/kinematics.yml") << "%YAML:1.0\n---\nbaseline_m: 1\n"; }
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    RecordingWriter other(kin_dir, attempt == 1);
+    EXPECT_THROW(other.WriteCameraModel("%YAML:1.0\n---\nfx: 2\n", 320, 240), CheckError);
+    EXPECT_FALSE(fs::exists(kin_dir + "/camera.yml"));
+    EXPECT_FALSE(fs::exists(kin_dir + "/recording.json"));
+  }
+  std::ifstream kin(kin_dir + "/kinematics.yml");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kin), {}), "%YAML:1.0\n---\nbaseline_m: 1\n");
 }
 

@@ -39,6 +39,7 @@ class Checker {
     }
     if (i == 0 && (line == "---" || line == "...")) {
       ended_ = line == "...";  // root_indent_ carries on: OpenCV reads one stream of documents
+      document_start_ = true;
       return;
     }
     // Content after a document end "..." without a new "---": OpenCV 4.6's parser loops for ever
@@ -49,6 +50,11 @@ class Checker {
     // between them (found by fuzz_head_yaml). OpenCV writes the root at column 0.
     if (root_indent_ < 0) root_indent_ = static_cast<int>(i);
     Expect(static_cast<int>(i) >= root_indent_, "a line indented less than the file's first");
+    // A document whose root is a sequence: OpenCV 4.6's parser loops for ever on a later
+    // document's indented root sequence ("  - a\n---\n  - a", "  a: 1\n---\n  - a"; found by
+    // fuzz_face_model and fuzz_head_kinematics). OpenCV writes a map at the root.
+    if (document_start_) Expect(line[i] != '-', "a document whose root is a sequence");
+    document_start_ = false;
     if (line[i] == '-') {  // a sequence entry
       ++i;
       if (i == line.size()) return;
@@ -87,6 +93,7 @@ class Checker {
 
  private:
   bool ended_ = false;  // after a "..." line, until a "---"
+  bool document_start_ = true;  // no content line yet in this document
   int root_indent_ = -1;  // the indentation of the file's first content line
   void Expect(bool ok, const char* problem) const {
     THROW_CHECK_MSG(ok, origin_ << ": line " << n_ << ": " << what_ << " has " << problem

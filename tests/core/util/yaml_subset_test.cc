@@ -54,6 +54,12 @@ TEST(YamlSubsetTest, TheInputsThatBrokeOpenCvAreRefused) {
            "%YAML:1.0\n---\n  ight: aaaa\n- a\n- b",  // a hang (fuzz_head_yaml): below the root
            "%YAML:1.0\n---\n#eA\n  ight: \xff\xff\xff\xff\n- X-se.0\n- VIS-o",
            "%YAML:1.0\n---\n  a: 1\n---\n- x\n- y\n",  // the same across a new document
+           // Hangs (fuzz_face_model, fuzz_head_kinematics): a later document's root an indented
+           // sequence. Every document's root must be a map, as OpenCV writes it.
+           "%YAML:1.0\n---\n  - a1.b%YAML:1.0\n---\n  - a1.b",
+           "%YAML:1.0\n---\n  a: 1\n---\n  - a\n",
+           "%YAML:1.0\n---\n   - a\n   - b\n---\n   - c\n",
+           "%YAML:1.0\n---\n- a\n",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 20000\n   cols: 20000\n   dt: d\n",
            "%YAML:1.0\n---\nm: !!opencv-matrix\n   rows: 3\n   cols: x\n   dt: d\n",
            "a: [ 1, 2\n",         // never closed

@@ -16,7 +16,7 @@ expect_error() {
   code=$?
   set -e
   { [ "$code" -eq 1 ] || [ "$code" -eq 2 ]; } || fail "exit code $code for $*: $out"
-  echo "$out" | grep -q -- "$needle" || fail "no '$needle' in: $out"
+  grep -q -- "$needle" <<<"$out" || fail "no '$needle' in: $out"
 }
 # A one-second look_at_cup: 30 frames.
 sed -e 's/"duration_s": 20.0/"duration_s": 1.0/' "$resources/scenarios/look_at_cup.json" \
@@ -85,8 +85,8 @@ grep -q '"success_rate": null' "$tmp/unscored.json" || fail "success_rate is not
 cp -r "$tmp/rec" "$tmp/cut"
 head -c -20 "$tmp/rec/telemetry.csv" > "$tmp/cut/telemetry.csv"
 out=$("$cli" replay "$tmp/cut" 2>&1) || fail "a cut-off recording did not replay: $out"
-echo "$out" | grep -q "incomplete" || fail "no warning about the cut-off row: $out"
-echo "$out" | grep -q "replayed 29 frames" || fail "expected 29 frames: $out"
+grep -q "incomplete" <<<"$out" || fail "no warning about the cut-off row: $out"
+grep -q "replayed 29 frames" <<<"$out" || fail "expected 29 frames: $out"
 # A huge last timestamp (it made replay run for ever): beyond the bound on a gap between frames.
 cp -r "$tmp/rec" "$tmp/late"
 last=$(tail -1 "$tmp/rec/telemetry.csv")

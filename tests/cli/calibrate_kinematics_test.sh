@@ -66,7 +66,7 @@ rm "$tmp/gap/right/s00_j04.png"
 "$cli" calibrate --images "$tmp/views/left" --right-images "$tmp/views/right" \
   --kinematics "$tmp/gap" --board "$board" --out-camera "$tmp/f.yml" --out-head "$tmp/h3.yml" \
   --report "$tmp/gap.json" 2>"$tmp/log" || { cat "$tmp/log"; exit 1; }
-tr -d '\n' < "$tmp/gap.json" | grep -q 's00_j04.png[^}]*not found' ||
+grep -q 's00_j04.png[^}]*not found' <<<"$(tr -d '\n' < "$tmp/gap.json")" ||
   { echo "the missing image is not named in views_rejected"; exit 1; }
 
 # --out-head without joint readings; --export-views into a folder that holds files.

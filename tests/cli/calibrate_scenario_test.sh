@@ -23,7 +23,7 @@ for seed in 1 2 3; do
     --out-head "$tmp/head$seed.yml" --report "$tmp/r$seed.json" 2>"$tmp/log$seed" || { cat "$tmp/log$seed"; exit 1; }
   flat=$(tr -d ' \n' < "$tmp/r$seed.json")
   value() { echo "$flat" | grep -o "\"$1\":[-0-9.e]*" | head -1 | sed 's/.*://'; }
-  echo "$flat" | grep -q '"saved":true' || { echo "seed $seed: not saved"; exit 1; }
+  grep -q '"saved":true' <<<"$flat" || { echo "seed $seed: not saved"; exit 1; }
   # The issue's target: 0.5 px.
   within "seed $seed zoom_centre_error_px" "$(value zoom_centre_error_px)" 0 0.5
   # The issue's target: 0.3 %.

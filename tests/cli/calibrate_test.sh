@@ -33,9 +33,9 @@ within() {  # within NAME VALUE LOW HIGH
 }
 for key in rms_px fx_px fy_px k1 zoom_centre_px views_used views_rejected baseline_m \
   held_out_rms_px coverage stereo saved problems; do
-  echo "$flat" | grep -q "\"$key\":" || { echo "no $key in the report"; exit 1; }
+  grep -q "\"$key\":" <<<"$flat" || { echo "no $key in the report"; exit 1; }
 done
-echo "$flat" | grep -q '"saved":true' && echo "$flat" | grep -q '"problems":\[\]'
+grep -q '"saved":true' <<<"$flat" && grep -q '"problems":\[\]' <<<"$flat"
 for cam in left right; do
   within "views_used $cam" "$(value views_used $cam)" 13 13
   within "rms_px $cam" "$(value rms_px $cam)" 0.05 0.3
@@ -61,7 +61,7 @@ expect_failure() {
   code=$?
   set -e
   [ "$code" -eq "$want_code" ] || { echo "exit code $code for $*: $out"; exit 1; }
-  echo "$out" | grep -q -- "$needle" || { echo "no '$needle' in: $out"; exit 1; }
+  grep -q -- "$needle" <<<"$out" || { echo "no '$needle' in: $out"; exit 1; }
 }
 # Too few views: nothing saved, the report says why and what to do.
 expect_failure 1 "not saved" calibrate --images "$tmp/few" --board chessboard:9x6:0.025 \
@@ -73,7 +73,7 @@ cp -r "$tmp/L" "$tmp/damaged"
 head -c 300 "$tmp/L/left05.jpg" > "$tmp/damaged/left05.jpg"
 "$cli" calibrate --images "$tmp/damaged" --board chessboard:9x6:0.025 --out-camera "$tmp/d.yml" \
   --report "$tmp/d.json" 2>"$tmp/log" || { cat "$tmp/log"; exit 1; }
-tr -d ' \n' < "$tmp/d.json" | grep -q '"views_used":{"left":\[12\]' || { echo "damaged: views_used"; cat "$tmp/d.json"; exit 1; }
+grep -q '"views_used":{"left":\[12\]' <<<"$(tr -d ' \n' < "$tmp/d.json")" || { echo "damaged: views_used"; cat "$tmp/d.json"; exit 1; }
 grep -q "left05.jpg" "$tmp/d.json" || { echo "the damaged view is not named"; exit 1; }
 # The wrong board: no view is usable.
 expect_failure 1 "0 usable views" calibrate --images "$tmp/L" --board chessboard:7x5:0.025 \

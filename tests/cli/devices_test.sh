@@ -31,7 +31,7 @@ expect_error() {
   code=$?
   set -e
   { [ "$code" -eq 1 ] || [ "$code" -eq 2 ]; } || fail "exit code $code for $*: $out"
-  echo "$out" | grep -q -- "$needle" || fail "no '$needle' in: $out"
+  grep -q -- "$needle" <<<"$out" || fail "no '$needle' in: $out"
 }
 short() {  # the scenario shortened to $1 seconds
   sed -e "s/\"duration_s\": 20.0/\"duration_s\": $1/" "$resources/scenarios/look_at_cup.json" > "$tmp/s$1.json"

@@ -57,7 +57,7 @@ expect_error() {
   code=$?
   set -e
   { [ "$code" -eq 1 ] || [ "$code" -eq 2 ]; } || fail "exit code $code for $*: $out"
-  echo "$out" | grep -q -- "$needle" || fail "no '$needle' in: $out"
+  grep -q -- "$needle" <<<"$out" || fail "no '$needle' in: $out"
   [ ! -e "$tmp/x.json" ] || fail "a report was written for $*"
   [ ! -e "$tmp/rec" ] || fail "a recording folder was made for $*"
 }

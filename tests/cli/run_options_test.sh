@@ -25,7 +25,7 @@ expect_error() {
   code=$?
   set -e
   [ "$code" -eq 2 ] || { echo "exit code $code for $*"; exit 1; }
-  echo "$out" | grep -q -- "$needle" || { echo "no '$needle' in: $out"; exit 1; }
+  grep -q -- "$needle" <<<"$out" || { echo "no '$needle' in: $out"; exit 1; }
 }
 expect_error "unknown parameter" --set no.such.key=1
 expect_error "not a number" --set behaviour.lost_hold_s=abc

@@ -25,7 +25,7 @@ expect_usage_error() {
   code=$?
   set -e
   [ "$code" -eq 2 ] || { echo "exit code $code for $*"; exit 1; }
-  echo "$out" | grep -q -- "$needle" || { echo "no '$needle' in: $out"; exit 1; }
+  grep -q -- "$needle" <<<"$out" || { echo "no '$needle' in: $out"; exit 1; }
 }
 expect_usage_error "track-face needs" track-face --out "$tmp/x.csv"
 expect_usage_error "gaze-source" run --scenario "$resources/scenarios/look_at_cup.json" \
@@ -34,5 +34,5 @@ set +e
 out=$("$cli" track-face --images "$tmp/nowhere" --out "$tmp/x.csv" 2>&1)
 code=$?
 set -e
-[ "$code" -eq 1 ] && echo "$out" | grep -q "not a folder" || { echo "missing folder: $code $out"; exit 1; }
+[ "$code" -eq 1 ] && grep -q "not a folder" <<<"$out" || { echo "missing folder: $code $out"; exit 1; }
 echo "track-face: ok"

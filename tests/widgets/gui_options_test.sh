@@ -12,7 +12,7 @@ expect_error() {
   code=$?
   set -e
   [ "$code" -eq 2 ] || fail "exit code $code for $*: $out"
-  echo "$out" | grep -q -- "$needle" || fail "no '$needle' in: $out"
+  grep -q -- "$needle" <<<"$out" || fail "no '$needle' in: $out"
 }
 for v in nan inf -1 0x10 1e3 2x ""; do expect_error "--speed needs a number" --speed "$v"; done
 for v in nan 1e10 -1 inf 0x10 1,5; do expect_error "--quit-after needs a number" --quit-after "$v"; done
@@ -51,6 +51,6 @@ expect_error "a head takes its files from its head file" --kinematics "$tmp/head
 # them and quits.
 out=$(QT_QPA_PLATFORM=xcb timeout 120 xvfb-run -a -s "-screen 0 1600x1000x24" "$app" --scenario "$resources/scenarios/look_at_cup.json" --camera "$camera" \
   --kinematics "$tmp/head.yml" --quit-after 0 2>&1) || fail "valid files refused: $out"
-echo "$out" | grep -q "engine calibration: camera $camera, kinematics $tmp/head.yml" ||
+grep -q "engine calibration: camera $camera, kinematics $tmp/head.yml" <<<"$out" ||
   fail "no engine calibration line in: $out"
 echo "gui options: ok"

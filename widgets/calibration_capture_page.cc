@@ -150,34 +150,32 @@ void CalibrationCapturePage::BeginStep() {
   }
   if (s.zoom != zoom_) {
     zoom_ = s.zoom;
-    calib::CalibrationCapture& capture = wizard_->Source();
     const double z = zoom_;
-    wizard_->CaptureThread().Post([this, &capture, z] {
-      try {
-        capture.SetZoom(z);
-      } catch (const std::exception& e) {
-        const QString why = QString::fromStdString(e.what());
-        QMetaObject::invokeMethod(this, [this, why] { Fail(why); }, Qt::QueuedConnection);
-      }
-    });
+    PostOrFail([z](calib::CalibrationCapture& capture) { capture.SetZoom(z); });
   }
   ShowState();
+}
+
+void CalibrationCapturePage::PostOrFail(
+    std::function<void(calib::CalibrationCapture&)> task) {
+  calib::CalibrationCapture& capture = wizard_->Source();
+  // The page lives until the wizard has stopped the capture thread, so `this` outlives the task.
+  wizard_->CaptureThread().Post([this, &capture, task = std::move(task)] {
+    try {
+      task(capture);
+    } catch (const std::exception& e) {
+      const QString why = QString::fromStdString(e.what());
+      QMetaObject::invokeMethod(this, [this, why] { Fail(why); }, Qt::QueuedConnection);
+    }
+  });
 }
 
 void CalibrationCapturePage::MoveBoard() {
   if (done_ || !failed_.isEmpty() || step_ >= StepCount()) return;
   waiting_for_board_ = false;
   station_ = steps_[step_].station;
-  calib::CalibrationCapture& capture = wizard_->Source();
   const int station = station_;
-  wizard_->CaptureThread().Post([this, &capture, station] {
-    try {
-      capture.GoToStation(station);
-    } catch (const std::exception& e) {
-      const QString why = QString::fromStdString(e.what());
-      QMetaObject::invokeMethod(this, [this, why] { Fail(why); }, Qt::QueuedConnection);
-    }
-  });
+  PostOrFail([station](calib::CalibrationCapture& capture) { capture.GoToStation(station); });
   log_->addItem(tr("Board at station %1").arg(station));
   log_->scrollToBottom();
   BeginStep();

@@ -19,6 +19,7 @@
 #include <QWizardPage>
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -85,6 +86,8 @@ class CalibrationCapturePage : public QWizardPage {
   void Finish();
   // A capture task failed: the capture stops, saying why (Back starts it again).
   void Fail(const QString& why);
+  // Runs `task` on the capture thread; an exception from it is a Fail.
+  void PostOrFail(std::function<void(calib::CalibrationCapture&)> task);
   void ShowState();
   void Retranslate();
 

@@ -394,6 +394,10 @@
         <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
         <translation>none, oder die Stationen, an denen das Brett stillsteht, während der Kopf durch 45 Gelenkstellungen schwenkt, neigt und vergiert (die kinematische Kalibrierung)</translation>
     </message>
+    <message>
+        <source>its check at %1 new joint states at %2x</source>
+        <translation>ihre Prüfung an %1 neuen Gelenkstellungen bei %2x</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -528,16 +532,8 @@
         <translation>Zoomdurchlauf bei %1x: das Muster wird nicht gefunden (%2)</translation>
     </message>
     <message>
-        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
-        <translation>Station %1, Gelenkstellung %2: der Kopf kann sich nicht dorthin bewegen (%3)</translation>
-    </message>
-    <message>
         <source>this capture cannot move the head</source>
         <translation>diese Aufnahme kann den Kopf nicht bewegen</translation>
-    </message>
-    <message>
-        <source>Station %1, joint state %2: the board is not found in both images</source>
-        <translation>Station %1, Gelenkstellung %2: das Brett wurde nicht in beiden Bildern gefunden</translation>
     </message>
     <message>
         <source>The capture stopped: %1</source>
@@ -560,6 +556,30 @@ Beheben Sie das, dann Zurück und Weiter drücken, um neu zu beginnen.</translat
     <message>
         <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
         <translation>Halten Sie das Brett still: der Kopf schwenkt, neigt und vergiert durch seine Gelenkstellungen.</translation>
+    </message>
+    <message>
+        <source>Station %1, check at %2x, joint state %3</source>
+        <translation>Station %1, Prüfung bei %2x, Gelenkstellung %3</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2</source>
+        <translation>Station %1, Gelenkstellung %2</translation>
+    </message>
+    <message>
+        <source>%1: the head cannot move there (%2)</source>
+        <translation>%1: der Kopf kann nicht dorthin fahren (%2)</translation>
+    </message>
+    <message>
+        <source>%1: the board is not found in both images</source>
+        <translation>%1: das Brett wird nicht in beiden Bildern gefunden</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: check at %2x, joint state %3 of %4 (%5 kept)</source>
+        <translation>Kopfbewegungs-Station %1: Prüfung bei %2x, Gelenkstellung %3 von %4 (%5 behalten)</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head checks its kinematics at new joint states and zooms.</source>
+        <translation>Halten Sie das Brett still: der Kopf prüft seine Kinematik an neuen Gelenkstellungen und Zoomstufen.</translation>
     </message>
 </context>
 <context>
@@ -731,6 +751,22 @@ Beheben Sie das, dann Zurück und Weiter drücken, um neu zu beginnen.</translat
         <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
         <translation>Kopfkinematik bei %1x: %2 Ansichten, RMS %3 px (ausgelassene Gelenkstellungen: %4 px, epipolar %5 px), Basislinie %6 m</translation>
     </message>
+    <message numerus="yes">
+        <source>%1x: %2 px (%n pair(s))</source>
+        <translation>
+            <numerusform>de</numerusform>
+            <numerusform>sv</numerusform>
+            <numerusform>ja</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1x: no pair</source>
+        <translation>%1x: kein Paar</translation>
+    </message>
+    <message>
+        <source>Epipolar error at new joint states and zooms: %1</source>
+        <translation>Epipolarer Fehler an neuen Gelenkstellungen und Zoomstufen: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -817,6 +853,10 @@ Beheben Sie das, dann Zurück und Weiter drücken, um neu zu beginnen.</translat
     <message>
         <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
         <translation>Kopfkinematik: ausgelassene Gelenkstellungen reprojizieren mit %1 px: die Gelenkstellungen bestimmen den Kopf nicht</translation>
+    </message>
+    <message>
+        <source>Head kinematics at %1x: the epipolar error at new joint states is %2 px, above %3 px (the zoom model and the kinematics disagree there)</source>
+        <translation>Kopfkinematik bei %1x: der epipolare Fehler an neuen Gelenkstellungen ist %2 px, über %3 px (Zoommodell und Kinematik stimmen dort nicht überein)</translation>
     </message>
 </context>
 <context>

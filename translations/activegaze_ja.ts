@@ -392,6 +392,10 @@
         <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
         <translation>none、またはヘッドが 45 の関節状態をパン・チルト・輻輳する間ボードを静止させるステーション(運動学キャリブレーション)</translation>
     </message>
+    <message>
+        <source>its check at %1 new joint states at %2x</source>
+        <translation>%2x の %1 個の新しい関節状態での検証</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -524,16 +528,8 @@
         <translation>ズーム掃引 %1x: ボードが見つかりません（%2）</translation>
     </message>
     <message>
-        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
-        <translation>ステーション %1、関節状態 %2: ヘッドはそこへ動けません (%3)</translation>
-    </message>
-    <message>
         <source>this capture cannot move the head</source>
         <translation>このキャプチャはヘッドを動かせません</translation>
-    </message>
-    <message>
-        <source>Station %1, joint state %2: the board is not found in both images</source>
-        <translation>ステーション %1、関節状態 %2: 両方の画像でボードが見つかりません</translation>
     </message>
     <message>
         <source>The capture stopped: %1</source>
@@ -556,6 +552,30 @@ Fix it, then press Back and Next to start again.</source>
     <message>
         <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
         <translation>ボードを静止させてください: ヘッドが関節状態をパン・チルト・輻輳します。</translation>
+    </message>
+    <message>
+        <source>Station %1, check at %2x, joint state %3</source>
+        <translation>ステーション %1、%2x での検証、関節状態 %3</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2</source>
+        <translation>ステーション %1、関節状態 %2</translation>
+    </message>
+    <message>
+        <source>%1: the head cannot move there (%2)</source>
+        <translation>%1: ヘッドはそこへ動けません (%2)</translation>
+    </message>
+    <message>
+        <source>%1: the board is not found in both images</source>
+        <translation>%1: 両方の画像でボードが見つかりません</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: check at %2x, joint state %3 of %4 (%5 kept)</source>
+        <translation>ヘッド動作ステーション %1: %2x での検証、関節状態 %3 / %4 (%5 件保持)</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head checks its kinematics at new joint states and zooms.</source>
+        <translation>ボードを静止させてください: ヘッドが新しい関節状態とズームで運動学を検証します。</translation>
     </message>
 </context>
 <context>
@@ -726,6 +746,22 @@ Fix it, then press Back and Next to start again.</source>
         <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
         <translation>%1x でのヘッド運動学: %2 ビュー、RMS %3 px (除外した関節状態: %4 px、エピポーラ %5 px)、基線長 %6 m</translation>
     </message>
+    <message numerus="yes">
+        <source>%1x: %2 px (%n pair(s))</source>
+        <translation>
+            <numerusform>de</numerusform>
+            <numerusform>sv</numerusform>
+            <numerusform>ja</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1x: no pair</source>
+        <translation>%1x: ペアなし</translation>
+    </message>
+    <message>
+        <source>Epipolar error at new joint states and zooms: %1</source>
+        <translation>新しい関節状態とズームでのエピポーラ誤差: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -812,6 +848,10 @@ Fix it, then press Back and Next to start again.</source>
     <message>
         <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
         <translation>ヘッド運動学: フィットから除外した関節状態の再投影誤差が %1 px です: 関節状態がヘッドを拘束していません</translation>
+    </message>
+    <message>
+        <source>Head kinematics at %1x: the epipolar error at new joint states is %2 px, above %3 px (the zoom model and the kinematics disagree there)</source>
+        <translation>%1x でのヘッド運動学: 新しい関節状態でのエピポーラ誤差が %2 px で、%3 px を超えています (そこではズームモデルと運動学が一致しません)</translation>
     </message>
 </context>
 <context>

@@ -394,6 +394,10 @@
         <source>none, or the stations at which the board stands still while the head pans, tilts and verges through 45 joint states (the kinematic calibration)</source>
         <translation>none, eller stationerna där brädet står still medan huvudet panorerar, tiltar och vergerar genom 45 ledlägen (den kinematiska kalibreringen)</translation>
     </message>
+    <message>
+        <source>its check at %1 new joint states at %2x</source>
+        <translation>dess kontroll i %1 nya ledlägen vid %2x</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationCapturePage</name>
@@ -528,16 +532,8 @@
         <translation>Zoomsvep vid %1x: mönstret hittas inte (%2)</translation>
     </message>
     <message>
-        <source>Station %1, joint state %2: the head cannot move there (%3)</source>
-        <translation>Station %1, ledläge %2: huvudet kan inte röra sig dit (%3)</translation>
-    </message>
-    <message>
         <source>this capture cannot move the head</source>
         <translation>denna källa kan inte röra huvudet</translation>
-    </message>
-    <message>
-        <source>Station %1, joint state %2: the board is not found in both images</source>
-        <translation>Station %1, ledläge %2: brädet hittades inte i båda bilderna</translation>
     </message>
     <message>
         <source>The capture stopped: %1</source>
@@ -560,6 +556,30 @@ Fix it, then press Back and Next to start again.</source>
     <message>
         <source>Hold the board still: the head pans, tilts and verges through its joint states.</source>
         <translation>Håll brädet still: huvudet panorerar, tiltar och vergerar genom sina ledlägen.</translation>
+    </message>
+    <message>
+        <source>Station %1, check at %2x, joint state %3</source>
+        <translation>Station %1, kontroll vid %2x, ledläge %3</translation>
+    </message>
+    <message>
+        <source>Station %1, joint state %2</source>
+        <translation>Station %1, ledläge %2</translation>
+    </message>
+    <message>
+        <source>%1: the head cannot move there (%2)</source>
+        <translation>%1: huvudet kan inte röra sig dit (%2)</translation>
+    </message>
+    <message>
+        <source>%1: the board is not found in both images</source>
+        <translation>%1: brädet hittas inte i båda bilderna</translation>
+    </message>
+    <message>
+        <source>Head-motion station %1: check at %2x, joint state %3 of %4 (%5 kept)</source>
+        <translation>Huvudrörelsestation %1: kontroll vid %2x, ledläge %3 av %4 (%5 behållna)</translation>
+    </message>
+    <message>
+        <source>Hold the board still: the head checks its kinematics at new joint states and zooms.</source>
+        <translation>Håll brädet still: huvudet kontrollerar sin kinematik i nya ledlägen och zoomnivåer.</translation>
     </message>
 </context>
 <context>
@@ -731,6 +751,22 @@ Fix it, then press Back and Next to start again.</source>
         <source>Head kinematics at %1x: %2 views, RMS %3 px (joint states left out: %4 px, epipolar %5 px), baseline %6 m</source>
         <translation>Huvudkinematik vid %1x: %2 vyer, RMS %3 px (utelämnade ledlägen: %4 px, epipolärt %5 px), baslinje %6 m</translation>
     </message>
+    <message numerus="yes">
+        <source>%1x: %2 px (%n pair(s))</source>
+        <translation>
+            <numerusform>de</numerusform>
+            <numerusform>sv</numerusform>
+            <numerusform>ja</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1x: no pair</source>
+        <translation>%1x: inget par</translation>
+    </message>
+    <message>
+        <source>Epipolar error at new joint states and zooms: %1</source>
+        <translation>Epipolärt fel i nya ledlägen och zoomnivåer: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::CalibrationWizard</name>
@@ -817,6 +853,10 @@ Fix it, then press Back and Next to start again.</source>
     <message>
         <source>Head kinematics: joint states left out of the fit reproject at %1 px: the joint states do not constrain the head</source>
         <translation>Huvudkinematik: utelämnade ledlägen återprojiceras med %1 px: ledlägena bestämmer inte huvudet</translation>
+    </message>
+    <message>
+        <source>Head kinematics at %1x: the epipolar error at new joint states is %2 px, above %3 px (the zoom model and the kinematics disagree there)</source>
+        <translation>Huvudkinematik vid %1x: det epipolära felet i nya ledlägen är %2 px, över %3 px (zoommodellen och kinematiken stämmer inte överens där)</translation>
     </message>
 </context>
 <context>

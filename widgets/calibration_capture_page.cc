@@ -186,21 +186,25 @@ void CalibrationCapturePage::RequestFrame() {
   calib::CalibrationCapture& capture = wizard_->Source();
   const calib::BoardSpec spec = wizard_->Plan().spec;
   const int generation = generation_;
-  // A head-motion step moves the head once, before its frame.
+  // A head-motion step (of the kinematic plan or its check) moves the head once, before its
+  // frame.
   const bool move = !waiting_for_board_ && !done_ && step_ < StepCount() &&
-                    steps_[step_].kind == CaptureStep::Kind::kMove &&
+                    (steps_[step_].kind == CaptureStep::Kind::kMove ||
+                     steps_[step_].kind == CaptureStep::Kind::kCheck) &&
                     moved_generation_ != generation_;
   const int station = move ? steps_[step_].station : 0, index = move ? steps_[step_].zoom_index : 0;
+  const bool check = move && steps_[step_].kind == CaptureStep::Kind::kCheck;
   if (move) moved_generation_ = generation_;
   // The page lives until the wizard has stopped the capture thread, so `this` outlives the task.
-  wizard_->CaptureThread().Post([this, &capture, spec, generation, move, station, index] {
+  wizard_->CaptureThread().Post([this, &capture, spec, generation, move, check, station, index] {
     CalibrationFrame f;
     f.generation = generation;
     try {
       if (move) {
         f.moved = true;
         if (const auto home = capture.HomeJoints(station)) {
-          const std::vector<JointState> plan = calib::KinematicJointPlan(*home);
+          const std::vector<JointState> plan =
+              check ? calib::KinematicCheckJoints(*home) : calib::KinematicJointPlan(*home);
           if (index < static_cast<int>(plan.size())) f.reading = capture.MoveJoints(plan[index]);
         }
       }
@@ -247,24 +251,29 @@ void CalibrationCapturePage::OnFrame(const CalibrationFrame& frame) {
   }
   const CaptureStep& s = steps_[step_];
   const cv::Size size = frame.images[0].size();
-  if (s.kind == CaptureStep::Kind::kMove) {
+  if (s.kind == CaptureStep::Kind::kMove || s.kind == CaptureStep::Kind::kCheck) {
     if (!frame.moved) {  // a frame grabbed before this step's move
       ShowState();
       return;
     }
+    const bool check = s.kind == CaptureStep::Kind::kCheck;
+    const QString where = check ? tr("Station %1, check at %2x, joint state %3")
+                                      .arg(s.station)
+                                      .arg(s.zoom, 0, 'g', 3)
+                                      .arg(s.zoom_index + 1)
+                                : tr("Station %1, joint state %2").arg(s.station).arg(s.zoom_index + 1);
     QString note;
     if (!frame.reading)
-      note = tr("Station %1, joint state %2: the head cannot move there (%3)")
-                 .arg(s.station)
-                 .arg(s.zoom_index + 1)
+      note = tr("%1: the head cannot move there (%2)")
+                 .arg(where)
                  .arg(frame.detections[0].problem.empty()
                           ? tr("this capture cannot move the head")
                           : QString::fromStdString(frame.detections[0].problem));
-    else if (!wizard_->Views().AddMove(s.station, s.zoom_index, *frame.reading,
-                                       frame.detections))
-      note = tr("Station %1, joint state %2: the board is not found in both images")
-                 .arg(s.station)
-                 .arg(s.zoom_index + 1);
+    else if (!(check ? wizard_->Views().AddCheck(s.station, s.zoom, s.zoom_index, *frame.reading,
+                                                 frame.detections)
+                     : wizard_->Views().AddMove(s.station, s.zoom_index, *frame.reading,
+                                                frame.detections)))
+      note = tr("%1: the board is not found in both images").arg(where);
     Advance(note);
     return;
   }
@@ -391,6 +400,13 @@ void CalibrationCapturePage::ShowState() {
                              .arg(s->zoom_index + 1)
                              .arg(wizard_->Plan().moves_per_station)
                              .arg(wizard_->Views().MoveCount()));
+  } else if (s->kind == CaptureStep::Kind::kCheck) {
+    step_label_->setText(tr("Head-motion station %1: check at %2x, joint state %3 of %4 (%5 kept)")
+                             .arg(s->station)
+                             .arg(s->zoom, 0, 'g', 3)
+                             .arg(s->zoom_index + 1)
+                             .arg(wizard_->Plan().checks_per_zoom)
+                             .arg(wizard_->Views().CheckCount()));
   } else {
     step_label_->setText(tr("Station %1 (%2 of %3), zoom %4x (%5 of %6)")
                              .arg(s->station)
@@ -413,7 +429,8 @@ void CalibrationCapturePage::ShowState() {
   } else if (done_) {
     text = tr("All views are taken (%n view(s)). The cameras are being calibrated: press Next.", "",
               wizard_->Views().TotalViews());
-  } else if (waiting_for_board_ && s && s->kind == CaptureStep::Kind::kMove) {
+  } else if (waiting_for_board_ && s &&
+             (s->kind == CaptureStep::Kind::kMove || s->kind == CaptureStep::Kind::kCheck)) {
     text = tr("Put the board about 1 m in front of the head, centred in both images, and hold it "
               "still while the head moves (station %1); then press Next station.")
                .arg(s->station);
@@ -422,6 +439,9 @@ void CalibrationCapturePage::ShowState() {
                .arg(s->station);
   } else if (s && s->kind == CaptureStep::Kind::kMove) {
     text = tr("Hold the board still: the head pans, tilts and verges through its joint states.");
+  } else if (s && s->kind == CaptureStep::Kind::kCheck) {
+    text = tr("Hold the board still: the head checks its kinematics at new joint states and "
+              "zooms.");
   } else if (s && s->kind == CaptureStep::Kind::kSweep) {
     text = tr("Hold the board still: the head sweeps the zoom.");
   } else if (s) {

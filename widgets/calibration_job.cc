@@ -55,7 +55,7 @@ CalibrationOutcome RunCalibration(const calib::Captured& views,
     const ZoomCameraModel& r = out.cameras[1]->zoom.model;
     out.kinematics_zoom = std::max(l.zoom_min, r.zoom_min);
     out.kinematics = calib::FitKinematicSet(
-        kinematic_views, {l.AtZoom(out.kinematics_zoom), r.AtZoom(out.kinematics_zoom)});
+        kinematic_views, {l.AtZoom(out.kinematics_zoom), r.AtZoom(out.kinematics_zoom)}, {&l, &r});
   } catch (const std::exception& e) {
     out.kinematics_error = e.what();
   }

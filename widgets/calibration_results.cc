@@ -390,6 +390,14 @@ void CalibrationResultsPage::Show() {
                          .arg(k.held_out_rms_px, 0, 'f', 3)
                          .arg(k.check.epipolar_rms_px, 0, 'f', 3)
                          .arg(k.result.geometry.baseline_m, 0, 'f', 4);
+      QStringList checks;
+      for (const calib::ZoomCheckResult& z : k.zoom_checks)
+        checks << (z.check.pairs ? tr("%1x: %2 px (%n pair(s))", "", z.check.pairs)
+                                       .arg(z.zoom, 0, 'g', 3)
+                                       .arg(z.check.epipolar_rms_px, 0, 'f', 3)
+                                 : tr("%1x: no pair").arg(z.zoom, 0, 'g', 3));
+      if (!checks.isEmpty())
+        text += "\n" + tr("Epipolar error at new joint states and zooms: %1").arg(checks.join(", "));
     }
     stereo_->setText(text);
   } else {

@@ -22,9 +22,13 @@ std::vector<CaptureStep> PlanSteps(const WizardPlan& plan) {
                          lo * std::pow(hi / lo, k / double(plan.sweep_steps - 1))});
     }
   }
-  for (int station : plan.move_stations)
+  for (int station : plan.move_stations) {
     for (int i = 0; i < plan.moves_per_station && !plan.zooms.empty(); ++i)
       steps.push_back({CaptureStep::Kind::kMove, station, i, plan.zooms.front()});
+    for (double zoom : plan.check_zooms)
+      for (int i = 0; i < plan.checks_per_zoom; ++i)
+        steps.push_back({CaptureStep::Kind::kCheck, station, i, zoom});
+  }
   return steps;
 }
 
@@ -160,21 +164,47 @@ void ViewCollection::AddSweep(int side, const calib::BoardDetection& detection,
   camera.sweep.push_back(detection);
 }
 
-bool ViewCollection::AddMove(int station, int index, const JointState& reading,
-                             const std::array<calib::BoardDetection, 2>& detections) {
+namespace {
+
+// The stereo pair of a kinematic view into `sides` (both images' boards found).
+bool AddPair(const calib::BoardSpec& spec, int station, const std::string& name,
+             const JointState& reading, const std::array<calib::BoardDetection, 2>& detections,
+             std::array<std::vector<calib::KinematicView>, 2>* sides) {
   if (!detections[0].Found() || !detections[1].Found()) return false;
   for (int side = 0; side < 2; ++side) {
     calib::KinematicView v;
     v.name = std::string(side == 0 ? "left" : "right") + " station " + std::to_string(station) +
-             " joints " + std::to_string(index);
+             name;
     v.eye = side == 0 ? Eye::kLeft : Eye::kRight;
     v.station = station;
     v.joints = reading;
     v.image_points = detections[side].image_points;
-    v.object_points = detections[side].ObjectPoints(spec_);
-    moves_[station][side].push_back(std::move(v));
+    v.object_points = detections[side].ObjectPoints(spec);
+    (*sides)[side].push_back(std::move(v));
   }
   return true;
+}
+
+}  // namespace
+
+bool ViewCollection::AddMove(int station, int index, const JointState& reading,
+                             const std::array<calib::BoardDetection, 2>& detections) {
+  return AddPair(spec_, station, " joints " + std::to_string(index), reading, detections,
+                 &moves_[station]);
+}
+
+bool ViewCollection::AddCheck(int station, double zoom, int index, const JointState& reading,
+                              const std::array<calib::BoardDetection, 2>& detections) {
+  std::ostringstream name;
+  name << " zoom " << zoom << " check " << index;
+  if (!detections[0].Found() || !detections[1].Found()) return false;
+  return AddPair(spec_, station, name.str(), reading, detections, &checks_[{zoom, station}]);
+}
+
+int ViewCollection::CheckCount() const {
+  int n = 0;
+  for (const auto& [key, sides] : checks_) n += static_cast<int>(sides[0].size());
+  return n;
 }
 
 int ViewCollection::MoveCount() const {
@@ -187,6 +217,8 @@ calib::KinematicSet ViewCollection::KinematicViews() const {
   calib::KinematicSet set;
   for (const auto& [station, sides] : moves_)
     calib::AddKinematicStation(station, sides[0], sides[1], &set);
+  for (const auto& [key, sides] : checks_)
+    calib::AddZoomCheck(key.second, key.first, sides[0], sides[1], &set);
   return set;
 }
 

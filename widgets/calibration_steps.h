@@ -25,20 +25,26 @@ struct WizardPlan {
   // zoom and takes a stereo view at each joint state. Empty: no kinematic calibration.
   std::vector<int> move_stations;
   int moves_per_station = 45;  // the joint plan's size
+  // The kinematic check: after each move station's joint plan, a stereo view at each of
+  // calib::KinematicCheckJoints at each of these zooms (new joint angles and zooms, none used in
+  // a fit; calib::KinematicCheckZooms of `zooms`, those above the first).
+  std::vector<double> check_zooms;
+  int checks_per_zoom = 4;  // calib::KinematicCheckJoints' size
 };
 
 struct CaptureStep {
-  enum class Kind { kView, kSweep, kMove };
+  enum class Kind { kView, kSweep, kMove, kCheck };
   Kind kind = Kind::kView;
   int station = 0;
   // kView: index into WizardPlan::zooms; kSweep: the sweep step; kMove: the joint state's index
-  // in the station's joint plan
+  // in the station's joint plan; kCheck: the joint state's index in calib::KinematicCheckJoints
   int zoom_index = 0;
   double zoom = 1.0;
 };
 
 // At each station in order: a view at every zoom, then (at the sweep station) the sweep; then at
-// each move station the joint plan's states, at the widest zoom.
+// each move station the joint plan's states, at the widest zoom, and the check's states at each
+// check zoom.
 std::vector<CaptureStep> PlanSteps(const WizardPlan& plan);
 
 // "all", or station numbers and ranges ("0-9,12"), each below `station_count`, none twice.
@@ -76,6 +82,10 @@ class ViewCollection {
   bool AddMove(int station, int index, const JointState& reading,
                const std::array<calib::BoardDetection, 2>& detections);
   int MoveCount() const;  // joint states kept
+  // The same for a joint state of the kinematic check at `zoom` (calib::AddZoomCheck).
+  bool AddCheck(int station, double zoom, int index, const JointState& reading,
+                const std::array<calib::BoardDetection, 2>& detections);
+  int CheckCount() const;
   // The kept views, split for the fit and its check (calib::AddKinematicStation).
   calib::KinematicSet KinematicViews() const;
   bool HasView(int side, int zoom_index, int station) const;
@@ -94,6 +104,8 @@ class ViewCollection {
   calib::BoardSpec spec_;
   calib::Captured captured_;
   std::map<int, std::array<std::vector<calib::KinematicView>, 2>> moves_;  // by station
+  // by zoom and station
+  std::map<std::pair<double, int>, std::array<std::vector<calib::KinematicView>, 2>> checks_;
   std::vector<std::vector<calib::ViewPose>> poses_[2];  // per side, per zoom, as the views
 };
 

@@ -123,6 +123,9 @@ void BoardPage::Validate() {
     } catch (const std::exception& e) {
       error = tr("Head-motion stations: %1").arg(QString::fromStdString(e.what()));
     }
+  if (error.isEmpty() && !plan.move_stations.empty())
+    for (double z : calib::KinematicCheckZooms(plan.zooms))
+      if (z > plan.zooms.front()) plan.check_zooms.push_back(z);
   if (error.isEmpty()) {
     plan.sweep_steps = sweep_->value();
     // The sweep needs the board still through all zooms: at the first station visited.
@@ -150,6 +153,10 @@ void BoardPage::Validate() {
       summary += "; " + tr("the head moving through %1 joint states at each of %n station(s)", "",
                            static_cast<int>(plan.move_stations.size()))
                             .arg(plan.moves_per_station);
+    if (!plan.check_zooms.empty())
+      summary += "; " + tr("its check at %1 new joint states at %2x")
+                            .arg(plan.checks_per_zoom)
+                            .arg(QString::fromStdString(FormatZoomList(plan.check_zooms)));
     summary_->setText(summary + ".");
   } else {
     summary_->clear();
@@ -315,6 +322,16 @@ QStringList CalibrationWizard::Problems() const {
       problems << tr("Head kinematics: joint states left out of the fit reproject at %1 px: the "
                      "joint states do not constrain the head")
                       .arg(k->held_out_rms_px, 0, 'f', 2);
+    if (k)
+      for (const calib::ZoomCheckResult& z : k->zoom_checks)
+        if (!calib::ZoomCheckPasses(z, outcome_->kinematics_zoom, options_.max_rms_px))
+          problems << tr("Head kinematics at %1x: the epipolar error at new joint states is %2 "
+                         "px, above %3 px (the zoom model and the kinematics disagree there)")
+                          .arg(z.zoom, 0, 'g', 3)
+                          .arg(z.check.epipolar_rms_px, 0, 'f', 2)
+                          .arg(calib::ZoomCheckBoundPx(z.zoom, outcome_->kinematics_zoom,
+                                                       options_.max_rms_px),
+                               0, 'f', 2);
   }
   return problems;
 }

@@ -387,14 +387,18 @@ int CalibrateCommand(const std::vector<std::string>& args) {
         std::snprintf(file, sizeof file, "%02d.png", f.index);
       } else {
         std::snprintf(folder, sizeof folder, "kinematics");
-        std::snprintf(file, sizeof file, "s%02d_j%02d.png", f.station, f.index);
-        exported_joints.push_back({file, f.station, f.joints});
+        if (f.kind == calib::CapturedFrame::Kind::kKinematic)
+          std::snprintf(file, sizeof file, "s%02d_j%02d.png", f.station, f.index);
+        else
+          std::snprintf(file, sizeof file, "s%02d_z%.3g_j%02d.png", f.station, f.zoom, f.index);
+        exported_joints.push_back({file, f.station, f.joints, f.zoom});
       }
       for (int side = 0; side < 2; ++side) {
         const char* camera = side == 0 ? "left" : "right";
-        const fs::path dir = f.kind == calib::CapturedFrame::Kind::kKinematic
-                                 ? fs::path(*export_dir) / folder / camera
-                                 : fs::path(*export_dir) / camera / folder;
+        const bool kinematic = f.kind == calib::CapturedFrame::Kind::kKinematic ||
+                               f.kind == calib::CapturedFrame::Kind::kKinematicCheck;
+        const fs::path dir = kinematic ? fs::path(*export_dir) / folder / camera
+                                       : fs::path(*export_dir) / camera / folder;
         fs::create_directories(dir);
         const std::string path = (dir / file).string();
         if (!cv::imwrite(path, frames[side]))
@@ -556,24 +560,29 @@ int CalibrateCommand(const std::vector<std::string>& args) {
     const ZoomCameraModel& l = cameras["left"].zoom.model;
     const ZoomCameraModel& r = cameras["right"].zoom.model;
     const double zoom = std::max(l.zoom_min, r.zoom_min);
+    // New zooms (between the calibrated ones) that both models cover, for the check.
+    std::vector<double> check_zooms;
+    for (double z : calib::KinematicCheckZooms(plan.zooms))
+      if (z > zoom && z <= std::min(l.zoom_max, r.zoom_max)) check_zooms.push_back(z);
     KinematicSet set;
     if (capture) {
       set = CaptureKinematicSet(*capture, scenario->calibration_board->kinematic_stations, spec,
-                                zoom, sink, &problems);
+                                zoom, check_zooms, sink, &problems);
     } else if (live_capture) {
       // New placements of the board, each held still while the head moves.
       live_moves = true;
       live_capture->SetStationCount(static_cast<int>(kinematic_count));
       std::vector<int> stations;
       for (int i = 0; i < static_cast<int>(kinematic_count); ++i) stations.push_back(i);
-      set = CaptureKinematicSet(*live_capture, stations, spec, zoom, sink, &problems);
+      set = CaptureKinematicSet(*live_capture, stations, spec, zoom, check_zooms, sink,
+                                &problems);
     } else {
-      set = LoadKinematicSet(*kinematics_dir, spec);
+      set = LoadKinematicSet(*kinematics_dir, spec, zoom);
     }
     if (export_dir)
       ReplaceTextFile((std::filesystem::path(*export_dir) / "kinematics" / "joints.csv").string(),
                       calib::JointReadingsCsv(exported_joints), "joint readings");
-    head = FitKinematics(set, {l.AtZoom(zoom), r.AtZoom(zoom)}, zoom, max_rms, &report, &problems);
+    head = FitKinematics(set, {&l, &r}, zoom, max_rms, &report, &problems);
     if (head && capture) ReportKinematicTruth(*head, capture->TrueGeometry(), &report);
   }
   if (capture && !cameras.empty()) {

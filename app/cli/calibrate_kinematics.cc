@@ -38,8 +38,8 @@ std::vector<calib::JointReading> ReadJoints(const std::string& dir) {
 
 KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
                                  const std::vector<int>& stations, const calib::BoardSpec& spec,
-                                 double zoom, const calib::FrameSink& sink,
-                                 std::vector<std::string>* problems) {
+                                 double zoom, const std::vector<double>& check_zooms,
+                                 const calib::FrameSink& sink, std::vector<std::string>* problems) {
   KinematicSet set;
   for (int station : stations) {
     const auto home = capture.HomeJoints(station);
@@ -50,12 +50,20 @@ KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
     }
     calib::KinematicCaptured c = calib::CaptureKinematicViews(
         capture, spec, station, zoom, calib::KinematicJointPlan(*home), {}, sink);
+    std::vector<calib::ZoomCheckViews> checks = calib::CaptureKinematicChecks(
+        capture, spec, station, check_zooms, calib::KinematicCheckJoints(*home), &c.rejected, {},
+        sink);
     const std::string prefix = "station" + std::to_string(station) + "_";
     for (const auto& r : c.rejected)
       set.rejected.push_back({{"camera", r.camera}, {"view", prefix + r.view}, {"reason", r.reason}});
     for (auto* views : {&c.left, &c.right})
       for (auto& v : *views) v.name = prefix + v.name;
     calib::AddKinematicStation(station, c.left, c.right, &set);
+    for (auto& z : checks) {
+      for (auto* views : {&z.left, &z.right})
+        for (auto& v : *views) v.name = prefix + v.name;
+      calib::AddZoomCheck(station, z.zoom, z.left, z.right, &set);
+    }
   }
   return set;
 }
@@ -70,10 +78,12 @@ std::vector<std::string> KinematicInputs(const std::string& dir) {
   return files;
 }
 
-KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec) {
+KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec, double zoom) {
   namespace fs = std::filesystem;
   KinematicSet set;
   std::map<int, std::array<std::vector<calib::KinematicView>, 2>> by_station;
+  // The check views, by zoom and station.
+  std::map<std::pair<double, int>, std::array<std::vector<calib::KinematicView>, 2>> checks;
   cv::Size size;
   for (const auto& reading : ReadJoints(dir)) {
     std::array<calib::KinematicView, 2> pair;
@@ -108,25 +118,31 @@ KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& sp
       }
     }
     if (!both) continue;
-    auto& lists = by_station[reading.station];
+    const bool check = reading.zoom > 0 && std::abs(reading.zoom / zoom - 1) > 0.01;
+    auto& lists = check ? checks[{reading.zoom, reading.station}] : by_station[reading.station];
     lists[0].push_back(std::move(pair[0]));
     lists[1].push_back(std::move(pair[1]));
   }
-  for (const auto& [station, lists] : by_station) calib::AddKinematicStation(station, lists[0], lists[1], &set);
+  for (const auto& [station, lists] : by_station)
+    calib::AddKinematicStation(station, lists[0], lists[1], &set);
+  for (const auto& [key, lists] : checks)
+    calib::AddZoomCheck(key.second, key.first, lists[0], lists[1], &set);
   return set;
 }
 
 std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
-                                          const std::array<CameraIntrinsics, 2>& intrinsics,
+                                          const std::array<const ZoomCameraModel*, 2>& models,
                                           double zoom, double max_rms_px, nlohmann::json* report,
                                           std::vector<std::string>* problems) {
+  const std::array<CameraIntrinsics, 2> intrinsics = {models[0]->AtZoom(zoom),
+                                                      models[1]->AtZoom(zoom)};
   nlohmann::json& h = (*report)["hand_eye"];
   h["stations"] = set.stations;
   h["zoom"] = zoom;
   h["views_rejected"] = set.rejected;
   calib::KinematicFit fit;
   try {
-    fit = calib::FitKinematicSet(set, intrinsics);
+    fit = calib::FitKinematicSet(set, intrinsics, models);
   } catch (const std::exception& e) {
     problems->push_back(e.what());
     return std::nullopt;
@@ -150,6 +166,29 @@ std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
                    {"pairs", v.pairs},
                    {"epipolar_rms_px", v.pairs ? finite(v.epipolar_rms_px) : nullptr},
                    {"triangulation_rms_m", v.pairs ? finite(v.triangulation_rms_m) : nullptr}};
+  // At new joint angles and zooms: the extrinsics recomputed from the joints, each camera's
+  // intrinsics from its zoom model.
+  nlohmann::json zoom_checks = nlohmann::json::array();
+  for (const calib::ZoomCheckResult& z : fit.zoom_checks) {
+    zoom_checks.push_back(
+        {{"zoom", z.zoom},
+         {"views", z.views},
+         {"rms_px", finite(z.rms_px)},
+         {"pairs", z.check.pairs},
+         {"epipolar_rms_px", z.check.pairs ? finite(z.check.epipolar_rms_px) : nullptr},
+         {"triangulation_rms_m", z.check.pairs ? finite(z.check.triangulation_rms_m) : nullptr}});
+    std::fprintf(stderr,
+                 "calibrate: kinematics checked at zoom %.3g: %d pairs, epipolar %.3f px, "
+                 "triangulation %.2f mm\n",
+                 z.zoom, z.check.pairs, z.check.epipolar_rms_px, 1000 * z.check.triangulation_rms_m);
+    if (!calib::ZoomCheckPasses(z, zoom, max_rms_px))
+      problems->push_back("kinematic calibration: at zoom " + std::to_string(z.zoom) +
+                          " the epipolar error at new joint states is " +
+                          std::to_string(z.check.epipolar_rms_px) + " px, above " +
+                          std::to_string(calib::ZoomCheckBoundPx(z.zoom, zoom, max_rms_px)) +
+                          " px (the zoom model and the kinematics disagree there)");
+  }
+  h["zoom_checks"] = zoom_checks;
   h["geometry"] = GeometryJson(r.geometry);
   // The focal lengths refined with the kinematics, and how far they moved from the camera files'.
   for (int e = 0; e < 2; ++e) {

@@ -23,22 +23,25 @@ struct KinematicSet : calib::KinematicSet {
   nlohmann::json rejected = nlohmann::json::array();
 };
 
-// The simulated head at `zoom` through calib::KinematicJointPlan at each station; every frame goes
-// to `sink` too (when set).
+// The head (simulated or live) at `zoom` through calib::KinematicJointPlan at each station, then
+// through calib::KinematicCheckJoints at each of `check_zooms`; every frame goes to `sink` too
+// (when set).
 KinematicSet CaptureKinematicSet(calib::CalibrationCapture& capture,
                                  const std::vector<int>& stations, const calib::BoardSpec& spec,
-                                 double zoom, const calib::FrameSink& sink,
-                                 std::vector<std::string>* problems);
+                                 double zoom, const std::vector<double>& check_zooms,
+                                 const calib::FrameSink& sink, std::vector<std::string>* problems);
 
 // The files a folder's kinematic views are read from (DIR/joints.csv and the images it names).
 // Throws std::invalid_argument on a malformed joints.csv.
 std::vector<std::string> KinematicInputs(const std::string& dir);
 // Reads and detects them; an unreadable image or a board not found costs that joint state only.
-KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec);
+// Views whose row gives a zoom more than 1 % from `zoom` (the fit's) check the fit at theirs.
+KinematicSet LoadKinematicSet(const std::string& dir, const calib::BoardSpec& spec, double zoom);
 
-// The hand-eye fit and its checks into report["hand_eye"]; nullopt with the reason in `problems`.
+// The hand-eye fit at `zoom` (each camera's intrinsics from its model there) and its checks,
+// those at other zooms included, into report["hand_eye"]; nullopt with the reason in `problems`.
 std::optional<HeadGeometry> FitKinematics(const KinematicSet& set,
-                                          const std::array<CameraIntrinsics, 2>& intrinsics,
+                                          const std::array<const ZoomCameraModel*, 2>& models,
                                           double zoom, double max_rms_px, nlohmann::json* report,
                                           std::vector<std::string>* problems);
 

@@ -33,6 +33,7 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
   int line_no = 0;
   static const char* const kColumns[] = {"image", "station", "pan_deg", "tilt_deg",
                                          "left_vergence_deg", "right_vergence_deg"};
+  std::size_t columns = 6;  // 7 with the zoom column
   while (begin < text.size()) {
     std::size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
@@ -42,16 +43,19 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string where = origin + ":" + std::to_string(line_no) + ": ";
     if (line_no == 1) {
-      if (line != kJointReadingsHeader)
+      if (line == kJointReadingsZoomHeader) {
+        columns = 7;
+      } else if (line != kJointReadingsHeader) {
         throw std::invalid_argument(where + "the first line must be the header '" +
-                                    kJointReadingsHeader + "'");
+                                    kJointReadingsHeader + "' (or with ',zoom' at its end)");
+      }
       continue;
     }
     if (line.empty()) continue;
     const std::vector<std::string> f = SplitCommas(line);
-    if (f.size() != 6)
-      throw std::invalid_argument(where + "expected 6 comma-separated fields, got " +
-                                  std::to_string(f.size()));
+    if (f.size() != columns)
+      throw std::invalid_argument(where + "expected " + std::to_string(columns) +
+                                  " comma-separated fields, got " + std::to_string(f.size()));
     JointReading r;
     r.image = f[0];
     const bool control = std::any_of(r.image.begin(), r.image.end(), [](char c) {
@@ -75,6 +79,12 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
                                     "': give an angle in degrees, -180 to 180");
       r.joints[static_cast<Joint>(j)] = DegToRad(*deg);
     }
+    if (columns == 7) {
+      const auto zoom = ParseStrictDouble(f[6]);
+      if (!zoom || !(*zoom >= 1.0 && *zoom <= 100.0))
+        throw std::invalid_argument(where + "column 'zoom': give a zoom factor, 1 to 100");
+      r.zoom = *zoom;
+    }
     if (out.size() >= 100000) throw std::invalid_argument(where + "more than 100000 rows");
     out.push_back(r);
   }
@@ -84,13 +94,24 @@ std::vector<JointReading> ParseJointReadings(const std::string& text, const std:
 }
 
 std::string JointReadingsCsv(const std::vector<JointReading>& readings) {
-  std::string out = std::string(kJointReadingsHeader) + "\n";
+  const bool zoom = std::any_of(readings.begin(), readings.end(),
+                                [](const JointReading& r) { return r.zoom > 0; });
+  std::string out = std::string(zoom ? kJointReadingsZoomHeader : kJointReadingsHeader) + "\n";
   for (const auto& r : readings) {
-    char row[160];
-    std::snprintf(row, sizeof row, ",%d,%.17g,%.17g,%.17g,%.17g\n", r.station,
+    char row[200];
+    std::snprintf(row, sizeof row, ",%d,%.17g,%.17g,%.17g,%.17g", r.station,
                   RadToDeg(r.joints.pan_rad), RadToDeg(r.joints.tilt_rad),
                   RadToDeg(r.joints.left_vergence_rad), RadToDeg(r.joints.right_vergence_rad));
     out += r.image + row;
+    if (zoom) {
+      // A reading without a zoom among readings with one: the zoom is not known, so 1 would be a
+      // guess; the caller gives every reading its zoom.
+      if (!(r.zoom >= 1.0 && r.zoom <= 100.0))
+        throw std::invalid_argument("joint readings: " + r.image + " has no zoom, others have");
+      std::snprintf(row, sizeof row, ",%.17g", r.zoom);
+      out += row;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -284,6 +285,49 @@ std::vector<JointState> KinematicJointPlan(const JointState& home, double pan_st
   return plan;
 }
 
+namespace {
+
+// Moves the head through `joints` at the zoom set and takes a stereo view at each (both images'
+// detections, or a rejection of each image without the board).
+void GrabKinematicPairs(CalibrationCapture& capture, const BoardSpec& spec, int station,
+                        double zoom, const std::vector<JointState>& joints,
+                        const std::string& prefix, CapturedFrame::Kind kind,
+                        const DetectOptions& detect, const FrameSink& sink,
+                        std::vector<KinematicView>* left, std::vector<KinematicView>* right,
+                        std::vector<Rejection>* rejected) {
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const std::optional<JointState> reading = capture.MoveJoints(joints[i]);
+    if (!reading)
+      throw std::runtime_error("kinematic calibration: this capture cannot move the head");
+    const std::array<cv::Mat, 2> frames = capture.Grab();
+    if (sink) sink({kind, station, zoom, static_cast<int>(i), *reading}, frames);
+    const std::string suffix = prefix + "joints" + std::to_string(i);
+    std::array<BoardDetection, 2> d;
+    bool both = true;
+    for (int side = 0; side < 2; ++side) {
+      d[side] = DetectBoard(frames[side], spec, detect);
+      if (!d[side].Found()) {
+        rejected->push_back({side == 0 ? "left" : "right",
+                             std::string(side == 0 ? "left_" : "right_") + suffix,
+                             d[side].problem});
+        both = false;
+      }
+    }
+    if (!both) continue;
+    for (int side = 0; side < 2; ++side) {
+      KinematicView v;
+      v.name = std::string(side == 0 ? "left_" : "right_") + suffix;
+      v.eye = side == 0 ? Eye::kLeft : Eye::kRight;
+      v.joints = *reading;
+      v.image_points = d[side].image_points;
+      v.object_points = d[side].ObjectPoints(spec);
+      (side == 0 ? left : right)->push_back(std::move(v));
+    }
+  }
+}
+
+}  // namespace
+
 KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const BoardSpec& spec,
                                         int station, double zoom,
                                         const std::vector<JointState>& joints,
@@ -294,36 +338,62 @@ KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const Board
   KinematicCaptured c;
   capture.GoToStation(station);
   capture.SetZoom(zoom);
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const std::optional<JointState> reading = capture.MoveJoints(joints[i]);
-    if (!reading)
-      throw std::runtime_error("kinematic calibration: this capture cannot move the head");
-    const std::array<cv::Mat, 2> frames = capture.Grab();
-    if (sink)
-      sink({CapturedFrame::Kind::kKinematic, station, zoom, static_cast<int>(i), *reading}, frames);
-    const std::string suffix = "_joints" + std::to_string(i);
-    std::array<BoardDetection, 2> d;
-    bool both = true;
-    for (int side = 0; side < 2; ++side) {
-      d[side] = DetectBoard(frames[side], spec, detect);
-      if (!d[side].Found()) {
-        c.rejected.push_back({side == 0 ? "left" : "right",
-                              std::string(side == 0 ? "left" : "right") + suffix, d[side].problem});
-        both = false;
-      }
-    }
-    if (!both) continue;
-    for (int side = 0; side < 2; ++side) {
-      KinematicView v;
-      v.name = std::string(side == 0 ? "left" : "right") + suffix;
-      v.eye = side == 0 ? Eye::kLeft : Eye::kRight;
-      v.joints = *reading;
-      v.image_points = d[side].image_points;
-      v.object_points = d[side].ObjectPoints(spec);
-      (side == 0 ? c.left : c.right).push_back(std::move(v));
-    }
-  }
+  GrabKinematicPairs(capture, spec, station, zoom, joints, "", CapturedFrame::Kind::kKinematic,
+                     detect, sink, &c.left, &c.right, &c.rejected);
   return c;
+}
+
+std::vector<JointState> KinematicCheckJoints(const JointState& home, double pan_step_rad,
+                                             double tilt_step_rad, double vergence_step_rad) {
+  // (pan steps, tilt steps): the vergences turn back by the pan so the directions stay.
+  const double kPanTilt[][2] = {{0.5, 0.0}, {-1.5, 0.0}, {1.5, 0.25}};
+  std::vector<JointState> out;
+  for (const auto& pt : kPanTilt) {
+    JointState q = home;
+    q.pan_rad += pt[0] * pan_step_rad;
+    q.tilt_rad += pt[1] * tilt_step_rad;
+    q.left_vergence_rad -= pt[0] * pan_step_rad;
+    q.right_vergence_rad -= pt[0] * pan_step_rad;
+    out.push_back(q);
+  }
+  JointState toward = home;
+  toward.left_vergence_rad -= 0.5 * vergence_step_rad;
+  toward.right_vergence_rad += 0.5 * vergence_step_rad;
+  out.push_back(toward);
+  return out;
+}
+
+std::vector<double> KinematicCheckZooms(const std::vector<double>& zooms) {
+  std::vector<double> out;
+  if (zooms.size() < 2) return out;
+  const std::size_t n = zooms.size() - 1;  // the gaps between calibrated zooms
+  for (std::size_t gap : {std::size_t{0}, n / 3, (2 * n) / 3}) {
+    const double z = std::sqrt(zooms[gap] * zooms[gap + 1]);
+    if (out.empty() || z > out.back() * 1.001) out.push_back(z);
+  }
+  return out;
+}
+
+std::vector<ZoomCheckViews> CaptureKinematicChecks(CalibrationCapture& capture,
+                                                   const BoardSpec& spec, int station,
+                                                   const std::vector<double>& zooms,
+                                                   const std::vector<JointState>& joints,
+                                                   std::vector<Rejection>* rejected,
+                                                   const DetectOptions& detect,
+                                                   const FrameSink& sink) {
+  std::vector<ZoomCheckViews> out;
+  for (double zoom : zooms) {
+    capture.SetZoom(zoom);
+    ZoomCheckViews z;
+    z.zoom = zoom;
+    char prefix[32];
+    std::snprintf(prefix, sizeof prefix, "zoom%.3g_", zoom);
+    GrabKinematicPairs(capture, spec, station, zoom, joints, prefix,
+                       CapturedFrame::Kind::kKinematicCheck, detect, sink, &z.left, &z.right,
+                       rejected);
+    out.push_back(std::move(z));
+  }
+  return out;
 }
 
 void AddKinematicStation(int station, const std::vector<KinematicView>& left,
@@ -342,8 +412,35 @@ void AddKinematicStation(int station, const std::vector<KinematicView>& left,
   }
 }
 
+double ZoomCheckBoundPx(double zoom, double fit_zoom, double max_rms_px) {
+  return 2.0 * max_rms_px * std::max(1.0, zoom / fit_zoom);
+}
+
+bool ZoomCheckPasses(const ZoomCheckResult& check, double fit_zoom, double max_rms_px) {
+  return check.check.pairs == 0 ||
+         check.check.epipolar_rms_px <= ZoomCheckBoundPx(check.zoom, fit_zoom, max_rms_px);
+}
+
+void AddZoomCheck(int station, double zoom, const std::vector<KinematicView>& left,
+                  const std::vector<KinematicView>& right, KinematicSet* set) {
+  auto it = std::find_if(set->zoom_checks.begin(), set->zoom_checks.end(),
+                         [&](const ZoomCheckViews& z) { return std::abs(z.zoom / zoom - 1) < 1e-3; });
+  if (it == set->zoom_checks.end()) {
+    it = std::find_if(set->zoom_checks.begin(), set->zoom_checks.end(),
+                      [&](const ZoomCheckViews& z) { return z.zoom > zoom; });
+    it = set->zoom_checks.insert(it, ZoomCheckViews{zoom, {}, {}});
+  }
+  for (std::size_t i = 0; i < std::min(left.size(), right.size()); ++i) {
+    KinematicView l = left[i], r = right[i];
+    l.station = r.station = station;
+    it->left.push_back(std::move(l));
+    it->right.push_back(std::move(r));
+  }
+}
+
 KinematicFit FitKinematicSet(const KinematicSet& set,
-                             const std::array<CameraIntrinsics, 2>& intrinsics) {
+                             const std::array<CameraIntrinsics, 2>& intrinsics,
+                             const std::array<const ZoomCameraModel*, 2>& zoom_models) {
   KinematicFit f;
   f.result = CalibrateHandEye(set.fit, intrinsics, HeadGeometry::Default());
   // The checks with the intrinsics the engine will use (the camera files'), not the refined ones.
@@ -355,6 +452,23 @@ KinematicFit FitKinematicSet(const KinematicSet& set,
   f.held_out_rms_px =
       check.empty() ? std::nan("")
                     : KinematicRmsPx(check, intrinsics, f.result.geometry, f.result.base_from_board);
+  if (!zoom_models[0] || !zoom_models[1]) return f;
+  for (const ZoomCheckViews& z : set.zoom_checks) {
+    ZoomCheckResult r;
+    r.zoom = z.zoom;
+    std::array<CameraIntrinsics, 2> at;
+    for (int e = 0; e < 2; ++e) {
+      const ZoomCameraModel& m = *zoom_models[e];
+      at[e] = m.AtZoom(std::clamp(z.zoom, m.zoom_min, m.zoom_max));
+    }
+    r.check = ValidateKinematics(z.left, z.right, at, f.result.geometry, f.result.base_from_board);
+    std::vector<KinematicView> views = z.left;
+    views.insert(views.end(), z.right.begin(), z.right.end());
+    r.views = static_cast<int>(views.size());
+    r.rms_px = views.empty() ? std::nan("")
+                             : KinematicRmsPx(views, at, f.result.geometry, f.result.base_from_board);
+    f.zoom_checks.push_back(r);
+  }
   return f;
 }
 

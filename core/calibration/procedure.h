@@ -68,11 +68,12 @@ struct Captured {
 
 // Every stereo frame a capture function grabs, for whoever keeps them (calibrate --export-views).
 struct CapturedFrame {
-  enum class Kind { kView, kSweep, kKinematic } kind = Kind::kView;
+  // kKinematicCheck: a view of the kinematic check (KinematicCheckJoints at KinematicCheckZooms)
+  enum class Kind { kView, kSweep, kKinematic, kKinematicCheck } kind = Kind::kView;
   int station = 0;
   double zoom = 1.0;
-  int index = 0;      // the sweep's step, or the kinematic joint state's index
-  JointState joints;  // kKinematic: the encoders' reading
+  int index = 0;      // the sweep's step, or the kinematic (check) joint state's index
+  JointState joints;  // kKinematic, kKinematicCheck: the encoders' reading
 };
 using FrameSink = std::function<void(const CapturedFrame&, const std::array<cv::Mat, 2>&)>;
 
@@ -119,27 +120,77 @@ KinematicCaptured CaptureKinematicViews(CalibrationCapture& capture, const Board
                                         const DetectOptions& detect = {},
                                         const FrameSink& sink = {});
 
+// The kinematic check at new joint angles and zooms: after a station's joint plan, with the board
+// still where it stood, the head takes stereo views at joint states between the plan's (pan
+// +0.5 and -1.5 steps, +1.5 with tilt, with the vergences turned back so that the cameras keep
+// their directions; the cameras turned toward each other by half a vergence step) at zooms
+// between the calibrated ones (the geometric midpoints after the first, a third and two thirds
+// of `zooms`; none with fewer than two zooms). None of these is used in any fit.
+std::vector<JointState> KinematicCheckJoints(const JointState& home, double pan_step_rad = 0.13,
+                                             double tilt_step_rad = 0.14,
+                                             double vergence_step_rad = 0.09);
+std::vector<double> KinematicCheckZooms(const std::vector<double>& zooms);
+
+// The views of one check zoom: `left[i]` and `right[i]` taken at the same joint state.
+struct ZoomCheckViews {
+  double zoom = 1.0;
+  std::vector<KinematicView> left, right;
+};
+// At `station` (where CaptureKinematicViews has just been: the board has not moved, so this does
+// not go to the station again) and each of `zooms`, moves the head through `joints` and takes a
+// stereo view at each. Rejections as CaptureKinematicViews; throws as it does.
+std::vector<ZoomCheckViews> CaptureKinematicChecks(CalibrationCapture& capture,
+                                                   const BoardSpec& spec, int station,
+                                                   const std::vector<double>& zooms,
+                                                   const std::vector<JointState>& joints,
+                                                   std::vector<Rejection>* rejected,
+                                                   const DetectOptions& detect = {},
+                                                   const FrameSink& sink = {});
+
 // Kinematic views split for the fit and its check: at each station every fifth joint state (the
-// third, the eighth, ...) is left out of the fit, its stereo pair kept to check it.
+// third, the eighth, ...) is left out of the fit, its stereo pair kept to check it; the views at
+// other zooms check it there.
 struct KinematicSet {
   std::vector<KinematicView> fit, check_left, check_right;
+  std::vector<ZoomCheckViews> zoom_checks;  // by increasing zoom
   std::vector<int> stations;
 };
 // Adds one station's stereo views, `left[i]` and `right[i]` taken at the same joint state.
 void AddKinematicStation(int station, const std::vector<KinematicView>& left,
                          const std::vector<KinematicView>& right, KinematicSet* set);
+// Adds one station's views of the check at `zoom` (merged with the other stations' at a zoom
+// within 0.1 % of it).
+void AddZoomCheck(int station, double zoom, const std::vector<KinematicView>& left,
+                  const std::vector<KinematicView>& right, KinematicSet* set);
 
 // The hand-eye fit (CalibrateHandEye from the default head) and its checks on the views left
 // out: their RMS through the fitted head (nan without any), the epipolar and triangulation errors
 // of their stereo pairs. Throws std::runtime_error as CalibrateHandEye does.
+// With the cameras' zoom models, the views at other zooms are checked too, each camera's
+// intrinsics taken from its model at the check's zoom: the engine's recomputation of the
+// extrinsics from the joints and the zoom (StereoCameras::FromHead) at states no fit has seen.
+struct ZoomCheckResult {
+  double zoom = 1.0;
+  KinematicValidation check;  // epipolar and triangulation errors of the stereo pairs
+  int views = 0;
+  double rms_px = 0.0;  // the views' reprojection through the fitted head (nan without any)
+};
 struct KinematicFit {
   HandEyeResult result;
   KinematicValidation check;
   int held_out_views = 0;
   double held_out_rms_px = 0.0;
+  std::vector<ZoomCheckResult> zoom_checks;  // one per set.zoom_checks when models were given
 };
 KinematicFit FitKinematicSet(const KinematicSet& set,
-                             const std::array<CameraIntrinsics, 2>& intrinsics);
+                             const std::array<CameraIntrinsics, 2>& intrinsics,
+                             const std::array<const ZoomCameraModel*, 2>& zoom_models = {});
+// The largest epipolar RMS a check at `zoom` may have, for a fit at `fit_zoom` whose views may
+// reproject at `max_rms_px`: twice that (as the joint states left out of the fit), scaled by the
+// magnification (an error in angle grows with it in pixels).
+double ZoomCheckBoundPx(double zoom, double fit_zoom, double max_rms_px);
+// True when the check has no pair (nothing to judge) or is within ZoomCheckBoundPx.
+bool ZoomCheckPasses(const ZoomCheckResult& check, double fit_zoom, double max_rms_px);
 
 // Stereo pairs at the widest zoom: left and right views of the same station (or, without
 // stations, the same index).

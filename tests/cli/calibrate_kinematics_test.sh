@@ -26,10 +26,11 @@ hand_eye() { tr -d ' \n' < "$1" | grep -o '"hand_eye":{.*' | grep -o "\"$2\":[-0
 test -f "$tmp/views/left/zoom_1/station00.png"
 test -f "$tmp/views/right/zoom_sweep/00.png"
 test -f "$tmp/views/kinematics/left/s00_j00.png"
+test -f "$tmp/views/kinematics/right/s05_z1.41_j03.png"
 head -1 "$tmp/views/kinematics/joints.csv" |
-  grep -qx 'image,station,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg'
-# 3 stations x 45 joint states.
-test "$(($(wc -l < "$tmp/views/kinematics/joints.csv") - 1))" -eq 135
+  grep -qx 'image,station,pan_deg,tilt_deg,left_vergence_deg,right_vergence_deg,zoom'
+# 3 stations x (45 joint states at 1x + the check's 4 at 1.41x).
+test "$(($(wc -l < "$tmp/views/kinematics/joints.csv") - 1))" -eq 147
 
 "$cli" calibrate --images "$tmp/views/left" --right-images "$tmp/views/right" \
   --kinematics "$tmp/views/kinematics" --board "$board" --out-camera "$tmp/c.yml" \
@@ -44,6 +45,16 @@ files_rms=$(hand_eye "$tmp/files.json" rms_px)
 within "hand_eye.rms_px from files" "$files_rms" 0 0.8
 within "difference of the two runs' RMS" "$(awk -v a="$sim_rms" -v b="$files_rms" 'BEGIN { d = a - b; print d < 0 ? -d : d }')" 0 0.03
 within "held-out epipolar_rms_px" "$(hand_eye "$tmp/files.json" epipolar_rms_px)" 0 1.0
+# The check at new joint states and a new zoom (1.41x), read back from the files: the same 12
+# pairs as on the simulator, the epipolar error within the bound (2 px x 1.41 with the default
+# --max-rms-px 1).
+zoom_check() { tr -d ' \n' < "$1" | grep -o '"zoom_checks":\[{[^]]*' | grep -o "\"$2\":[-0-9.e]*" |
+  head -1 | sed 's/.*://'; }
+for run in sim files; do
+  test "$(zoom_check "$tmp/$run.json" pairs)" = 12 || { echo "$run: zoom check pairs"; exit 1; }
+  within "$run zoom check zoom" "$(zoom_check "$tmp/$run.json" zoom)" 1.41 1.42
+  within "$run zoom check epipolar_rms_px" "$(zoom_check "$tmp/$run.json" epipolar_rms_px)" 0 2.8
+done
 # The two head files agree on the baseline within 1 mm (measured 0.26 mm).
 b1=$(grep '^baseline_m' "$tmp/sim_head.yml" | awk '{ print $2 }')
 b2=$(grep '^baseline_m' "$tmp/head.yml" | awk '{ print $2 }')

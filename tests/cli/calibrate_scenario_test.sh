@@ -6,8 +6,8 @@
 # seed (19), and so was the ChArUco detector's one-marker interpolation; seeds 1-3 here were not
 # used for either. Measured on seeds 1-3 (docs/calibration.md): zoom centre 0.063-0.067 px; focal
 # length 0.15-0.17 %; k1 up to 5x 0.014-0.017; the whole model 0.41-0.55 px at the worst pixel;
-# baseline 0.5-0.8 mm; camera mounts 0.030 deg and 1.3-1.6 mm, baseline from the kinematics
-# 0.7-0.8 mm.
+# baseline 0.5-0.8 mm; camera mounts 0.040-0.046 deg and 0.74-0.90 mm, baseline from the
+# kinematics 0.67-0.87 mm; the epipolar error at new joint states and zooms 0.31-0.47 px.
 set -euo pipefail
 cli=${1:?usage: calibrate_scenario_test.sh ACTIVEGAZE_CLI RESOURCE_DIR}
 resources=${2:?}
@@ -39,7 +39,7 @@ for seed in 1 2 3; do
   grep -q "model: activegaze_zoom_camera" "$tmp/left$seed.yml"
   # The kinematic calibration (3 stations x 45 joint states, 4096-count encoders, each camera's
   # focal lengths refined with it, held by a 0.2 % prior). The issue's targets: 0.1 deg and 1 mm.
-  # Measured on seeds 1-3: 0.037-0.043 deg, 0.73-0.86 mm (with the zoom calibration's focal
+  # Measured on seeds 1-3: 0.040-0.046 deg, 0.74-0.90 mm (with the zoom calibration's focal
   # lengths held: 1.3-1.6 mm, along the right camera's optical axis).
   within "seed $seed hand_eye_rotation_error_deg" "$(value hand_eye_rotation_error_deg)" 0 0.1
   within "seed $seed hand_eye_translation_error_m" "$(value hand_eye_translation_error_m)" 0 0.001
@@ -49,6 +49,19 @@ for seed in 1 2 3; do
   held=$(echo "$flat" | grep -o '"held_out":{[^}]*}')
   within "seed $seed held-out rms_px" "$(echo "$held" | grep -o '"rms_px":[-0-9.e]*' | sed 's/.*://')" 0 0.8
   within "seed $seed held-out epipolar_rms_px" "$(echo "$held" | grep -o '"epipolar_rms_px":[-0-9.e]*' | sed 's/.*://')" 0 1.0
+  # At new joint states and new zooms (1.12x, 2.24x, 4.47x: between the calibrated ones), the
+  # extrinsics recomputed from the joints with each camera's zoom model there: measured on seeds
+  # 1-3 0.46-0.47, 0.37-0.38 and 0.31-0.32 px over 12, 12 and 8 pairs (at 4.47x station 6 is
+  # too near: no marker whole in the view), corners triangulated within 3.8, 2.7 and 2.5 mm. The
+  # bound 1 px is the held-out one's: the corners' noise is in pixels at every zoom.
+  checks=$(grep -o '"zoom_checks":\[[^]]*' <<<"$flat" | grep -o '{[^}]*}')
+  test "$(wc -l <<<"$checks")" -eq 3 || { echo "seed $seed: zoom checks: $checks"; exit 1; }
+  while read -r check; do
+    field() { grep -o "\"$1\":[-0-9.e]*" <<<"$check" | sed 's/.*://'; }
+    within "seed $seed zoom check $(field zoom) pairs" "$(field pairs)" 6 12
+    within "seed $seed zoom check $(field zoom) epipolar_rms_px" "$(field epipolar_rms_px)" 0 1.0
+    within "seed $seed zoom check $(field zoom) triangulation_rms_m" "$(field triangulation_rms_m)" 0 0.006
+  done <<<"$checks"
   grep -q "model: activegaze_head_kinematics" "$tmp/head$seed.yml"
   # The engine on the calibrated files finds the cup as it does on the true head (the scenario's
   # own, without files): measured on seeds 1-5 with seed 1's files, the same error to the mm

@@ -64,6 +64,9 @@ void ReducePlan(CalibrationWizard& wizard) {
   wizard.Board()->MovesEdit()->setText("0, 5, 6");
 }
 int MoveStations() { return 3; }
+// The kinematic check's zooms (calib::KinematicCheckZooms of the plan's): 1.41x for 1, 2; 1.26x,
+// 1.99x and 3.16x for the screenshots' four zooms.
+int CheckZooms() { return Screenshots() ? 3 : 1; }
 
 // Pixels of the corner overlay's green (the board and the scene are grey) in a widget's picture.
 int OverlayPixels(QWidget* w) {
@@ -109,6 +112,19 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(steps[0].station, 4);
     QCOMPARE(steps[4].kind, CaptureStep::Kind::kSweep);
     QCOMPARE(steps[6].zoom, 2.0);
+    // The head's moves at a head-motion station, then its check at new joint states and zooms.
+    plan.sweep_station = -1;
+    plan.move_stations = {0};
+    plan.moves_per_station = 3;
+    plan.check_zooms = {1.41, 1.8};
+    plan.checks_per_zoom = 2;
+    const std::vector<CaptureStep> moves = PlanSteps(plan);
+    QCOMPARE(moves.size(), std::size_t(2 + 2 + 3 + 2 * 2));
+    QCOMPARE(moves[4].kind, CaptureStep::Kind::kMove);
+    QCOMPARE(moves[7].kind, CaptureStep::Kind::kCheck);
+    QCOMPARE(moves[7].zoom, 1.41);
+    QCOMPARE(moves[10].zoom, 1.8);
+    QCOMPARE(moves[10].zoom_index, 1);
   }
 
   void BadBoardSpecShowsAnErrorAndBlocksNext() {
@@ -182,7 +198,8 @@ class CalibrationWizardTest : public QObject {
     wizard.next();
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::kCapturePage));
     QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
-    QCOMPARE(capture->StepCount(), ZoomCount() * (Screenshots() ? 38 : 10) + 6 + 45 * MoveStations());
+    QCOMPARE(capture->StepCount(), ZoomCount() * (Screenshots() ? 38 : 10) + 6 +
+                                       (45 + 4 * CheckZooms()) * MoveStations());
     // The first frames: the board at station 0, its corners drawn on both views.
     while (frames.count() < 2 || capture->LeftView()->Overlay().board_corners_px.empty())
       QVERIFY(frames.wait(20000));
@@ -239,11 +256,23 @@ class CalibrationWizardTest : public QObject {
     QVERIFY2(results->StereoText().contains("Head kinematics"), qPrintable(results->StereoText()));
     QCOMPARE(wizard.Views().MoveCount(), 45 * MoveStations());
     QVERIFY(wizard.Outcome()->kinematics.has_value());
+    // Checked at new joint states and zooms: every check view kept, and the epipolar error with
+    // the extrinsics recomputed from the joints within the bound the wizard refuses above.
+    QCOMPARE(wizard.Views().CheckCount(), 4 * CheckZooms() * MoveStations());
+    QCOMPARE(int(wizard.Outcome()->kinematics->zoom_checks.size()), CheckZooms());
+    for (const calib::ZoomCheckResult& z : wizard.Outcome()->kinematics->zoom_checks) {
+      qInfo("kinematic check at %.3gx: %d pairs, epipolar %.3f px", z.zoom, z.check.pairs,
+            z.check.epipolar_rms_px);
+      QCOMPARE(z.check.pairs, 4 * MoveStations());
+      QVERIFY2(calib::ZoomCheckPasses(z, 1.0, 1.0), qPrintable(QString::number(z.check.epipolar_rms_px)));
+    }
+    QVERIFY2(results->StereoText().contains("new joint states"), qPrintable(results->StereoText()));
     QVERIFY(wizard.Outcome()->kinematics->result.rms_px < 1.0);
     for (Eye eye : {Eye::kLeft, Eye::kRight}) {
       const calib::MountError e = calib::CameraMountError(
           wizard.Outcome()->kinematics->result.geometry, source.capture.TrueGeometry(), eye);
-      // The targets, 0.1 deg and 1 mm: measured 0.028 deg and 0.78 mm (the cameras from
+      qInfo("mount error: %.3f deg, %.2f mm", e.rotation_deg, 1000 * e.translation_m);
+      // The targets, 0.1 deg and 1 mm: measured 0.034 deg and 0.72 mm (the cameras from
       // this reduced plan: 10 stations at 1x and 2x).
       QVERIFY2(e.rotation_deg < 0.1, qPrintable(QString::number(e.rotation_deg)));
       QVERIFY2(e.translation_m < 1e-3, qPrintable(QString::number(e.translation_m)));

@@ -5,6 +5,8 @@
 // 2 mm; without refining the readings, 0.19 deg and 4 mm).
 #include "core/calibration/hand_eye.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -185,6 +187,39 @@ TEST(HandEyeTest, ValidationAtNewJointsSeesTheCalibratedHeadAsConsistent) {
   EXPECT_LT(got.triangulation_rms_m, 0.006);
   const KinematicValidation nominal_depth = nominal;
   EXPECT_GT(nominal_depth.triangulation_rms_m, got.triangulation_rms_m);
+}
+
+TEST(HandEyeTest, TheCheckIsAtJointStatesAndZoomsNoFitHasSeen) {
+  // Zooms: the geometric midpoints after the first, a third and two thirds of the plan's.
+  const std::vector<double> paper = KinematicCheckZooms(PaperZoomFactors(10));
+  ASSERT_EQ(paper.size(), 3u);
+  EXPECT_NEAR(paper[0], std::pow(10.0, 0.05), 1e-12);
+  EXPECT_NEAR(paper[1], std::pow(10.0, 0.35), 1e-12);
+  EXPECT_NEAR(paper[2], std::pow(10.0, 0.65), 1e-12);
+  EXPECT_EQ(KinematicCheckZooms({1.0, 2.0}), std::vector<double>{std::sqrt(2.0)});
+  EXPECT_TRUE(KinematicCheckZooms({1.0}).empty());
+  // Joint states: none of the plan's, and the cameras look where they looked at home (so that a
+  // board filling a zoomed view stays in it) within 2.7 deg: a quarter tilt step (2.0 deg), or
+  // half a vergence step toward each other (2.6 deg).
+  const HeadKinematics kin(TrueHead());
+  JointState home;
+  home.tilt_rad = 0.1;
+  home.left_vergence_rad = -0.15;
+  home.right_vergence_rad = 0.15;
+  const std::vector<JointState> plan = KinematicJointPlan(home);
+  const std::vector<JointState> check = KinematicCheckJoints(home);
+  ASSERT_EQ(check.size(), 4u);
+  for (const JointState& q : check) {
+    double nearest = 1e9;
+    for (const JointState& p : plan)
+      nearest = std::min(nearest, (q.AsVector() - p.AsVector()).cwiseAbs().maxCoeff());
+    EXPECT_GT(nearest, 0.03);
+    for (Eye eye : {Eye::kLeft, Eye::kRight}) {
+      const Eigen::Vector3d axis = kin.WorldFromCamera(q, eye).linear().col(2);
+      const Eigen::Vector3d at_home = kin.WorldFromCamera(home, eye).linear().col(2);
+      EXPECT_LT(std::acos(std::clamp(axis.dot(at_home), -1.0, 1.0)), DegToRad(2.7));
+    }
+  }
 }
 
 TEST(HandEyeTest, TooFewOrUnvariedViewsAreRefusedSayingWhatToDo) {

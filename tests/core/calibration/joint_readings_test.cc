@@ -33,6 +33,32 @@ TEST(JointReadingsTest, RowsRoundTripWithFullPrecision) {
   EXPECT_EQ(ParseJointReadings(kHeader + "a.png,1,0,0,0,0\r\n\n", "j").size(), 1u);
 }
 
+TEST(JointReadingsTest, AZoomColumnIsReadAndWrittenWhenAnyReadingHasAZoom) {
+  std::vector<JointReading> in(2);
+  in[0] = {"s0_j00.png", 0, {0.1, 0, 0, 0}, 1.0};
+  in[1] = {"s0_z2.82_j00.png", 0, {0.1, 0.02, 0, 0}, 2.8183829312644537};
+  const std::string csv = JointReadingsCsv(in);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), kJointReadingsZoomHeader);
+  const std::vector<JointReading> out = ParseJointReadings(csv, "joints.csv");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].zoom, 1.0);
+  EXPECT_EQ(out[1].zoom, in[1].zoom);
+  // Without the column the zoom is not given (0), and the old header is written.
+  in[0].zoom = in[1].zoom = 0;
+  EXPECT_EQ(ParseJointReadings(JointReadingsCsv(in), "j")[1].zoom, 0.0);
+  EXPECT_EQ(JointReadingsCsv(in).substr(0, JointReadingsCsv(in).find('\n')), kJointReadingsHeader);
+  // One reading without a zoom among readings with one: no guess is written.
+  in[1].zoom = 2;
+  EXPECT_THROW(JointReadingsCsv(in), std::invalid_argument);
+  const std::string zoom_header = std::string(kJointReadingsZoomHeader) + "\n";
+  EXPECT_NE(ErrorOf(zoom_header + "a.png,0,0,0,0,0,0.5\n").find("joints.csv:2: column 'zoom'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(zoom_header + "a.png,0,0,0,0,0,2x\n").find("column 'zoom'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(zoom_header + "a.png,0,0,0,0,0\n").find("expected 7"), std::string::npos);
+  EXPECT_NE(ErrorOf(kHeader + "a.png,0,0,0,0,0,2\n").find("expected 6"), std::string::npos);
+}
+
 TEST(JointReadingsTest, BadInputNamesTheLineAndTheColumn) {
   EXPECT_EQ(ErrorOf(""), "joints.csv: empty (expected the header)");
   EXPECT_NE(ErrorOf("image,pan\n").find("joints.csv:1: the first line must be the header"),

@@ -234,7 +234,7 @@ TEST(ParseCameraSpec, DevicesFilesSequencesAndSideBySide) {
 TEST(OpenCvCameraSource, RefusesAMalformedOrMissingImageSequence) {
   VirtualClock clock;
   const std::string dir = testing::TempDir();
-  for (const std::string bad : {dir + "/x_%s.png", dir + "/x_%d_%d.png", dir + "/x_%1234d.png",
+  for (const std::string& bad : {dir + "/x_%s.png", dir + "/x_%d_%d.png", dir + "/x_%1234d.png",
                                 dir + "/none_%04d.png"}) {
     OpenCvStereoSpec s;
     s.kind = OpenCvStereoSpec::Kind::kSideBySide;

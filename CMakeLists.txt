@@ -17,11 +17,14 @@ option(AG_BUILD_GUI "Build the Qt GUI (widgets/, app/activegaze)" ON)
 option(AG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AG_TSAN "Build with ThreadSanitizer" OFF)
 option(AG_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
-# A hang guard per test, not a speed bound: sanitizer builds run several times slower.
+# A hang guard per test, not a speed bound: sanitizer builds run several times slower. Under
+# full load the slowest Release tests (attention_scenarios, calibrate_scenario: about 100 s on a
+# free machine) took 208-323 s, and 300 s timed one out on a machine loaded further: three times
+# the slowest loaded run.
 if(AG_SANITIZE OR AG_TSAN)
   set(AG_TEST_TIMEOUT 1800 CACHE STRING "ctest timeout per test (s)")
 else()
-  set(AG_TEST_TIMEOUT 300 CACHE STRING "ctest timeout per test (s)")
+  set(AG_TEST_TIMEOUT 900 CACHE STRING "ctest timeout per test (s)")
 endif()
 
 if(AG_SANITIZE)

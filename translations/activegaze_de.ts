@@ -756,7 +756,6 @@ Beheben Sie das, dann Zurück und Weiter drücken, um neu zu beginnen.</translat
         <translation>
             <numerusform>de</numerusform>
             <numerusform>sv</numerusform>
-            <numerusform>ja</numerusform>
         </translation>
     </message>
     <message>
@@ -1480,6 +1479,10 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>the live head %1 (%2)</source>
         <translation>der Live-Kopf %1 (%2)</translation>
     </message>
+    <message>
+        <source>right camera: %1</source>
+        <translation>rechte Kamera: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1867,8 +1870,12 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <translation>Die Kopfgeometrie, mit der die Engine im Szenario oder in der Wiedergabe arbeitet (YAML).</translation>
     </message>
     <message>
-        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
-        <translation>--camera und --kinematics gelten für Szenarien und Aufzeichnungen; ein Kopf nimmt seine Dateien aus seiner Kopfdatei</translation>
+        <source>The right camera&apos;s own model, when it differs from --camera&apos;s (YAML).</source>
+        <translation>Das eigene Modell der rechten Kamera, wenn es von dem von --camera abweicht (YAML).</translation>
+    </message>
+    <message>
+        <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera, --right-camera und --kinematics gelten für Szenarien und Aufzeichnungen; ein Kopf nimmt seine Dateien aus seiner Kopfdatei</translation>
     </message>
 </context>
 </TS>

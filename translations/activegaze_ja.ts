@@ -750,8 +750,6 @@ Fix it, then press Back and Next to start again.</source>
         <source>%1x: %2 px (%n pair(s))</source>
         <translation>
             <numerusform>de</numerusform>
-            <numerusform>sv</numerusform>
-            <numerusform>ja</numerusform>
         </translation>
     </message>
     <message>
@@ -1471,6 +1469,10 @@ or one side-by-side stream (a file or a device number):</source>
         <source>the live head %1 (%2)</source>
         <translation>ライブヘッド %1 (%2)</translation>
     </message>
+    <message>
+        <source>right camera: %1</source>
+        <translation>右カメラ: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1857,8 +1859,12 @@ or one side-by-side stream (a file or a device number):</source>
         <translation>シナリオまたは再生でエンジンが使うヘッドの幾何 (YAML)。</translation>
     </message>
     <message>
-        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
-        <translation>--camera と --kinematics はシナリオと記録用です。ヘッドはヘッドファイルのファイルを使います</translation>
+        <source>The right camera&apos;s own model, when it differs from --camera&apos;s (YAML).</source>
+        <translation>--camera のモデルと異なる場合の右カメラ自身のモデル (YAML)。</translation>
+    </message>
+    <message>
+        <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera、--right-camera と --kinematics はシナリオと記録用です。ヘッドはヘッドファイルのファイルを使います</translation>
     </message>
 </context>
 </TS>

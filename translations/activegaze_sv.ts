@@ -756,7 +756,6 @@ Fix it, then press Back and Next to start again.</source>
         <translation>
             <numerusform>de</numerusform>
             <numerusform>sv</numerusform>
-            <numerusform>ja</numerusform>
         </translation>
     </message>
     <message>
@@ -1480,6 +1479,10 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>the live head %1 (%2)</source>
         <translation>live-huvudet %1 (%2)</translation>
     </message>
+    <message>
+        <source>right camera: %1</source>
+        <translation>höger kamera: %1</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1867,8 +1870,12 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <translation>Huvudgeometrin som motorn arbetar med i scenariot eller uppspelningen (YAML).</translation>
     </message>
     <message>
-        <source>--camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
-        <translation>--camera och --kinematics gäller scenarier och inspelningar; ett huvud tar sina filer från sin huvudfil</translation>
+        <source>The right camera&apos;s own model, when it differs from --camera&apos;s (YAML).</source>
+        <translation>Den högra kamerans egen modell, när den skiljer sig från --cameras (YAML).</translation>
+    </message>
+    <message>
+        <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
+        <translation>--camera, --right-camera och --kinematics gäller scenarier och inspelningar; ett huvud tar sina filer från sin huvudfil</translation>
     </message>
 </context>
 </TS>

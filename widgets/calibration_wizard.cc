@@ -241,6 +241,7 @@ void CalibrationWizard::StartCalibration() {
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   outcome_.reset();
   saved_left_.clear();
+  saved_right_.clear();
   running_ = true;
   auto views = std::make_shared<const calib::Captured>(views_.Views());
   auto moves = std::make_shared<const calib::KinematicSet>(views_.KinematicViews());
@@ -366,12 +367,14 @@ bool CalibrationWizard::SaveTo(const QString& dir, bool ros, QString* error) {
     return false;
   }
   saved_left_ = QDir(dir).absoluteFilePath("left_camera.yml");
+  saved_right_ = QDir(dir).absoluteFilePath("right_camera.yml");
   return true;
 }
 
 bool CalibrationWizard::Apply() {
-  if (!outcome_ || !outcome_->cameras[0] || !Problems().isEmpty()) return false;
-  emit cameraApplied(outcome_->cameras[0]->zoom.model);
+  if (!outcome_ || !outcome_->cameras[0] || !outcome_->cameras[1] || !Problems().isEmpty())
+    return false;
+  emit cameraApplied(outcome_->cameras[0]->zoom.model, outcome_->cameras[1]->zoom.model);
   return true;
 }
 

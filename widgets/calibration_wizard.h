@@ -117,13 +117,14 @@ class CalibrationWizard : public QWizard {
   // The left camera file SaveTo wrote for the outcome shown ("" before a save, and once a new
   // calibration starts): what Apply's model was saved as.
   QString SavedLeftCameraPath() const { return saved_left_; }
-  // Emits cameraApplied with the left camera's model.
+  QString SavedRightCameraPath() const { return saved_right_; }
+  // Emits cameraApplied with the two cameras' models.
   bool Apply();
 
  signals:
   void calibrationStageStarted(int stage);  // CalibrationStage
   void calibrationFinished(bool ok);
-  void cameraApplied(const ag::ZoomCameraModel& left);
+  void cameraApplied(const ag::ZoomCameraModel& left, const ag::ZoomCameraModel& right);
 
  private:
   calib::CalibrationCapture& capture_;
@@ -132,7 +133,7 @@ class CalibrationWizard : public QWizard {
   ViewCollection views_;
   std::unique_ptr<const CalibrationOutcome> outcome_;
   bool running_ = false;
-  QString saved_left_;
+  QString saved_left_, saved_right_;
   std::shared_ptr<ResultMailbox> mailbox_;
   std::shared_ptr<std::atomic<bool>> cancel_;
   BoardPage* board_page_;

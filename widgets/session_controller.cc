@@ -240,6 +240,8 @@ QString SessionController::StartRecording(const QString& dir, bool overwrite) {
       writer->WriteScenario(scenario_text, world->GetScenario().seed, camera.width, camera.height);
     } else {
       writer->WriteCameraModel(ZoomCameraToYamlString(camera), camera.width, camera.height);
+      if (!session_->Cameras().Alike())
+        writer->WriteRightCameraModel(ZoomCameraToYamlString(session_->Cameras().right));
       writer->WriteHeadKinematics(HeadGeometryToYamlString(session_->Kinematics().Geometry()));
     }
     recording_from_frame_ = session_->GetEngine().Frames();

@@ -35,10 +35,10 @@ StereoView::StereoView(QWidget* parent)
   Retranslate();
 }
 
-void StereoView::SetGeometry(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+void StereoView::SetGeometry(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                              const ZdfOptions& zdf) {
   kinematics_ = kinematics;
-  camera_ = camera;
+  cameras_ = cameras;
   zdf_ = zdf;
 }
 
@@ -52,7 +52,7 @@ void StereoView::ShowSnapshot(const std::shared_ptr<const Snapshot>& snapshot) {
   const cv::Mat right_map = LayerImage(*snapshot, CurrentLayer(), false);
   left_->SetImage(left_map.empty() ? snapshot->left : left_map);
   right_->SetImage(right_map.empty() ? snapshot->right : right_map);
-  const StereoOverlay o = ComputeOverlay(*snapshot, kinematics_, camera_, zdf_, 0.0, 1.2);
+  const StereoOverlay o = ComputeOverlay(*snapshot, kinematics_, cameras_, zdf_, 0.0, 1.2);
   left_->SetOverlay(o.left, o.score_min, o.score_max);
   right_->SetOverlay(o.right, o.score_min, o.score_max);
   Retranslate();

@@ -10,8 +10,8 @@
 
 #include <memory>
 
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/snapshot.h"
 #include "widgets/image_view.h"
 
@@ -25,7 +25,7 @@ class StereoView : public QWidget {
 
   explicit StereoView(QWidget* parent = nullptr);
 
-  void SetGeometry(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+  void SetGeometry(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                    const ZdfOptions& zdf);
   void ShowSnapshot(const std::shared_ptr<const Snapshot>& snapshot);
   void Clear();
@@ -49,7 +49,7 @@ class StereoView : public QWidget {
   QLabel* caption_;
   QComboBox* layer_;
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_ = DefaultZoomCamera();
+  StereoZoomCamera cameras_ = DefaultZoomCamera();
   ZdfOptions zdf_;
   std::shared_ptr<const Snapshot> shown_;
 };

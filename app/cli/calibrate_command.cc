@@ -587,9 +587,11 @@ int CalibrateCommand(const std::vector<std::string>& args) {
   }
   if (capture && !cameras.empty()) {
     // The simulator's truth: how far the calibration is from the camera that rendered the views.
-    const ZoomCameraModel& truth = capture->TrueCamera();
     double centre = 0, focal = 0, k1 = 0, k1_to_5x = 0, pixels = 0;
     for (const auto& [name, c] : cameras) {
+      // Each camera against its own truth (a scenario's right_camera may differ from the left).
+      const ZoomCameraModel& truth =
+          capture->TrueCameras().Of(name == "right" ? Eye::kRight : Eye::kLeft);
       const ZoomCameraModel& m = c.zoom.model;
       centre = std::max(centre, std::hypot(m.zoom_centre_x - truth.zoom_centre_x,
                                            m.zoom_centre_y - truth.zoom_centre_y));
@@ -610,7 +612,11 @@ int CalibrateCommand(const std::vector<std::string>& args) {
       }
       report["truth_errors"][name] = per_zoom;
     }
-    report["truth"]["zoom_centre_px"] = {truth.zoom_centre_x, truth.zoom_centre_y};
+    const ZoomCameraModel& left_truth = capture->TrueCameras().left;
+    const ZoomCameraModel& right_truth = capture->TrueCameras().right;
+    report["truth"]["zoom_centre_px"] = {left_truth.zoom_centre_x, left_truth.zoom_centre_y};
+    report["truth"]["right_zoom_centre_px"] = {right_truth.zoom_centre_x,
+                                               right_truth.zoom_centre_y};
     report["truth"]["baseline_m"] = capture->TrueBaselineM();
     report["zoom_centre_error_px"] = centre;
     report["focal_error_max_rel"] = focal;

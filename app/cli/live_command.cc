@@ -61,8 +61,8 @@ int LiveCommand(const std::vector<std::string>& args) {
   std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record")) {
     // The recording's files never replace an input (the calibration as DIR/camera.yml).
-    for (const char* f :
-         {"/camera.yml", "/kinematics.yml", "/telemetry.csv", "/events.json", "/recording.json"})
+    for (const char* f : {"/camera.yml", "/camera_right.yml", "/kinematics.yml", "/telemetry.csv",
+                          "/events.json", "/recording.json"})
       for (const std::string& input : plan.inputs) {
         std::error_code ec;
         if (std::filesystem::equivalent(*dir + f, input, ec))
@@ -82,6 +82,8 @@ int LiveCommand(const std::vector<std::string>& args) {
   if (recorder) {
     recorder->WriteCameraModel(ZoomCameraToYamlString(session.Camera()), session.Camera().width,
                                session.Camera().height);
+    if (!session.Cameras().Alike())
+      recorder->WriteRightCameraModel(ZoomCameraToYamlString(session.Cameras().right));
     recorder->WriteHeadKinematics(HeadGeometryToYamlString(session.Kinematics().Geometry()));
     session.GetEngine().SetRecorder(recorder.get());
   }

@@ -47,10 +47,11 @@ int RenderCommand(const std::vector<std::string>& args) {
   std::filesystem::create_directories(*out_dir);
   const sim::World world(scenario, FaceTexturePath());
   const HeadKinematics kin = sim::ScenarioKinematics(scenario);
-  sim::StereoRig rig(world, kin, sim::ScenarioCamera(scenario));
+  sim::StereoRig rig(world, kin, sim::ScenarioCameras(scenario));
   const JointState q = sim::InitialJoints(world, kin);
   const double zoom = scenario.head.initial_zoom;
-  const CameraIntrinsics k = rig.Intrinsics(zoom);
+  const CameraIntrinsics kl = rig.Intrinsics(Eye::kLeft, zoom);
+  const CameraIntrinsics kr = rig.Intrinsics(Eye::kRight, zoom);
   std::ofstream truth(*out_dir + "/ground_truth.jsonl", std::ios::trunc);
   if (!truth) throw std::runtime_error(*out_dir + "/ground_truth.jsonl: cannot write");
   char name[64];
@@ -63,7 +64,8 @@ int RenderCommand(const std::vector<std::string>& args) {
     std::snprintf(name, sizeof(name), "/right_%05d.png", f);
     if (!cv::imwrite(*out_dir + name, images.right))
       throw std::runtime_error(*out_dir + name + ": cannot write");
-    truth << sim::TruthToJsonLine(sim::ComputeTruth(world, world.StateAt(t), f, kin, q, zoom, k, k))
+    truth << sim::TruthToJsonLine(
+                 sim::ComputeTruth(world, world.StateAt(t), f, kin, q, zoom, kl, kr))
           << "\n";
   }
   std::fprintf(stderr, "rendered %d stereo frames of %s at %dx%d into %s\n", frames,

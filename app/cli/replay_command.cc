@@ -1,8 +1,8 @@
 // `activegaze-cli replay DIR [--search stepping|fast] [--camera CAMERA.yml]
-// [--kinematics HEAD_KINEMATICS.yml] [--report OUT.json]`: feeds a recording
-// (activegaze-cli run --record DIR) back through the same pipeline as a CameraSource, with the
-// recorded gaze samples and a fixed head (the recorded joints come with every frame). With the
-// recording's scenario.json the report is scored against the simulator's truth.
+// [--right-camera CAMERA.yml] [--kinematics HEAD_KINEMATICS.yml] [--report OUT.json]`: feeds a
+// recording (activegaze-cli run --record DIR) back through the same pipeline as a CameraSource,
+// with the recorded gaze samples and a fixed head (the recorded joints come with every frame). With
+// the recording's scenario.json the report is scored against the simulator's truth.
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -19,6 +19,7 @@ const char kReplayUsage[] =
     "replay DIR options:\n"
     "  --search stepping|fast the gaze-line search (default fast)\n"
     "  --camera CAMERA.yml    the engine's camera model (the recording's resolution)\n"
+    "  --right-camera CAMERA.yml  the engine's right camera model, when it differs\n"
     "  --kinematics HEAD_KINEMATICS.yml  the engine's head geometry\n"
     "  --report OUT.json      the run report\n";
 
@@ -26,26 +27,29 @@ int ReplayCommand(const std::vector<std::string>& args) {
   if (args.empty() || args[0].rfind("--", 0) == 0)
     throw std::invalid_argument("replay needs a recording folder");
   const std::string dir = args[0];
-  const CommandLine cl(std::vector<std::string>(args.begin() + 1, args.end()), {"search", "report", "camera", "kinematics"}, {});
+  const CommandLine cl(std::vector<std::string>(args.begin() + 1, args.end()),
+                       {"search", "report", "camera", "right-camera", "kinematics"}, {});
   EngineOptions options;
   const std::string search = cl.Value("search").value_or("fast");
   if (search != "fast" && search != "stepping")
     throw std::invalid_argument("--search must be stepping or fast");
   options.behaviour.search = search == "fast" ? SearchMethod::kFast : SearchMethod::kStepping;
   const std::string camera_path = cl.Value("camera").value_or("");
+  const std::string right_camera_path = cl.Value("right-camera").value_or("");
   const std::string kinematics_path = cl.Value("kinematics").value_or("");
   const auto report_path = cl.Value("report");
   if (report_path) {
     std::vector<std::string> inputs = {dir + "/telemetry.csv", dir + "/gaze.csv",
                                        dir + "/scenario.json", dir + "/recording.json",
                                        dir + "/events.json"};
-    for (const std::string& p : {camera_path, kinematics_path})
+    for (const std::string& p : {camera_path, right_camera_path, kinematics_path})
       if (!p.empty()) inputs.push_back(p);
     CheckOutputPath(*report_path, "--report", inputs);
   }
   // What the engine believes instead of the recording's scenario (or default) camera and head;
   // the scoring keeps the scenario's truth.
-  const EngineCalibration calibration = EngineCalibration::Load(camera_path, kinematics_path);
+  const EngineCalibration calibration =
+      EngineCalibration::Load(camera_path, kinematics_path, right_camera_path);
   ReplaySession session(dir, FaceTexturePath(), options, calibration);
   const RunReport report = session.Run();
   if (report_path) ReplaceTextFile(*report_path, ReportToJson(report) + "\n", "report");

@@ -38,9 +38,12 @@ const char kRunUsage[] =
     "                         (needs --realtime): the zoom through the VISCA driver\n"
     "  --head HEAD.yml        the motors and zoom of a head file (docs/devices.md; its\n"
     "                         cameras are not used: the simulator renders), and its\n"
-    "                         calibration.camera and calibration.kinematics for the engine\n"
+    "                         calibration.camera, calibration.right_camera and\n"
+    "                         calibration.kinematics for the engine\n"
     "  --camera CAMERA.yml    the engine's camera model (docs/file_formats.md; the\n"
     "                         scenario's resolution); the simulator renders with the truth\n"
+    "  --right-camera CAMERA.yml  the engine's right camera model, when it differs from\n"
+    "                         --camera's (which otherwise serves both cameras)\n"
     "  --kinematics HEAD_KINEMATICS.yml  the engine's head geometry (docs/file_formats.md);\n"
     "                         the simulator, the motors and the scoring keep the truth\n"
     "  --record DIR           write frames (PNG), telemetry.csv and events.json (a folder\n"
@@ -71,10 +74,10 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
 }
 
 int RunCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(
-      args, {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry", "report",
-             "motors", "zoom", "head", "camera", "kinematics"},
-      {"realtime", "overwrite"});
+  const CommandLine cl(args,
+                       {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry",
+                        "report", "motors", "zoom", "head", "camera", "right-camera", "kinematics"},
+                       {"realtime", "overwrite"});
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
@@ -112,7 +115,8 @@ int RunCommand(const std::vector<std::string>& args) {
     std::vector<std::string> inputs = {*scenario_path, *head};
     for (const auto* c : {&config.left, &config.right})
       if (*c) inputs.push_back((*c)->device);
-    for (const std::string& p : {config.camera_calibration, config.kinematics_calibration})
+    for (const std::string& p : {config.camera_calibration, config.right_camera_calibration,
+                                 config.kinematics_calibration})
       if (!p.empty()) inputs.push_back(p);
     CheckOutputPath(*report_path, "--report", inputs);
     if (const auto csv = cl.Value("telemetry")) CheckOutputPath(*csv, "--telemetry", inputs);
@@ -138,18 +142,23 @@ int RunCommand(const std::vector<std::string>& args) {
   // What the engine believes: the head file's calibration, overridden by --camera/--kinematics.
   // Read (and the camera's resolution checked) before anything is written.
   std::string camera_path = head_config ? head_config->camera_calibration : "";
+  std::string right_camera_path = head_config ? head_config->right_camera_calibration : "";
   std::string kinematics_path = head_config ? head_config->kinematics_calibration : "";
-  if (const auto c = cl.Value("camera")) camera_path = *c;
+  if (const auto c = cl.Value("camera")) {
+    camera_path = *c;
+    right_camera_path.clear();  // the head file's right camera goes with its left one
+  }
+  if (const auto c = cl.Value("right-camera")) right_camera_path = *c;
   if (const auto k = cl.Value("kinematics")) kinematics_path = *k;
-  if (cl.Has("camera") || cl.Has("kinematics")) {
+  if (cl.Has("camera") || cl.Has("right-camera") || cl.Has("kinematics")) {
     std::vector<std::string> inputs = {*scenario_path};
-    for (const std::string& p : {camera_path, kinematics_path})
+    for (const std::string& p : {camera_path, right_camera_path, kinematics_path})
       if (!p.empty()) inputs.push_back(p);
     CheckOutputPath(*report_path, "--report", inputs);
     if (const auto csv = cl.Value("telemetry")) CheckOutputPath(*csv, "--telemetry", inputs);
   }
-  options.calibration = EngineCalibration::Load(camera_path, kinematics_path);
-  options.calibration.CameraFor(sim::ScenarioCamera(scenario));
+  options.calibration = EngineCalibration::Load(camera_path, kinematics_path, right_camera_path);
+  options.calibration.CamerasFor(sim::ScenarioCameras(scenario));
   SimSession session(scenario, FaceTexturePath(), options);
   std::unique_ptr<RecordingWriter> recorder;
   if (const auto dir = cl.Value("record")) {

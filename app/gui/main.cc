@@ -1,7 +1,8 @@
 // `activegaze [--scenario FILE] [--recording DIR] [--head HEAD.yml] [--screenshot OUT.png]
 //  [--quit-after SECONDS] [--language xx] [--speed X] [--layer images|skin|motion]
 //  [--plot steady|attention]
-//  [--gaze-source simulated|vision] [--camera CAMERA.yml] [--kinematics HEAD_KINEMATICS.yml]`:
+//  [--gaze-source simulated|vision] [--camera CAMERA.yml] [--right-camera CAMERA.yml]
+//  [--kinematics HEAD_KINEMATICS.yml]`:
 //  the operator GUI. --camera and --kinematics are what the engine believes in a scenario or a
 //  replay (as `activegaze-cli run`; File > Engine camera file...). With --scenario (or --recording)
 //  the run starts as soon as it is loaded;
@@ -93,13 +94,18 @@ int main(int argc, char** argv) {
       QCoreApplication::translate(
           "main", "The camera model the engine works with in the scenario or replay (YAML)."),
       "CAMERA.yml");
+  const QCommandLineOption right_camera(
+      "right-camera",
+      QCoreApplication::translate(
+          "main", "The right camera's own model, when it differs from --camera's (YAML)."),
+      "CAMERA.yml");
   const QCommandLineOption kinematics(
       "kinematics",
       QCoreApplication::translate(
           "main", "The head geometry the engine works with in the scenario or replay (YAML)."),
       "HEAD_KINEMATICS.yml");
   parser.addOptions({scenario, recording, head, screenshot, quit_after, language, speed, layer,
-                     plot, gaze_source, camera, kinematics});
+                     plot, gaze_source, camera, right_camera, kinematics});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -142,22 +148,23 @@ int main(int argc, char** argv) {
   // The engine's files, read now: a bad file (or one that does not fit the scenario) is an error
   // here, not a message box later.
   ag::EngineCalibration calibration;
-  if (parser.isSet(camera) || parser.isSet(kinematics)) {
+  if (parser.isSet(camera) || parser.isSet(right_camera) || parser.isSet(kinematics)) {
     if (parser.isSet(head))
       return fail(QCoreApplication::translate(
           "main",
-          "--camera and --kinematics are for scenarios and recordings; a head takes its "
-          "files from its head file"));
+          "--camera, --right-camera and --kinematics are for scenarios and recordings; a head "
+          "takes its files from its head file"));
     try {
       calibration = ag::EngineCalibration::Load(parser.value(camera).toStdString(),
-                                                parser.value(kinematics).toStdString());
+                                                parser.value(kinematics).toStdString(),
+                                                parser.value(right_camera).toStdString());
       const QString scenario_path = parser.isSet(scenario) ? parser.value(scenario)
                                     : parser.isSet(recording)
                                         ? QString()
                                         : ResourceDir() + "/scenarios/look_at_cup.json";
       if (!scenario_path.isEmpty()) {  // a recording's own camera is only known once it loads
         const ag::sim::Scenario s = ag::sim::LoadScenario(scenario_path.toStdString());
-        calibration.CameraFor(ag::sim::ScenarioCamera(s));
+        calibration.CamerasFor(ag::sim::ScenarioCameras(s));
         calibration.KinematicsFor(ag::sim::ScenarioKinematics(s));
       }
     } catch (const std::exception& e) {

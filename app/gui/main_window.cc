@@ -324,7 +324,7 @@ void MainWindow::Wire() {
     if (progress_) progress_->hide();
     scene_->SetWorld(session->GroundTruth());
     scene_->SetGeometry(session->Kinematics(), session->Camera());
-    stereo_->SetGeometry(session->Kinematics(), session->Camera(),
+    stereo_->SetGeometry(session->Kinematics(), session->Cameras(),
                          parameters_->Options().behaviour.zdf);
     motors_->SetEnabledForRun(true);
     status_label_->setText(QString::fromStdString(session->Describe()));
@@ -383,6 +383,7 @@ void MainWindow::OpenHead(const QString& path, bool play) {
   play_when_loaded_ = play;
   head_ports_.clear();
   head_camera_file_.clear();
+  head_right_camera_file_.clear();
   head_kinematics_file_.clear();
   try {  // the ports for the device dialog and the files for the status bar; the session's own
          // load reports any error
@@ -390,6 +391,7 @@ void MainWindow::OpenHead(const QString& path, bool play) {
     for (const std::string& p : {head.motors.port, head.zoom.port})
       if (!p.empty() && p != "emulated") head_ports_ << QString::fromStdString(p);
     head_camera_file_ = QString::fromStdString(head.camera_calibration);
+    head_right_camera_file_ = QString::fromStdString(head.right_camera_calibration);
     head_kinematics_file_ = QString::fromStdString(head.kinematics_calibration);
   } catch (const std::exception&) {
   }
@@ -576,6 +578,7 @@ void MainWindow::ChooseCameras() {
   }
   play_when_loaded_ = true;
   head_camera_file_.clear();
+  head_right_camera_file_.clear();
   head_kinematics_file_.clear();
   controller_.OpenCameras(spec, QString());
 }
@@ -648,8 +651,9 @@ void MainWindow::OpenFaceModelDialog() {
     QMessageBox::information(this, tr("Face model"), tr("There is no stereo frame yet."));
     return;
   }
-  const CameraIntrinsics k = session->Camera().AtZoom(snap->zoom);
-  const StereoCameras cameras = StereoCameras::FromHead(session->Kinematics(), snap->joints, k, k);
+  const StereoCameras cameras = StereoCameras::FromHead(
+      session->Kinematics(), snap->joints, session->Cameras().AtZoom(Eye::kLeft, snap->zoom),
+      session->Cameras().AtZoom(Eye::kRight, snap->zoom));
   FaceModelDialog dialog(snap->left, snap->right, cameras, this);
   dialog.exec();
 }

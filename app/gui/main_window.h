@@ -66,9 +66,11 @@ class MainWindow : public QMainWindow {
   void UseScenarioCalibration();
   // At start-up (--camera, --kinematics, read and checked by main): no restart, no message.
   void SetEngineCalibration(const EngineCalibration& calibration);
-  // The calibration wizard's Apply: `camera` becomes the engine's (as ChooseEngineCamera), saved
-  // as `saved_path` ("" when unsaved); false when it does not fit the session open.
-  bool ApplyCalibratedCamera(const ZoomCameraModel& camera, const QString& saved_path);
+  // The calibration wizard's Apply: `cameras` become the engine's (as ChooseEngineCamera), the
+  // left saved as `saved_path` and the right as `saved_right_path` ("" when unsaved); false when
+  // they do not fit the session open.
+  bool ApplyCalibratedCamera(const StereoZoomCamera& cameras, const QString& saved_path,
+                             const QString& saved_right_path = QString());
   // Routes `wizard`'s Apply to ApplyCalibratedCamera (OpenCalibrationWizard does this).
   void FollowWizard(CalibrationWizard* wizard);
   // The engine's files in the status bar: "camera: FILE · kinematics: scenario".
@@ -160,7 +162,7 @@ class MainWindow : public QMainWindow {
   QTimer device_timer_;
   QStringList head_ports_;  // the serial ports of the head file last opened
   // The head file's calibration files, last opened ("" for the defaults; for cameras alone too).
-  QString head_camera_file_, head_kinematics_file_;
+  QString head_camera_file_, head_right_camera_file_, head_kinematics_file_;
   QProgressBar* run_progress_;  // simulated or replayed time of a stepped run
   QProgressDialog* progress_ = nullptr;
   QString loading_what_;

@@ -54,6 +54,8 @@ bool MainWindow::ChooseEngineCamera(const QString& path) {
     const EngineCalibration read = EngineCalibration::Load(path.toStdString(), "");
     next.camera = read.camera;
     next.camera_origin = read.camera_origin;
+    next.right_camera.reset();  // the file chosen serves both cameras
+    next.right_camera_origin.clear();
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Engine camera file"),
                          tr("%1 cannot be used; nothing was changed:\n%2").arg(path, e.what()));
@@ -87,7 +89,9 @@ void MainWindow::SetEngineCalibration(const EngineCalibration& calibration) {
   UpdateCalibrationStatus();
 }
 
-bool MainWindow::ApplyCalibratedCamera(const ZoomCameraModel& camera, const QString& saved_path) {
+bool MainWindow::ApplyCalibratedCamera(const StereoZoomCamera& cameras, const QString& saved_path,
+                                       const QString& saved_right_path) {
+  const ZoomCameraModel& camera = cameras.left;
   applied_camera_ = camera;
   AG_LOG(INFO) << "calibration wizard: camera applied (zoom centre " << camera.zoom_centre_x << ", "
                << camera.zoom_centre_y << " px, fx(z) = " << camera.fx_intercept_px << " + "
@@ -95,6 +99,12 @@ bool MainWindow::ApplyCalibratedCamera(const ZoomCameraModel& camera, const QStr
   EngineCalibration next = controller_.Calibration();
   next.camera = camera;
   next.camera_origin = saved_path.toStdString();  // "" shows as the wizard's, unsaved
+  next.right_camera.reset();
+  next.right_camera_origin.clear();
+  if (!cameras.Alike()) {
+    next.right_camera = cameras.right;
+    next.right_camera_origin = saved_right_path.toStdString();
+  }
   if (!ChangeCalibration(next, tr("Calibrate cameras"))) return false;
   statusBar()->showMessage(tr("Calibrated camera applied"), 10000);
   return true;
@@ -102,8 +112,9 @@ bool MainWindow::ApplyCalibratedCamera(const ZoomCameraModel& camera, const QStr
 
 void MainWindow::FollowWizard(CalibrationWizard* wizard) {
   connect(wizard, &CalibrationWizard::cameraApplied, this,
-          [this, wizard](const ZoomCameraModel& m) {
-            ApplyCalibratedCamera(m, wizard->SavedLeftCameraPath());
+          [this, wizard](const ZoomCameraModel& left, const ZoomCameraModel& right) {
+            ApplyCalibratedCamera(StereoZoomCamera(left, right), wizard->SavedLeftCameraPath(),
+                                  wizard->SavedRightCameraPath());
           });
 }
 
@@ -113,7 +124,7 @@ bool MainWindow::ChangeCalibration(const EngineCalibration& next, const QString&
   const Session* session = controller_.CurrentSession();
   if (session && !LiveSession()) {
     try {
-      next.CameraFor(session->Camera());  // the engine's camera has the images' resolution
+      next.CamerasFor(session->Cameras());  // the engine's cameras have the images' resolution
       next.KinematicsFor(session->Kinematics());
     } catch (const std::exception& e) {
       QMessageBox::warning(
@@ -123,7 +134,8 @@ bool MainWindow::ChangeCalibration(const EngineCalibration& next, const QString&
     }
   }
   controller_.SetCalibration(next);
-  AG_LOG(INFO) << "engine calibration: camera " << next.CameraName("scenario") << ", kinematics "
+  AG_LOG(INFO) << "engine calibration: camera " << next.CameraName("scenario") << ", right camera "
+               << next.RightCameraName("scenario") << ", kinematics "
                << next.KinematicsName("scenario");
   UpdateCalibrationStatus();
   if (!LiveSession()) RestartSession();
@@ -143,9 +155,10 @@ bool MainWindow::LiveSession() const {
 }
 
 void MainWindow::UpdateCalibrationStatus() {
-  QString camera, kinematics, tip;
+  QString camera, right_camera, kinematics, tip;
   if (LiveSession()) {
     camera = head_camera_file_.isEmpty() ? tr("default") : head_camera_file_;
+    right_camera = head_right_camera_file_;
     kinematics = head_kinematics_file_.isEmpty() ? tr("default") : head_kinematics_file_;
     tip = tr("A live head works with the files its head file names");
   } else {
@@ -154,6 +167,9 @@ void MainWindow::UpdateCalibrationStatus() {
     camera = !c.camera                 ? own
              : c.camera_origin.empty() ? tr("calibration wizard (unsaved)")
                                        : QString::fromStdString(c.camera_origin);
+    if (c.right_camera)
+      right_camera = c.right_camera_origin.empty() ? tr("calibration wizard (unsaved)")
+                                                   : QString::fromStdString(c.right_camera_origin);
     kinematics = !c.geometry                 ? own
                  : c.geometry_origin.empty() ? tr("given")
                                              : QString::fromStdString(c.geometry_origin);
@@ -161,8 +177,10 @@ void MainWindow::UpdateCalibrationStatus() {
         tr("The camera model and head geometry the engine works with; the simulator keeps the "
            "scenario's own (File > Engine camera file..., Head kinematics file...)");
   }
-  calibration_label_->setText(QStringLiteral("%1 · %2").arg(tr("camera: %1").arg(camera),
-                                                            tr("kinematics: %1").arg(kinematics)));
+  QString text = tr("camera: %1").arg(camera);
+  if (!right_camera.isEmpty())
+    text += QStringLiteral(" · ") + tr("right camera: %1").arg(right_camera);
+  calibration_label_->setText(text + QStringLiteral(" · ") + tr("kinematics: %1").arg(kinematics));
   calibration_label_->setToolTip(tip);
 }
 

@@ -52,8 +52,8 @@ std::optional<AttentionSample> AttentionSampleOf(const Snapshot& s) {
 
 AttentionAccumulator::AttentionAccumulator(const sim::World& world,
                                            const HeadKinematics& kinematics,
-                                           const ZoomCameraModel& camera)
-    : world_(world), kinematics_(kinematics), camera_(camera) {}
+                                           const StereoZoomCamera& cameras)
+    : world_(world), kinematics_(kinematics), cameras_(cameras) {}
 
 void AttentionAccumulator::Add(const AttentionSample& a) {
   ++samples_;
@@ -62,13 +62,15 @@ void AttentionAccumulator::Add(const AttentionSample& a) {
   ++with_person_;
   if (a.state != BehaviourState::kTrackPerson) return;
   ++tracking_;
-  const CameraIntrinsics k = camera_.AtZoom(std::clamp(a.zoom, camera_.zoom_min, camera_.zoom_max));
-  if (err_left_.Count() == 0) fx_first_ = k.fx;
-  err_left_.Add(a.left_px.x() - k.cx);
-  err_right_.Add(a.right_px.x() - k.cx);
+  const CameraIntrinsics kl = cameras_.AtZoom(Eye::kLeft, a.zoom);
+  const CameraIntrinsics kr = cameras_.AtZoom(Eye::kRight, a.zoom);
+  if (err_left_.Count() == 0) fx_first_ = kl.fx;
+  err_left_.Add(a.left_px.x() - kl.cx);
+  err_right_.Add(a.right_px.x() - kr.cx);
   const Eigen::Vector3d head = st.person.HeadOrigin();
   for (int e = 0; e < 2; ++e) {
     const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
+    const CameraIntrinsics& k = e == 0 ? kl : kr;
     const Eigen::Vector3d c = kinematics_.WorldFromCamera(a.joints, eye).inverse() * head;
     if (auto px = k.Project(c)) (e == 0 ? truth_left_ : truth_right_).Add(px->x() - k.cx);
   }
@@ -113,10 +115,10 @@ AttentionReport AttentionAccumulator::Report(const std::vector<EngineEvent>& eve
 }
 
 AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics& kin,
-                                  const ZoomCameraModel& camera,
+                                  const StereoZoomCamera& cameras,
                                   const std::vector<AttentionSample>& samples,
                                   const std::vector<EngineEvent>& events, const PanLimits& pan) {
-  AttentionAccumulator acc(world, kin, camera);
+  AttentionAccumulator acc(world, kin, cameras);
   for (const AttentionSample& a : samples) acc.Add(a);
   return acc.Report(events, pan);
 }

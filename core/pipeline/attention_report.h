@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/snapshot.h"
 #include "core/sim/world.h"
 #include "core/util/running_stats.h"
@@ -65,19 +66,19 @@ double TrackingErrorFloorPx(double first_err_px, double fx_px, const PanLimits& 
                             double frame_dt_s, int n);
 
 // The attention report built frame by frame in constant memory (a long run keeps no per-frame
-// list). Holds references to the world, kinematics and camera: they must outlive it. Not
-// thread-safe.
+// list). Holds references to the world and kinematics: they must outlive it (the cameras are
+// copied). Not thread-safe.
 class AttentionAccumulator {
  public:
   AttentionAccumulator(const sim::World& world, const HeadKinematics& kinematics,
-                       const ZoomCameraModel& camera);
+                       const StereoZoomCamera& cameras);
   void Add(const AttentionSample& sample);
   AttentionReport Report(const std::vector<EngineEvent>& events, const PanLimits& pan) const;
 
  private:
   const sim::World& world_;
   const HeadKinematics& kinematics_;
-  const ZoomCameraModel& camera_;
+  StereoZoomCamera cameras_;
   int samples_ = 0, with_person_ = 0, tracking_ = 0;
   double fx_first_ = 0.0;  // at the first tracked frame
   RunningMeanStd err_left_, err_right_, truth_left_, truth_right_, depth_, depth_raw_,
@@ -86,7 +87,7 @@ class AttentionAccumulator {
 
 // The same over a list of samples.
 AttentionReport EvaluateAttention(const sim::World& world, const HeadKinematics& kinematics,
-                                  const ZoomCameraModel& camera,
+                                  const StereoZoomCamera& cameras,
                                   const std::vector<AttentionSample>& samples,
                                   const std::vector<EngineEvent>& events, const PanLimits& pan);
 

@@ -49,13 +49,13 @@ bool BehaviourOptions::Check() const {
          face_zoom_eye_px < 320 && zoom_settle_tol > 0;
 }
 
-Behaviour::Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+Behaviour::Behaviour(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                      const BehaviourOptions& options)
-    : kinematics_(kinematics), camera_(camera), options_(options), detector_(options.steady) {
+    : kinematics_(kinematics), cameras_(cameras), options_(options), detector_(options.steady) {
   THROW_CHECK_MSG(options_.Check(), "invalid behaviour options");
   if (!options_.skin_chart_path.empty()) {
     person_ = std::make_unique<PersonTracker>(
-        kinematics_, camera_, SkinChart::Load(options_.skin_chart_path), options_.person);
+        kinematics_, cameras_, SkinChart::Load(options_.skin_chart_path), options_.person);
   }
 }
 

@@ -15,8 +15,8 @@
 
 #include "core/control/head_controller.h"
 #include "core/estimation/steady_gaze.h"
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_ik.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/person_tracker.h"
 #include "core/pipeline/search_hypotheses.h"
 #include "core/sensors/camera_source.h"
@@ -138,7 +138,7 @@ struct SearchRecord {
 
 class Behaviour {
  public:
-  Behaviour(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+  Behaviour(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
             const BehaviourOptions& options);
 
   Behaviour(const Behaviour&) = delete;
@@ -185,7 +185,7 @@ class Behaviour {
   std::vector<double> LineDistances(double start_m, double end_m) const;
 
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   BehaviourOptions options_;
   SteadyGazeDetector detector_;
   BehaviourState state_ = BehaviourState::kIdle;

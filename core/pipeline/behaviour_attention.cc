@@ -44,13 +44,14 @@ std::optional<double> Behaviour::ZoomTarget(const StereoFrame& frame) const {
   if (options_.face_zoom_eye_px <= 0) return zoom_restore_;
   const bool on_face =
       state_ == BehaviourState::kTrackHead || state_ == BehaviourState::kWaitSteadyGaze;
-  if (!on_face || !face_m_) return camera_.zoom_min;
+  const ZoomCameraModel& camera = cameras_.left;  // one zoom command drives both lenses
+  if (!on_face || !face_m_) return camera.zoom_min;
   const double z = (*face_m_ - kinematics_.CameraCentre(frame.joints, Eye::kLeft)).norm();
-  const double eye_px = options_.face_zoom_eye_px * camera_.width / 320.0;
+  const double eye_px = options_.face_zoom_eye_px * camera.width / 320.0;
   // fx(zoom) = intercept + slope * zoom; the eyes are eye_px apart when fx = eye_px z / 0.09.
   const double fx = eye_px * z / 0.09;
-  const double zoom = (fx - camera_.fx_intercept_px) / camera_.fx_slope_px;
-  return std::clamp(zoom, camera_.zoom_min, camera_.zoom_max);
+  const double zoom = (fx - camera.fx_intercept_px) / camera.fx_slope_px;
+  return std::clamp(zoom, camera.zoom_min, camera.zoom_max);
 }
 
 std::optional<JointTarget> Behaviour::JointStep(const StereoFrame& frame,

@@ -29,9 +29,10 @@ bool Behaviour::ZoomedConfirmation() const {
 void Behaviour::StartConfirmation(const StereoFrame& frame, const cv::Mat& left,
                                   const cv::Mat& right) {
   SearchRecord& rec = searches_.back();
-  const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
+  const CameraIntrinsics kl = cameras_.AtZoom(Eye::kLeft, frame.zoom);
+  const CameraIntrinsics kr = cameras_.AtZoom(Eye::kRight, frame.zoom);
   const auto scores = ScoreGazeLine(
-      left, right, kinematics_, frame.joints, k, k, rec.line,
+      left, right, kinematics_, frame.joints, kl, kr, rec.line,
       LineDistances(options_.fast_line_start_m, options_.fast_line_end_m), options_.zdf);
   for (const auto& c : scores)
     if (c.ncc && Reachable(c.point_m)) rec.ncc_curve.emplace_back(c.d_m, *c.ncc);
@@ -58,9 +59,10 @@ void Behaviour::StartConfirmation(const StereoFrame& frame, const cv::Mat& left,
     rec.hypotheses.push_back({p, {p.d_m, -2.0}});
     step_distances_.push_back(p.d_m);
   }
-  rec.confirm_zoom = ZoomedConfirmation()
-                         ? std::clamp(options_.confirm_zoom, camera_.zoom_min, camera_.zoom_max)
-                         : frame.zoom;
+  rec.confirm_zoom =
+      ZoomedConfirmation()
+          ? std::clamp(options_.confirm_zoom, cameras_.left.zoom_min, cameras_.left.zoom_max)
+          : frame.zoom;
   confirming_ = true;
   final_d_.reset();
 }
@@ -86,12 +88,13 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
                          [&](const SearchRecord::Hypothesis& h) { return h.peak.d_m == d0; });
   const double lo = std::max(options_.fast_line_start_m, d0 - options_.confirm_window_m);
   const double hi = std::min(options_.fast_line_end_m, d0 + options_.confirm_window_far_m);
-  const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
+  const CameraIntrinsics kl = cameras_.AtZoom(Eye::kLeft, frame.zoom);
+  const CameraIntrinsics kr = cameras_.AtZoom(Eye::kRight, frame.zoom);
   const std::vector<double> ds = LineDistances(lo, hi);
-  const auto ncc = ScoreGazeLine(cl, cr, kinematics_, frame.joints, k, k, rec.line, ds,
+  const auto ncc = ScoreGazeLine(cl, cr, kinematics_, frame.joints, kl, kr, rec.line, ds,
                                  PlainNcc(options_.confirm_zdf));
   const auto contrast =
-      ScoreGazeLine(cl, cr, kinematics_, frame.joints, k, k, rec.line, ds, options_.confirm_zdf);
+      ScoreGazeLine(cl, cr, kinematics_, frame.joints, kl, kr, rec.line, ds, options_.confirm_zdf);
   // Per candidate: how well the foveas correlate, plus how much better at zero disparity than
   // beside it (a smooth surface, the shirt, correlates at any disparity).
   struct Seen {

@@ -8,14 +8,22 @@ namespace ag {
 
 CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& calibration_path,
                              const EngineOptions& options, const LiveDevices& devices,
-                             const std::string& kinematics_path)
+                             const std::string& kinematics_path,
+                             const std::string& right_calibration_path)
     : kinematics_(kinematics_path.empty() ? HeadGeometry::Default()
                                           : ReadHeadGeometryYaml(kinematics_path)),
-      camera_(calibration_path.empty() ? DefaultZoomCamera()
-                                       : ReadZoomCameraYaml(calibration_path)),
+      cameras_(calibration_path.empty() ? DefaultZoomCamera()
+                                        : ReadZoomCameraYaml(calibration_path)),
       camera_path_(calibration_path),
+      right_camera_path_(right_calibration_path),
       kinematics_path_(kinematics_path),
       devices_(devices) {
+  if (!right_calibration_path.empty()) {
+    cameras_.right = ReadZoomCameraYaml(right_calibration_path);
+    // One frame size for both cameras (the source resizes both to it), one zoom range.
+    const std::string mismatch = cameras_.Mismatch();
+    THROW_CHECK_MSG(mismatch.empty(), right_calibration_path << ": " << mismatch);
+  }
   THROW_CHECK_MSG(devices.gaze_source == "vision" || devices.gaze_source == "none",
                   "gaze source must be 'vision' or 'none', got '" << devices.gaze_source << "'");
   if (devices.motors.driver == "dynamixel") {
@@ -25,24 +33,24 @@ CameraSession::CameraSession(const OpenCvStereoSpec& spec, const std::string& ca
   }
   ZoomDriver* zoom = nullptr;
   if (devices.zoom.driver == "visca") {
-    visca_ = std::make_unique<ViscaZoomHead>(devices.zoom, &clock_, camera_.zoom_min,
-                                             camera_.zoom_max, camera_.zoom_min);
+    visca_ = std::make_unique<ViscaZoomHead>(devices.zoom, &clock_, cameras_.left.zoom_min,
+                                             cameras_.left.zoom_max, cameras_.left.zoom_min);
     zoom = &visca_->Driver();
   }
   EngineOptions o = options;
   if (devices.gaze_source == "vision") {
     if (o.behaviour.face_zoom_eye_px <= 0 && zoom) o.behaviour.face_zoom_eye_px = 60.0;
-    gaze_ = std::make_unique<VisionGazeSource>(kinematics_, camera_, devices.vision);
+    gaze_ = std::make_unique<VisionGazeSource>(kinematics_, cameras_, devices.vision);
   } else {
     gaze_ = std::make_unique<NoGazeSource>();
   }
   exposure_latency_s_ = spec.exposure_latency_s;
   OpenCvStereoSpec s = spec;
-  s.output_width = camera_.width;
-  s.output_height = camera_.height;
+  s.output_width = cameras_.left.width;
+  s.output_height = cameras_.left.height;
   source_ = std::make_unique<OpenCvCameraSource>(s, &clock_, motors_, zoom, JointState(),
-                                                 camera_.zoom_min);
-  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), motors_, gaze_.get(),
+                                                 cameras_.left.zoom_min);
+  engine_ = std::make_unique<Engine>(kinematics_, cameras_, source_.get(), motors_, gaze_.get(),
                                      &clock_, o);
   if (dynamixel_) source_->SetJointsAt([this](double t) { return engine_->Encoders().At(t); });
   if (zoom) engine_->SetZoomDriver(zoom);
@@ -64,6 +72,8 @@ RunReport CameraSession::Report() const {
   report.gaze_source = gaze_->Name();
   report.mode = "live";
   report.engine_camera = camera_path_.empty() ? "default" : camera_path_;
+  report.engine_right_camera =
+      !right_camera_path_.empty() ? right_camera_path_ : report.engine_camera;
   report.engine_kinematics = kinematics_path_.empty() ? "default" : kinematics_path_;
   report.frames = engine_->Frames();
   report.sim_s = clock_.NowSeconds();

@@ -41,12 +41,14 @@ class CameraSession : public Session {
  public:
   // Throws CheckError naming the device or file that cannot be opened, or the calibration file;
   // std::runtime_error / LinkError naming the servo or camera port that does not answer.
-  // `calibration_path` empty: the default camera model. `kinematics_path` (a head kinematics
-  // file, docs/file_formats.md) empty: the default head geometry; the motors' configured limits
-  // (LiveDevices::dynamixel) narrow its joint limits and must lie within them.
+  // `calibration_path` empty: the default camera model; `right_calibration_path` the right
+  // camera's when it differs (empty: `calibration_path`'s serves both). `kinematics_path` (a
+  // head kinematics file, docs/file_formats.md) empty: the default head geometry; the motors'
+  // configured limits (LiveDevices::dynamixel) narrow its joint limits and must lie within them.
   CameraSession(const OpenCvStereoSpec& spec, const std::string& calibration_path,
                 const EngineOptions& options, const LiveDevices& devices = {},
-                const std::string& kinematics_path = "");
+                const std::string& kinematics_path = "",
+                const std::string& right_calibration_path = "");
   ~CameraSession() override;
 
   Engine& GetEngine() override { return *engine_; }
@@ -60,7 +62,7 @@ class CameraSession : public Session {
   double NowSeconds() const override { return clock_.NowSeconds(); }
   double FrameRateHz() const override { return source_->FrameRateHz(); }
   const HeadKinematics& Kinematics() const override { return kinematics_; }
-  const ZoomCameraModel& Camera() const override { return camera_; }
+  const StereoZoomCamera& Cameras() const override { return cameras_; }
   // The report so far: unscored (no ground truth), with the devices' status.
   RunReport Report() const;
   std::vector<DeviceState> Devices() const override;
@@ -68,8 +70,8 @@ class CameraSession : public Session {
 
  private:
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
-  std::string camera_path_, kinematics_path_;  // "" for the defaults
+  StereoZoomCamera cameras_;
+  std::string camera_path_, right_camera_path_, kinematics_path_;  // "" for the defaults
   RealTimeClock clock_;
   LiveDevices devices_;
   HeldMotorDriver held_;

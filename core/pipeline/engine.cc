@@ -101,18 +101,18 @@ class Engine::ControlWorker : public Worker {
   Engine* e_;
 };
 
-Engine::Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+Engine::Engine(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                CameraSource* source, MotorDriver* motors, GazeSource* gaze, Clock* clock,
                const EngineOptions& options)
     : kinematics_(kinematics),
-      camera_(camera),
+      cameras_(cameras),
       source_(source),
       gaze_(gaze),
       clock_(clock),
       options_(options),
       safe_(motors, kinematics, options.safety),
       controller_(&safe_, WithVelocityLimits(options.control, safe_)),
-      behaviour_(kinematics, camera, options.behaviour) {
+      behaviour_(kinematics, cameras, options.behaviour) {
   THROW_CHECK_MSG(options_.Check(), "invalid engine options");
   THROW_CHECK_MSG(source_ && gaze_ && clock_,
                   "the engine needs a camera source, a gaze source and a clock");

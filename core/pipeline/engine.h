@@ -46,7 +46,7 @@ struct EngineOptions {
 class Engine {
  public:
   // `motors` is wrapped in the safety layer; nothing reaches it that the layer has not checked.
-  Engine(const HeadKinematics& kinematics, const ZoomCameraModel& camera, CameraSource* source,
+  Engine(const HeadKinematics& kinematics, const StereoZoomCamera& cameras, CameraSource* source,
          MotorDriver* motors, GazeSource* gaze, Clock* clock, const EngineOptions& options);
   ~Engine();
 
@@ -62,7 +62,8 @@ class Engine {
 
   // The camera model and head kinematics the engine estimates with (what the session believes,
   // which with a calibration is not the simulator's truth). Fixed at construction; thread-safe.
-  const ZoomCameraModel& Camera() const { return camera_; }
+  const StereoZoomCamera& Cameras() const { return cameras_; }
+  const ZoomCameraModel& Camera() const { return cameras_.left; }
   const HeadKinematics& Kinematics() const { return kinematics_; }
 
   // Threaded real-time mode.
@@ -138,7 +139,7 @@ class Engine {
   void RecordingFailed(const std::string& why);  // with recorder_mutex_ held
 
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   CameraSource* source_;
   GazeSource* gaze_;
   Clock* clock_;

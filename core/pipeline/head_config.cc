@@ -205,8 +205,10 @@ HeadConfig ReadHead(const cv::FileNode& root, const Reader& r, const std::string
   }
   const cv::FileNode cal = root["calibration"];
   if (!cal.empty()) {
-    r.Map(cal, "calibration", {"camera", "kinematics"});
+    r.Map(cal, "calibration", {"camera", "right_camera", "kinematics"});
     h.camera_calibration = ResolvePath(base_dir, r.Text(cal["camera"], "calibration.camera", ""));
+    h.right_camera_calibration =
+        ResolvePath(base_dir, r.Text(cal["right_camera"], "calibration.right_camera", ""));
     h.kinematics_calibration =
         ResolvePath(base_dir, r.Text(cal["kinematics"], "calibration.kinematics", ""));
   }

@@ -32,6 +32,8 @@ struct HeadConfig {
   ZoomSpec zoom;                   // driver "simulated" or "visca"
   std::optional<HeadCameraConfig> left, right;
   std::string camera_calibration;      // camera model file (absolute, or "" for none)
+  // The right camera's model file (absolute), or "": camera_calibration serves both cameras.
+  std::string right_camera_calibration;
   std::string kinematics_calibration;  // head kinematics file (absolute, or "")
 };
 

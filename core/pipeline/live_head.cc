@@ -29,7 +29,8 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
   plan.inputs = {head_path};
   for (const auto* c : {&head.left, &head.right})
     if (*c) plan.inputs.push_back((*c)->device);
-  for (const std::string& p : {head.camera_calibration, head.kinematics_calibration})
+  for (const std::string& p :
+       {head.camera_calibration, head.right_camera_calibration, head.kinematics_calibration})
     if (!p.empty()) plan.inputs.push_back(p);
   if (!head.left || !head.right)
     throw std::invalid_argument(head_path +
@@ -97,7 +98,8 @@ LiveHeadPlan PlanLiveHead(const std::string& head_path, const std::string& gaze_
 std::unique_ptr<CameraSession> OpenLiveHead(const LiveHeadPlan& plan,
                                             const EngineOptions& options) {
   return std::make_unique<CameraSession>(plan.cameras, plan.head.camera_calibration, options,
-                                         plan.devices, plan.head.kinematics_calibration);
+                                         plan.devices, plan.head.kinematics_calibration,
+                                         plan.head.right_camera_calibration);
 }
 
 }  // namespace ag

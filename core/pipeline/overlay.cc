@@ -60,13 +60,13 @@ ImageOverlay OverlayFor(Eye eye, const Snapshot& s, const HeadKinematics& kin,
 }  // namespace
 
 StereoOverlay ComputeOverlay(const Snapshot& snapshot, const HeadKinematics& kinematics,
-                             const ZoomCameraModel& camera, const ZdfOptions& zdf,
+                             const StereoZoomCamera& cameras, const ZdfOptions& zdf,
                              double line_start_m, double line_end_m) {
-  const double zoom = std::clamp(snapshot.zoom, camera.zoom_min, camera.zoom_max);
-  const CameraIntrinsics k = camera.AtZoom(zoom);
   StereoOverlay out;
-  out.left = OverlayFor(Eye::kLeft, snapshot, kinematics, k, zdf, line_start_m, line_end_m);
-  out.right = OverlayFor(Eye::kRight, snapshot, kinematics, k, zdf, line_start_m, line_end_m);
+  out.left = OverlayFor(Eye::kLeft, snapshot, kinematics, cameras.AtZoom(Eye::kLeft, snapshot.zoom),
+                        zdf, line_start_m, line_end_m);
+  out.right = OverlayFor(Eye::kRight, snapshot, kinematics,
+                         cameras.AtZoom(Eye::kRight, snapshot.zoom), zdf, line_start_m, line_end_m);
   if (!snapshot.ncc_curve.empty()) {
     out.score_min = out.score_max = snapshot.ncc_curve.front().second;
     for (const auto& [d, score] : snapshot.ncc_curve) {

@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/snapshot.h"
 
 namespace ag {
@@ -47,7 +47,7 @@ struct StereoOverlay {
 
 // `line_start_m`/`line_end_m`: how much of the gaze line to draw.
 StereoOverlay ComputeOverlay(const Snapshot& snapshot, const HeadKinematics& kinematics,
-                             const ZoomCameraModel& camera, const ZdfOptions& zdf,
+                             const StereoZoomCamera& cameras, const ZdfOptions& zdf,
                              double line_start_m = 0.0, double line_end_m = 1.0);
 
 }  // namespace ag

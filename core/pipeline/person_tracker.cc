@@ -17,15 +17,16 @@ bool PersonTrackerOptions::Check() const {
          coast_s > 0 && flow_radius_px > 0 && flow_sigma_floor_px > 0;
 }
 
-PersonTracker::PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+PersonTracker::PersonTracker(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                              const SkinChart& chart, const PersonTrackerOptions& options)
-    : kinematics_(kinematics), camera_(camera), options_(options), kalman_(options.kalman) {
+    : kinematics_(kinematics), cameras_(cameras), options_(options), kalman_(options.kalman) {
   THROW_CHECK_MSG(options_.Check(), "invalid person tracker options");
   AttentionOptions right = options_.attention;
   right.filter.seed += 1;  // independent noise in the two filters
-  left_ =
-      std::make_unique<AttentionTracker>(camera.width, camera.height, chart, options_.attention);
-  right_ = std::make_unique<AttentionTracker>(camera.width, camera.height, chart, right);
+  left_ = std::make_unique<AttentionTracker>(cameras.left.width, cameras.left.height, chart,
+                                             options_.attention);
+  right_ =
+      std::make_unique<AttentionTracker>(cameras.right.width, cameras.right.height, chart, right);
 }
 
 PersonTracker::~PersonTracker() = default;
@@ -56,13 +57,14 @@ std::optional<Eigen::Vector2d> PersonTracker::Projection(const StereoFrame& fram
 // still camera would see: for the person at (X, Y, Z) in the camera frame, du/dt = fx (Z Vx - X Vz)
 // / Z^2 and dv/dt = fy (Z Vy - Y Vz) / Z^2, linear in the velocity relative to the camera (its
 // centre moves as the head turns). Measured at the Kalman position, after the position update.
-void PersonTracker::UpdateVelocityFromFlow(const StereoFrame& frame, const CameraIntrinsics& k) {
+void PersonTracker::UpdateVelocityFromFlow(const StereoFrame& frame, const Intrinsics& intrinsics) {
   if (!options_.flow_velocity || !previous_ || !kalman_.Initialised()) return;
   const double dt = frame.t_s - previous_->t_s;
   if (!(dt > 0)) return;
-  const double scale = k.width / 320.0;
   for (int e = 0; e < 2; ++e) {
     const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
+    const CameraIntrinsics& k = intrinsics[e];
+    const double scale = k.width / 320.0;
     const AttentionEstimate& estimate = e == 0 ? track_.left : track_.right;
     const AttentionTracker& tracker = e == 0 ? *left_ : *right_;
     const auto flow = tracker.FlowAt(estimate.centroid_px, options_.flow_radius_px * scale);
@@ -87,8 +89,8 @@ void PersonTracker::UpdateVelocityFromFlow(const StereoFrame& frame, const Camer
 }
 
 void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
-  const double zoom = std::clamp(frame.zoom, camera_.zoom_min, camera_.zoom_max);
-  const CameraIntrinsics k = camera_.AtZoom(zoom);
+  const Intrinsics k = {cameras_.AtZoom(Eye::kLeft, frame.zoom),
+                        cameras_.AtZoom(Eye::kRight, frame.zoom)};
   std::optional<CameraMotion> motion[2];
   if (previous_ && frame.t_s > previous_->t_s) {
     const double dt = frame.t_s - previous_->t_s;
@@ -99,7 +101,7 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
         JointState::FromVector(0.5 * (frame.joints.AsVector() + previous_->joints.AsVector()));
     for (int e = 0; e < 2; ++e) {
       CameraMotion m;
-      m.intrinsics = k;
+      m.intrinsics = k[e];
       m.omega_camera = CameraAngularVelocity(mid, rates, e == 0 ? Eye::kLeft : Eye::kRight);
       m.dt_s = dt;
       motion[e] = m;
@@ -109,8 +111,8 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
   if (tracking && kalman_.Initialised()) {
     const Eigen::Vector3d expected =
         kalman_.PredictedPosition(std::max(0.0, frame.t_s - last_kalman_t_s_));
-    focus[0] = Projection(frame, k, Eye::kLeft, expected);
-    focus[1] = Projection(frame, k, Eye::kRight, expected);
+    focus[0] = Projection(frame, k[0], Eye::kLeft, expected);
+    focus[1] = Projection(frame, k[1], Eye::kRight, expected);
   }
   // Nothing tracked and the head still since the last frame: the still skin is background.
   const bool still =
@@ -145,8 +147,8 @@ void PersonTracker::Observe(const StereoFrame& frame, bool tracking) {
 }
 
 std::optional<Eigen::Vector3d> PersonTracker::Triangulate(const StereoFrame& frame,
-                                                          const CameraIntrinsics& k) const {
-  const auto p = TriangulateStereo(kinematics_, frame.joints, k, k, track_.left.centroid_px,
+                                                          const Intrinsics& k) const {
+  const auto p = TriangulateStereo(kinematics_, frame.joints, k[0], k[1], track_.left.centroid_px,
                                    track_.right.centroid_px);
   if (!p || p->max_ray_distance_m > options_.max_ray_gap_m) return std::nullopt;
   const Eigen::Vector3d head = kinematics_.WorldFromTilt(frame.joints).translation();
@@ -156,7 +158,7 @@ std::optional<Eigen::Vector3d> PersonTracker::Triangulate(const StereoFrame& fra
 }
 
 // The 3-D measurement, the Kalman filter and, before a fix, the bearing.
-void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k) {
+void PersonTracker::Estimate(const StereoFrame& frame, const Intrinsics& k) {
   // Weak evidence (a still person: skin only) counts once the filter is confirmed on someone; a
   // first fix needs a person in both cameras.
   const double needed = kalman_.Initialised() && updates_ >= options_.confirm_updates
@@ -204,7 +206,7 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
     // the filter runs in the world frame, where the head is at most a pan and tilt away: the
     // across-axis deviation applies to x and the depth deviation to z, as for a head facing +z.
     const Eigen::Vector3d sigma =
-        FieldOfViewMeasurementSigmas(depth, k.width, k.height, k.fx, k.fy, baseline);
+        FieldOfViewMeasurementSigmas(depth, k[0].width, k[0].height, k[0].fx, k[0].fy, baseline);
     kalman_.Update(*track_.raw_m, sigma);
     ++updates_;
     UpdateVelocityFromFlow(frame, k);
@@ -219,7 +221,8 @@ void PersonTracker::Estimate(const StereoFrame& frame, const CameraIntrinsics& k
     const bool left =
         track_.left.present && (!track_.right.present || track_.left.p_o >= track_.right.p_o);
     const Eye eye = left ? Eye::kLeft : Eye::kRight;
-    const auto ray = k.Unproject(left ? track_.left.centroid_px : track_.right.centroid_px);
+    const auto ray =
+        k[left ? 0 : 1].Unproject(left ? track_.left.centroid_px : track_.right.centroid_px);
     if (ray) {
       const Eigen::Isometry3d world_from_camera = kinematics_.WorldFromCamera(frame.joints, eye);
       track_.bearing_m = world_from_camera * (*ray * options_.assumed_depth_m);

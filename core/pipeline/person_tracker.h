@@ -10,13 +10,14 @@
 // Driven by the behaviour, one frame at a time; not thread-safe.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 
 #include "core/control/head_controller.h"
 #include "core/estimation/kalman.h"
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/sensors/camera_source.h"
 #include "core/vision/attention_tracker.h"
 
@@ -77,7 +78,7 @@ struct PersonTrack {
 
 class PersonTracker {
  public:
-  PersonTracker(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+  PersonTracker(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                 const SkinChart& chart, const PersonTrackerOptions& options);
   ~PersonTracker();
 
@@ -105,14 +106,16 @@ class PersonTracker {
 
  private:
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   PersonTrackerOptions options_;
   std::unique_ptr<AttentionTracker> left_, right_;
+  // Each camera's intrinsics at a frame's zoom, by eye.
+  using Intrinsics = std::array<CameraIntrinsics, 2>;
   std::optional<Eigen::Vector2d> Projection(const StereoFrame& frame, const CameraIntrinsics& k,
                                             Eye eye, const Eigen::Vector3d& world) const;
   ConstantVelocityKalman3 kalman_;
-  void Estimate(const StereoFrame& frame, const CameraIntrinsics& k);
-  void UpdateVelocityFromFlow(const StereoFrame& frame, const CameraIntrinsics& k);
+  void Estimate(const StereoFrame& frame, const Intrinsics& k);
+  void UpdateVelocityFromFlow(const StereoFrame& frame, const Intrinsics& k);
   std::optional<StereoFrame> previous_;  // joints and time only (images dropped)
   double last_kalman_t_s_ = 0.0;
   double last_measurement_t_s_ = -1e9;
@@ -122,8 +125,7 @@ class PersonTracker {
   bool weakly_seen_ = false;
   // The 3-D point the two centroids triangulate to, when they meet within max_ray_gap_m at a
   // plausible depth.
-  std::optional<Eigen::Vector3d> Triangulate(const StereoFrame& frame,
-                                             const CameraIntrinsics& k) const;
+  std::optional<Eigen::Vector3d> Triangulate(const StereoFrame& frame, const Intrinsics& k) const;
   PersonTrack track_;
 };
 

@@ -14,7 +14,7 @@ namespace ag {
 
 ReplaySession::ReplaySession(const std::string& dir, const std::string& face_photo_path,
                              const EngineOptions& options, const EngineCalibration& calibration)
-    : dir_(dir), options_(options), camera_(DefaultZoomCamera()) {
+    : dir_(dir), options_(options), cameras_(DefaultZoomCamera()) {
   const std::optional<RecordingManifest> manifest = ReadRecordingManifest(dir);
   const std::string scenario_path = dir + "/scenario.json";
   if (std::filesystem::exists(scenario_path)) {
@@ -33,15 +33,23 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
     if (manifest->seed) scenario.seed = *manifest->seed;
     world_ = std::make_unique<sim::World>(scenario, face_photo_path);
     kinematics_ = sim::ScenarioKinematics(world_->GetScenario());
-    camera_ = sim::ScenarioCamera(world_->GetScenario());
-    camera_name_ = kinematics_name_ = "scenario";
+    cameras_ = sim::ScenarioCameras(world_->GetScenario());
+    camera_name_ = right_camera_name_ = kinematics_name_ = "scenario";
   } else {
     AG_LOG(WARNING) << dir << ": no scenario.json: the replay is not scored (no ground truth)";
-    // A live session's recording carries the camera model it ran on.
+    // A live session's recording carries the camera models it ran on (camera_right.yml when
+    // the right camera's differs from camera.yml).
     const std::string camera_path = dir + "/camera.yml";
     if (std::filesystem::exists(camera_path)) {
-      camera_ = ReadZoomCameraYaml(camera_path);
-      camera_name_ = camera_path;
+      cameras_ = ReadZoomCameraYaml(camera_path);
+      camera_name_ = right_camera_name_ = camera_path;
+    }
+    const std::string right_path = dir + "/camera_right.yml";
+    if (std::filesystem::exists(right_path)) {
+      cameras_.right = ReadZoomCameraYaml(right_path);
+      right_camera_name_ = right_path;
+      const std::string mismatch = cameras_.Mismatch();
+      THROW_CHECK_MSG(mismatch.empty(), right_path << ": " << mismatch);
     }
     // ... and the head kinematics (recordings made before it was kept: the default head).
     const std::string kinematics_path = dir + "/kinematics.yml";
@@ -52,23 +60,26 @@ ReplaySession::ReplaySession(const std::string& dir, const std::string& face_pho
   }
   UseShippedSkinChart(&options_.behaviour, face_photo_path);  // attention as the run had it
   if (manifest) {
-    THROW_CHECK_MSG(
-        manifest->image_width == camera_.width && manifest->image_height == camera_.height,
-        dir << ": recorded at " << manifest->image_width << "x" << manifest->image_height
-            << ", but the camera model is " << camera_.width << "x" << camera_.height);
+    THROW_CHECK_MSG(manifest->image_width == cameras_.left.width &&
+                        manifest->image_height == cameras_.left.height,
+                    dir << ": recorded at " << manifest->image_width << "x"
+                        << manifest->image_height << ", but the camera model is "
+                        << cameras_.left.width << "x" << cameras_.left.height);
   }
   // The recording's frames are of its own camera's size; the engine's camera must match it. The
   // scoring needs no camera or head (Summarise works on the world and the engine's searches).
-  camera_ = calibration.CameraFor(camera_);
+  cameras_ = calibration.CamerasFor(cameras_);
   kinematics_ = calibration.KinematicsFor(kinematics_);
+  right_camera_name_ = calibration.RightCameraName(right_camera_name_);
   camera_name_ = calibration.CameraName(camera_name_);
   kinematics_name_ = calibration.KinematicsName(kinematics_name_);
-  source_ = std::make_unique<RecordingSource>(dir, cv::Size(camera_.width, camera_.height));
+  source_ =
+      std::make_unique<RecordingSource>(dir, cv::Size(cameras_.left.width, cameras_.left.height));
   gaze_ = std::make_unique<RecordedGazeSource>(ReadRecordedGaze(dir));
   // A recording started during a run (the GUI's Record) begins late: the replay starts there.
   clock_.AdvanceTo(source_->StartTimeS());
   duration_s_ = source_->EndTimeS();  // frames at their recorded times (a live session's irregular)
-  engine_ = std::make_unique<Engine>(kinematics_, camera_, source_.get(), &motors_, gaze_.get(),
+  engine_ = std::make_unique<Engine>(kinematics_, cameras_, source_.get(), &motors_, gaze_.get(),
                                      &clock_, options_);
 }
 
@@ -94,6 +105,7 @@ RunReport ReplaySession::Report() const {
   report.gaze_source = gaze_->Name();
   report.mode = "replay";
   report.engine_camera = camera_name_;
+  report.engine_right_camera = right_camera_name_;
   report.engine_kinematics = kinematics_name_;
   report.cameras = "recording " + dir_;
   report.frames = engine_->Frames();

@@ -42,7 +42,7 @@ class ReplaySession : public Session {
   double FrameRateHz() const override { return source_->FrameRateHz(); }
   std::optional<double> NextFrameTime() const override { return source_->NextFrameTime(); }
   const HeadKinematics& Kinematics() const override { return kinematics_; }
-  const ZoomCameraModel& Camera() const override { return camera_; }
+  const StereoZoomCamera& Cameras() const override { return cameras_; }
   const sim::World* GroundTruth() const override { return world_.get(); }
 
  private:
@@ -50,8 +50,9 @@ class ReplaySession : public Session {
   EngineOptions options_;
   std::unique_ptr<sim::World> world_;
   HeadKinematics kinematics_;  // the engine's: the calibration's, else the recording's own
-  ZoomCameraModel camera_;
-  std::string camera_name_ = "default", kinematics_name_ = "default";  // for the report
+  StereoZoomCamera cameras_;
+  std::string camera_name_ = "default", right_camera_name_ = "default",
+              kinematics_name_ = "default";  // for the report
   double duration_s_ = 0.0;
   VirtualClock clock_;
   std::unique_ptr<RecordingSource> source_;

@@ -74,6 +74,7 @@ std::string ReportToJson(const RunReport& r) {
   j["cameras"] = r.cameras;
   j["camera_status"] = r.camera_status;
   j["engine_camera"] = r.engine_camera;
+  j["engine_right_camera"] = r.engine_right_camera;
   j["engine_kinematics"] = r.engine_kinematics;
   j["mode"] = r.mode;
   j["frames"] = r.frames;

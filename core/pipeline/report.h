@@ -38,6 +38,7 @@ struct RunReport {
   // simulator's truth), "default" (a live session or a recording without one), "given" (set in
   // code).
   std::string engine_camera = "scenario";
+  std::string engine_right_camera = "scenario";  // the right camera's (engine_camera's when alike)
   std::string engine_kinematics = "scenario";
   std::uint64_t frames = 0;
   double wall_s = 0.0, sim_s = 0.0;

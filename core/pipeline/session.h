@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/engine.h"
 
 namespace ag {
@@ -56,10 +56,12 @@ class Session {
   // Stepped sessions whose frames come at their own times (a recording of a live session): when
   // the next frame comes, or the run's end after the last; nullopt: every 1 / FrameRateHz().
   virtual std::optional<double> NextFrameTime() const { return std::nullopt; }
-  // The head kinematics and camera model the engine works with (a calibration's when one is
+  // The head kinematics and camera models the engine works with (a calibration's when one is
   // given; a simulated session's truth may differ: SimSession::TrueKinematics()).
   virtual const HeadKinematics& Kinematics() const = 0;
-  virtual const ZoomCameraModel& Camera() const = 0;
+  virtual const StereoZoomCamera& Cameras() const = 0;
+  // The left camera's model (both cameras' when they are alike).
+  const ZoomCameraModel& Camera() const { return Cameras().left; }
   // The joints the head homes to (the run's initial pose).
   virtual JointState HomeJoints() const { return JointState(); }
   // The motors, the zoom and the cameras with their status now. Thread-safe (the drivers' status

@@ -14,18 +14,18 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     : world_(std::move(scenario), face_photo_path),
       options_(options),
       kinematics_(sim::ScenarioKinematics(world_.GetScenario())),
-      camera_(sim::ScenarioCamera(world_.GetScenario())),
+      cameras_(sim::ScenarioCameras(world_.GetScenario())),
       engine_kinematics_(options.calibration.KinematicsFor(kinematics_)),
-      engine_camera_(options.calibration.CameraFor(camera_)) {
-  // Who gets the truth (kinematics_, camera_) and who the engine's belief (engine_kinematics_,
-  // engine_camera_, which differ only with a calibration):
+      engine_cameras_(options.calibration.CamerasFor(cameras_)) {
+  // Who gets the truth (kinematics_, cameras_) and who the engine's belief (engine_kinematics_,
+  // engine_cameras_, which differ only with a calibration):
   //  - truth: the initial joints (where the scenario puts the head), the simulated motors and the
   //    Dynamixel head (the physical joints and their limits), the zoom drivers (the lens's
   //    range), the camera source (the simulator renders what the real head would see), the
   //    attention and face scoring (ground truth), the simulated gaze sensor (it measures the
   //    person, not the head).
   //  - belief: the Engine (its behaviour, IK, triangulation, searches and safety limits), the
-  //    vision gaze source (face tracker and eye gaze), and Kinematics() / Camera() (the GUI's
+  //    vision gaze source (face tracker and eye gaze), and Kinematics() / Cameras() (the GUI's
   //    drawing of estimates).
   UseShippedSkinChart(&options_.engine.behaviour, face_photo_path);
   if (options_.realtime) {
@@ -55,16 +55,17 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
     THROW_CHECK_MSG(options_.realtime,
                     "a VISCA zoom (its driver answers on wall-clock time) "
                     "needs a real-time session");
-    visca_ =
-        std::make_unique<ViscaZoomHead>(options_.zoom, clock_.get(), camera_.zoom_min,
-                                        camera_.zoom_max, world_.GetScenario().head.initial_zoom);
+    visca_ = std::make_unique<ViscaZoomHead>(options_.zoom, clock_.get(), cameras_.left.zoom_min,
+                                             cameras_.left.zoom_max,
+                                             world_.GetScenario().head.initial_zoom);
     zoom_ = &visca_->Driver();
   } else {
-    simulated_zoom_ = std::make_unique<SimulatedZoomDriver>(
-        camera_.zoom_min, camera_.zoom_max, clock_.get(), world_.GetScenario().head.initial_zoom);
+    simulated_zoom_ =
+        std::make_unique<SimulatedZoomDriver>(cameras_.left.zoom_min, cameras_.left.zoom_max,
+                                              clock_.get(), world_.GetScenario().head.initial_zoom);
     zoom_ = simulated_zoom_.get();
   }
-  source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, camera_, motors_, zoom_,
+  source_ = std::make_unique<sim::SimCameraSource>(world_, kinematics_, cameras_, motors_, zoom_,
                                                    clock_.get());
   THROW_CHECK_MSG(
       options_.gaze_source == "simulated" || options_.gaze_source == "vision",
@@ -74,7 +75,7 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
       options_.engine.behaviour.face_zoom_eye_px = 60.0;
     faces_ = std::make_unique<FaceAccumulator>(world_);
     auto vision =
-        std::make_unique<VisionGazeSource>(engine_kinematics_, engine_camera_, options_.vision);
+        std::make_unique<VisionGazeSource>(engine_kinematics_, engine_cameras_, options_.vision);
     vision->SetObserver([this](const FaceObservation& o) {
       std::lock_guard<std::mutex> lock(attention_mutex_);
       faces_->Add(o);
@@ -83,8 +84,8 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
   } else {
     gaze_ = std::make_unique<SimulatedGazeSource>(world_);
   }
-  attention_ = std::make_unique<AttentionAccumulator>(world_, kinematics_, camera_);
-  engine_ = std::make_unique<Engine>(engine_kinematics_, engine_camera_, source_.get(), motors_,
+  attention_ = std::make_unique<AttentionAccumulator>(world_, kinematics_, cameras_);
+  engine_ = std::make_unique<Engine>(engine_kinematics_, engine_cameras_, source_.get(), motors_,
                                      gaze_.get(), clock_.get(), options_.engine);
   engine_->SetZoomDriver(zoom_);
   engine_->SetSnapshotObserver([this](const Snapshot& s) {
@@ -158,6 +159,7 @@ RunReport SimSession::Report() const {
   report.gaze_source = gaze_->Name();
   report.mode = options_.realtime ? "realtime" : "stepped";
   report.engine_camera = options_.calibration.CameraName("scenario");
+  report.engine_right_camera = options_.calibration.RightCameraName("scenario");
   report.engine_kinematics = options_.calibration.KinematicsName("scenario");
   report.frames = engine_->Frames();
   report.events = engine_->Events();

@@ -68,10 +68,11 @@ class SimSession : public Session {
   // What the engine works with (the GUI draws the engine's estimates with these): the
   // calibration's camera and head when SimRunOptions::calibration gives them, else the truth.
   const HeadKinematics& Kinematics() const override { return engine_kinematics_; }
-  const ZoomCameraModel& Camera() const override { return engine_camera_; }
+  const StereoZoomCamera& Cameras() const override { return engine_cameras_; }
   // The scenario's true head and camera: what the simulator renders with and the scoring uses.
   const HeadKinematics& TrueKinematics() const { return kinematics_; }
-  const ZoomCameraModel& TrueCamera() const { return camera_; }
+  const ZoomCameraModel& TrueCamera() const { return cameras_.left; }
+  const StereoZoomCamera& TrueCameras() const { return cameras_; }
   JointState HomeJoints() const override { return initial_; }
   const sim::World* GroundTruth() const override { return &world_; }
 
@@ -88,9 +89,9 @@ class SimSession : public Session {
   sim::World world_;
   SimRunOptions options_;
   HeadKinematics kinematics_;  // the truth
-  ZoomCameraModel camera_;     // the truth
+  StereoZoomCamera cameras_;   // the truth
   HeadKinematics engine_kinematics_;
-  ZoomCameraModel engine_camera_;
+  StereoZoomCamera engine_cameras_;
   JointState initial_;
   double wall_s_ = 0.0;
   std::unique_ptr<Clock> clock_;

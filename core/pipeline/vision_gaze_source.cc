@@ -36,9 +36,10 @@ bool VisionGazeOptions::Check() const {
          confirm_frames >= 1 && redetect_after_s >= 0;
 }
 
-VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics,
+                                   const StereoZoomCamera& cameras,
                                    const VisionGazeOptions& options)
-    : kinematics_(kinematics), camera_(camera), options_(options), smoother_(options.smoothing) {
+    : kinematics_(kinematics), cameras_(cameras), options_(options), smoother_(options.smoothing) {
   THROW_CHECK_MSG(options_.Check(), "vision gaze: options out of range");
 }
 
@@ -149,9 +150,10 @@ bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
 void VisionGazeSource::OnFrame(const StereoFrame& frame) {
   FaceObservation obs;
   obs.t_s = frame.t_s;
-  const CameraIntrinsics k = camera_.AtZoom(frame.zoom);
-  const StereoCameras cameras = StereoCameras::FromHead(kinematics_, frame.joints, k, k);
-  const double width_scale = 320.0 / k.width;
+  const StereoCameras cameras =
+      StereoCameras::FromHead(kinematics_, frame.joints, cameras_.AtZoom(Eye::kLeft, frame.zoom),
+                              cameras_.AtZoom(Eye::kRight, frame.zoom));
+  const double width_scale = 320.0 / cameras.left.width;
   // Grey once: acquisition, tracking and the gaze all work on grey images.
   const cv::Mat left = ToGrey(frame.left), right = ToGrey(frame.right);
   still_zoom_frames_ =

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "core/estimation/gaze_smoother.h"
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/pipeline/gaze_source.h"
 #include "core/vision/eye_gaze.h"
 #include "core/vision/face_tracker.h"
@@ -83,7 +83,7 @@ struct FaceObservation {
 
 class VisionGazeSource : public GazeSource {
  public:
-  VisionGazeSource(const HeadKinematics& kinematics, const ZoomCameraModel& camera,
+  VisionGazeSource(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,
                    const VisionGazeOptions& options = {});
   ~VisionGazeSource() override;
 
@@ -119,7 +119,7 @@ class VisionGazeSource : public GazeSource {
                FaceObservation* obs);
 
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   VisionGazeOptions options_;
   std::unique_ptr<FaceLandmarkDetector> detector_;  // loaded on first use (about a second)
   std::optional<FaceTracker> tracker_;

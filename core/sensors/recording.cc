@@ -137,7 +137,9 @@ RecordingWriter::RecordingWriter(const std::string& dir, bool overwrite) : dir_(
     const bool own_camera = fs::exists(dir_ + "/recording.json", ec);
     for (const auto& e : fs::directory_iterator(dir_, ec)) {
       const std::string name = e.path().filename().string();
-      if (IsRecordingFile(name) || (own_camera && (name == "camera.yml" || name == "kinematics.yml")))
+      if (IsRecordingFile(name) ||
+          (own_camera &&
+           (name == "camera.yml" || name == "camera_right.yml" || name == "kinematics.yml")))
         fs::remove(e.path(), ec);
     }
   }
@@ -167,7 +169,7 @@ void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image
   // A camera.yml still here was not an old recording's (that was removed): a calibration, say.
   // The same for kinematics.yml (WriteHeadKinematics comes after): refused before anything is
   // written, so that the folder never becomes a recording holding someone's file.
-  for (const char* f : {"/camera.yml", "/kinematics.yml"})
+  for (const char* f : {"/camera.yml", "/camera_right.yml", "/kinematics.yml"})
     THROW_CHECK_MSG(!std::filesystem::exists(dir_ + f),
                     dir_ << f << " is not a recording's (a calibration?); record into another "
                                  "folder");
@@ -176,6 +178,13 @@ void RecordingWriter::WriteCameraModel(const std::string& camera_yaml, int image
   m.image_width = image_width;
   m.image_height = image_height;
   WriteManifest(m);
+}
+
+void RecordingWriter::WriteRightCameraModel(const std::string& camera_yaml) {
+  THROW_CHECK_MSG(!std::filesystem::exists(dir_ + "/camera_right.yml"),
+                  dir_ << "/camera_right.yml is not a recording's (a calibration?); record into "
+                          "another folder");
+  ReplaceTextFile(dir_ + "/camera_right.yml", camera_yaml, "camera model");
 }
 
 void RecordingWriter::WriteHeadKinematics(const std::string& kinematics_yaml) {

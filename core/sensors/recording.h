@@ -60,6 +60,9 @@ class RecordingWriter {
   // A live session's camera model (camera.yml, the calibration it ran on: a replay without a
   // scenario uses it) and the manifest with the image size.
   void WriteCameraModel(const std::string& camera_yaml, int image_width, int image_height);
+  // The right camera's model (camera_right.yml) when it differs from camera.yml's; after
+  // WriteCameraModel. Refuses a camera_right.yml that is not a recording's.
+  void WriteRightCameraModel(const std::string& camera_yaml);
   // A live session's head kinematics (kinematics.yml, the geometry it ran on: a replay without a
   // scenario uses it). Refuses a kinematics.yml that is not a recording's.
   void WriteHeadKinematics(const std::string& kinematics_yaml);

@@ -407,6 +407,12 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
       s.camera.emplace();
       ParseCamera(c, s, &*s.camera);
     });
+    r.Object("right_camera", [&](Reader& c) {
+      s.right_camera.emplace();
+      ParseCamera(c, s, &*s.right_camera);
+      c.Fail(std::abs(s.right_camera->zoom_max - (s.camera ? s.camera->zoom_max : 9.5)) > 1e-9,
+             "zoom_max", "must be the left camera's (both lenses take the same zoom command)");
+    });
     r.Object("calibration_board", [&](Reader& b) {
       s.calibration_board.emplace();
       ParseBoard(b, &*s.calibration_board);

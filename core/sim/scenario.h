@@ -151,6 +151,9 @@ struct Scenario {
   WallSpec wall;
   NoiseSpec noise;
   std::optional<CameraSpec> camera;  // absent: the default camera
+  // The right camera, when it is not the same as `camera` (the left one's): a real pair's
+  // cameras differ by a few pixels of zoom centre and tenths of a percent of focal length.
+  std::optional<CameraSpec> right_camera;
   std::optional<CalibrationBoardSpec> calibration_board;
 
   const ObjectSpec* FindObject(const std::string& id) const;

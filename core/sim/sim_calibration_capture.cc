@@ -12,8 +12,8 @@ namespace ag::sim {
 
 SimCalibrationCapture::SimCalibrationCapture(const World& world, const JointState& joints)
     : world_(world),
-      camera_(ScenarioCamera(world.GetScenario())),
-      rig_(world, ScenarioKinematics(world.GetScenario()), camera_),
+      cameras_(ScenarioCameras(world.GetScenario())),
+      rig_(world, ScenarioKinematics(world.GetScenario()), cameras_),
       joints_(joints),
       first_joints_(joints) {
   THROW_CHECK_MSG(world.Board() != nullptr,
@@ -30,7 +30,7 @@ void SimCalibrationCapture::GoToStation(int station) {
 }
 
 void SimCalibrationCapture::SetZoom(double zoom) {
-  zoom_ = std::clamp(zoom, camera_.zoom_min, camera_.zoom_max);
+  zoom_ = std::clamp(zoom, cameras_.left.zoom_min, cameras_.left.zoom_max);
 }
 
 std::array<cv::Mat, 2> SimCalibrationCapture::Grab() {

@@ -27,14 +27,15 @@ class SimCalibrationCapture : public calib::CalibrationCapture {
   // The joints fixating the station's board centre.
   std::optional<JointState> HomeJoints(int station) const override;
 
-  const ZoomCameraModel& TrueCamera() const { return camera_; }
+  const ZoomCameraModel& TrueCamera() const { return cameras_.left; }
+  const StereoZoomCamera& TrueCameras() const { return cameras_; }
   // Distance between the two optical centres at the capture's first joint state, m.
   double TrueBaselineM() const;
   const HeadGeometry& TrueGeometry() const { return rig_.Kinematics().Geometry(); }
 
  private:
   const World& world_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   StereoRig rig_;
   JointState joints_, first_joints_;
   double t_s_ = 0.0, zoom_ = 1.0;

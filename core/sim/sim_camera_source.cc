@@ -5,9 +5,9 @@
 namespace ag::sim {
 
 SimCameraSource::SimCameraSource(const World& world, const HeadKinematics& kinematics,
-                                 const ZoomCameraModel& camera, MotorDriver* motors,
+                                 const StereoZoomCamera& cameras, MotorDriver* motors,
                                  ZoomDriver* zoom, Clock* clock)
-    : world_(world), rig_(world, kinematics, camera), motors_(motors), zoom_(zoom), clock_(clock) {
+    : world_(world), rig_(world, kinematics, cameras), motors_(motors), zoom_(zoom), clock_(clock) {
   THROW_CHECK_MSG(motors_ && zoom_ && clock_,
                   "the simulated camera needs motors, zoom and a clock");
 }

@@ -16,7 +16,7 @@ namespace ag::sim {
 class SimCameraSource : public CameraSource {
  public:
   SimCameraSource(const World& world, const HeadKinematics& kinematics,
-                  const ZoomCameraModel& camera, MotorDriver* motors, ZoomDriver* zoom,
+                  const StereoZoomCamera& cameras, MotorDriver* motors, ZoomDriver* zoom,
                   Clock* clock);
 
   std::optional<StereoFrame> Grab() override;

@@ -9,17 +9,17 @@
 namespace ag::sim {
 
 StereoRig::StereoRig(const World& world, const HeadKinematics& kinematics,
-                     const ZoomCameraModel& camera)
-    : world_(world), kinematics_(kinematics), camera_(camera) {}
+                     const StereoZoomCamera& cameras)
+    : world_(world), kinematics_(kinematics), cameras_(cameras) {}
 
 StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::uint64_t frame) {
   const NoiseSpec& noise = world_.GetScenario().noise;
-  const CameraIntrinsics k = camera_.AtZoom(zoom);
   const int samples = noise.motion_blur && noise.exposure_s > 0 ? 4 : 1;
   StereoImages out;
   if (samples == 1) world_.Scene(world_.StateAt(t), &scene_);  // one scene for both cameras
   for (int e = 0; e < 2; ++e) {
     const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
+    const CameraIntrinsics k = cameras_.AtZoom(eye, zoom);
     RenderOptions options;
     options.noise_sigma = 0.0;
     cv::Mat acc;
@@ -62,6 +62,12 @@ HeadKinematics ScenarioKinematics(const Scenario& s) {
 ZoomCameraModel ScenarioCamera(const Scenario& s) {
   if (s.camera) return CameraModelOf(*s.camera, s.width, s.height);
   return DefaultZoomCamera().Scaled(s.width / 320.0);
+}
+
+StereoZoomCamera ScenarioCameras(const Scenario& s) {
+  const ZoomCameraModel left = ScenarioCamera(s);
+  if (!s.right_camera) return StereoZoomCamera(left);
+  return StereoZoomCamera(left, CameraModelOf(*s.right_camera, s.width, s.height));
 }
 
 JointState InitialJoints(const World& world, const HeadKinematics& kin) {

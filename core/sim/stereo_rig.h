@@ -8,8 +8,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/geometry/camera_model.h"
 #include "core/geometry/head_kinematics.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/sim/renderer.h"
 #include "core/sim/world.h"
 
@@ -21,16 +21,18 @@ struct StereoImages {
 
 class StereoRig {
  public:
-  StereoRig(const World& world, const HeadKinematics& kinematics, const ZoomCameraModel& camera);
+  StereoRig(const World& world, const HeadKinematics& kinematics, const StereoZoomCamera& cameras);
 
   StereoImages Render(double t_s, const JointState& joints, double zoom, std::uint64_t frame_index);
-  CameraIntrinsics Intrinsics(double zoom) const { return camera_.AtZoom(zoom); }
+  // The left camera's intrinsics at `zoom` (both cameras' when they are alike), and each one's.
+  CameraIntrinsics Intrinsics(double zoom) const { return cameras_.left.AtZoom(zoom); }
+  CameraIntrinsics Intrinsics(Eye eye, double zoom) const { return cameras_.AtZoom(eye, zoom); }
   const HeadKinematics& Kinematics() const { return kinematics_; }
 
  private:
   const World& world_;
   HeadKinematics kinematics_;
-  ZoomCameraModel camera_;
+  StereoZoomCamera cameras_;
   Renderer renderer_;
   std::vector<Instance> scene_;
 };
@@ -39,6 +41,9 @@ class StereoRig {
 HeadKinematics ScenarioKinematics(const Scenario& scenario);
 // The scenario's camera: its `camera` section, or the default camera at its resolution.
 ZoomCameraModel ScenarioCamera(const Scenario& scenario);
+// Both cameras: the left is ScenarioCamera, the right the `right_camera` section (the left's
+// without one).
+StereoZoomCamera ScenarioCameras(const Scenario& scenario);
 // The head's joints at t = 0: fixating the person's face or an object, or the given joint angles.
 JointState InitialJoints(const World& world, const HeadKinematics& kinematics);
 

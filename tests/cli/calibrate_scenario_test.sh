@@ -63,15 +63,17 @@ for seed in 1 2 3; do
     within "seed $seed zoom check $(field zoom) triangulation_rms_m" "$(field triangulation_rms_m)" 0 0.006
   done <<<"$checks"
   grep -q "model: activegaze_head_kinematics" "$tmp/head$seed.yml"
-  # The engine on the calibrated files finds the cup as it does on the true head (the scenario's
-  # own, without files): measured on seeds 1-5 with seed 1's files, the same error to the mm
-  # (0.8-2.9 cm); the default files instead give 0.9-2.8 cm, worse on seeds 1-3.
+  # The engine on the calibrated files (each camera its own, and the kinematics) finds the cup as
+  # it does on the true head (the scenario's own, without files): measured on seeds 1-5 with seed
+  # 1's files, the same error to the mm (0.8-2.9 cm); the default files instead give 0.9-2.8 cm,
+  # worse on seeds 1-3. Here (each seed's own files, run seeds 2-4): 1.4, 1.1, 0.9 cm against
+  # 1.4, 1.1, 2.9 cm on the truth.
   run_seed=$((seed + 1))
   "$cli" run --scenario "$resources/scenarios/look_at_cup_offset_head.json" --seed "$run_seed" \
     --report "$tmp/true$seed.json" >/dev/null 2>&1
   "$cli" run --scenario "$resources/scenarios/look_at_cup_offset_head.json" --seed "$run_seed" \
-    --camera "$tmp/left$seed.yml" --kinematics "$tmp/head$seed.yml" \
-    --report "$tmp/cal$seed.json" >/dev/null 2>&1
+    --camera "$tmp/left$seed.yml" --right-camera "$tmp/right$seed.yml" \
+    --kinematics "$tmp/head$seed.yml" --report "$tmp/cal$seed.json" >/dev/null 2>&1
   for r in true cal; do
     grep -q '"engine_kinematics": "'"$([ $r = cal ] && echo "$tmp/head$seed.yml" || echo scenario)"'"' \
       "$tmp/$r$seed.json" || { echo "seed $seed: $r run used the wrong kinematics"; exit 1; }

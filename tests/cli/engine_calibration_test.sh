@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# activegaze-cli run --camera / --kinematics, --head's calibration, and replay --camera /
-# --kinematics: the engine runs on the given files (the report names them as engine_camera and
-# engine_kinematics) while the simulator renders with the scenario's truth. A malformed file, a
-# camera model given as the kinematics, a camera of another resolution: a clear error naming the
-# file, exit non-zero, and nothing written (no report, no recording folder).
+# activegaze-cli run --camera / --right-camera / --kinematics, --head's calibration, and replay
+# --camera / --right-camera / --kinematics: the engine runs on the given files (the report names
+# them as engine_camera, engine_right_camera and engine_kinematics) while the simulator renders
+# with the scenario's truth. Two unlike cameras: the engine on the two true models does exactly
+# what it does on the scenario's truth, and on the left model for both it does not. A malformed
+# file, a camera model given as the kinematics, a camera of another resolution or zoom range: a
+# clear error naming the file, exit non-zero, and nothing written (no report, no recording folder).
 set -euo pipefail
 cli=${1:?usage: engine_calibration_test.sh ACTIVEGAZE_CLI RESOURCE_DIR}
 resources=$(cd "${2:?}" && pwd)
@@ -128,4 +130,63 @@ expect_error "640x480 px, but the images are 320x240" replay "$tmp/recording" --
   --report "$tmp/x.json"
 expect_error "$tmp/wide.yml: field 'baseline_m'" replay "$tmp/recording" --kinematics "$tmp/wide.yml" \
   --report "$tmp/x.json"
+expect_error "640x480 px, but the images are 320x240" replay "$tmp/recording" \
+  --right-camera "$tmp/vga.yml" --report "$tmp/x.json"
+
+# Two unlike cameras (a scenario's right_camera: its zoom centre 8.5 px left and 6.5 px lower,
+# its focal length 0.6 % shorter, its k1 other), with the cup found on look_at_cup_offset_head.
+# The engine given the two true models as files runs exactly as on the scenario's truth (the same
+# search to the last digit); given the left model for both cameras, its first hypothesis along
+# the gaze line is not confirmed (measured on seeds 2 and 3: the cup found after 1.60-1.63 s
+# instead of 0.87 s).
+right='  "right_camera": { "zoom_centre_px": [157.5, 123.0], "fx_px": [10.0, 268.5], "fy_px": [10.0, 269.0], "k1_by_zoom": [[1.0, -0.10], [4.0, -0.04], [9.5, 0.015]], "zoom_max": 9.5 },'
+awk -v line="$right" '/^  "camera": \{/ { print line } { print }' \
+  "$resources/scenarios/look_at_cup_offset_head.json" > "$tmp/unlike.json"
+grep -q '"right_camera"' "$tmp/unlike.json" || fail "could not give the scenario a right camera"
+model() {  # model FILE CX CY FX0 FX1 FY0 FY1 K1@1 K1@4 K1@9.5
+  printf '%%YAML:1.0\n---\nmodel: activegaze_zoom_camera\nversion: 1\nimage_width: 320\nimage_height: 240\nzoom_centre_x: %s\nzoom_centre_y: %s\nzoom_min: 1.\nzoom_max: 9.5\nfx_intercept_px: %s\nfx_slope_px: %s\nfy_intercept_px: %s\nfy_slope_px: %s\nk1_zoom: [ 1., 4., 9.5 ]\nk1: [ %s, %s, %s ]\n' \
+    "${@:2}" > "$1"
+}
+model "$tmp/true_left.yml" 166.0 116.5 12.0 270.0 12.0 271.0 -0.12 -0.05 0.01
+model "$tmp/true_right.yml" 157.5 123.0 10.0 268.5 10.0 269.0 -0.10 -0.04 0.015
+search() {  # search REPORT: t_search_s and object_error_m of its first search
+  tr -d ' \n' < "$1" | grep -o '"searches":\[{.*' | grep -o '"\(object_error_m\|t_search_s\)":[-0-9.e]*' |
+    head -2 | tr '\n' ' '
+}
+"$cli" run --scenario "$tmp/unlike.json" --seed 2 --report "$tmp/u_truth.json" 2>/dev/null ||
+  fail "the run with unlike cameras failed"
+"$cli" run --scenario "$tmp/unlike.json" --seed 2 --camera "$tmp/true_left.yml" \
+  --right-camera "$tmp/true_right.yml" --report "$tmp/u_both.json" 2>/dev/null ||
+  fail "the run with --right-camera failed"
+"$cli" run --scenario "$tmp/unlike.json" --seed 2 --camera "$tmp/true_left.yml" \
+  --report "$tmp/u_left.json" 2>/dev/null || fail "the run with the left camera for both failed"
+grep -q "\"engine_right_camera\": \"$tmp/true_right.yml\"" "$tmp/u_both.json" ||
+  fail "the report does not name --right-camera"
+grep -q "\"engine_right_camera\": \"$tmp/true_left.yml\"" "$tmp/u_left.json" ||
+  fail "without --right-camera, --camera is not named for the right camera"
+grep -q '"success_rate": 1.0' "$tmp/u_truth.json" || fail "unlike cameras: the cup not found on the truth"
+[ -n "$(search "$tmp/u_truth.json")" ] || fail "no search in the run on the truth"
+[ "$(search "$tmp/u_both.json")" = "$(search "$tmp/u_truth.json")" ] ||
+  fail "the two true camera files ran otherwise than the truth: $(search "$tmp/u_both.json") vs $(search "$tmp/u_truth.json")"
+[ "$(search "$tmp/u_left.json")" != "$(search "$tmp/u_truth.json")" ] ||
+  fail "the left camera's model for both cameras made no difference"
+# A head file's calibration.right_camera, and a right camera of another resolution.
+cat > "$tmp/unlike_head.yml" <<YAML
+%YAML:1.0
+---
+name: "unlike cameras"
+calibration:
+  camera: "true_left.yml"
+  right_camera: "true_right.yml"
+YAML
+"$cli" run --scenario "$tmp/unlike.json" --seed 2 --head "$tmp/unlike_head.yml" \
+  --report "$tmp/u_head.json" 2>/dev/null || fail "the run with calibration.right_camera failed"
+[ "$(search "$tmp/u_head.json")" = "$(search "$tmp/u_truth.json")" ] ||
+  fail "--head: calibration.right_camera not applied"
+run_bad "$tmp/vga.yml: the camera model is 640x480 px" --right-camera "$tmp/vga.yml"
+# A right camera over other zooms than the left's: both lenses take one zoom command.
+sed -e 's/^zoom_max: .*/zoom_max: 8./' "$tmp/true_right.yml" > "$tmp/short_zoom.yml"
+expect_error "$tmp/short_zoom.yml: the right camera model covers zoom 1-8x, the left 1-9.5x" \
+  run --scenario "$tmp/unlike.json" --camera "$tmp/true_left.yml" \
+  --right-camera "$tmp/short_zoom.yml" --report "$tmp/x.json"
 echo "engine calibration: ok"

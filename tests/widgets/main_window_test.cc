@@ -65,7 +65,7 @@ class GatedSession : public Session {
   double DurationSeconds() const override { return inner_->DurationSeconds(); }
   double FrameRateHz() const override { return inner_->FrameRateHz(); }
   const HeadKinematics& Kinematics() const override { return inner_->Kinematics(); }
-  const ZoomCameraModel& Camera() const override { return inner_->Camera(); }
+  const StereoZoomCamera& Cameras() const override { return inner_->Cameras(); }
   JointState HomeJoints() const override { return inner_->HomeJoints(); }
   const sim::World* GroundTruth() const override { return inner_->GroundTruth(); }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/rotation.h"
+#include "core/geometry/stereo_zoom_camera.h"
 #include "core/util/check.h"
 #include "tests/support/test_util.h"
 
@@ -159,6 +160,27 @@ TEST(ZoomCameraModelTest, ScalingTo640x480DoublesPixelQuantities) {
   EXPECT_EQ(k.width, 640);
   EXPECT_NEAR(k.fx, 2 * 277.128, 1e-3);
   EXPECT_NEAR(k.HorizontalFovDeg(), 60.0, 1e-9);
+}
+
+TEST(StereoZoomCameraTest, EachCameraHasItsOwnModelAndRange) {
+  // One model: both cameras alike.
+  const StereoZoomCamera alike(DefaultZoomCamera());
+  EXPECT_TRUE(alike.Alike());
+  EXPECT_EQ(alike.AtZoom(Eye::kRight, 2.0).fx, DefaultZoomCamera().AtZoom(2.0).fx);
+  // Two: each eye its own intrinsics, clamped to its own calibrated range.
+  ZoomCameraModel right = DefaultZoomCamera();
+  right.zoom_centre_x = 151.5;
+  right.fx_slope_px *= 0.994;
+  right.zoom_max = 8.0;
+  const StereoZoomCamera pair(DefaultZoomCamera(), right);
+  EXPECT_FALSE(pair.Alike());
+  EXPECT_EQ(pair.AtZoom(Eye::kLeft, 2.0).cx, 160.0);
+  EXPECT_EQ(pair.AtZoom(Eye::kRight, 2.0).cx, 151.5);
+  EXPECT_NEAR(pair.AtZoom(Eye::kRight, 2.0).fx, 2.0 * DefaultZoomCamera().fx_slope_px * 0.994,
+              1e-9);
+  EXPECT_NEAR(pair.AtZoom(Eye::kRight, 9.5).fx, right.AtZoom(8.0).fx, 1e-9);
+  EXPECT_NEAR(pair.AtZoom(Eye::kLeft, 9.5).fx, DefaultZoomCamera().AtZoom(9.5).fx, 1e-9);
+  EXPECT_EQ(&pair.Of(Eye::kRight), &pair.right);
 }
 
 }  // namespace

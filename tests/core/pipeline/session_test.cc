@@ -84,7 +84,7 @@ class FailingSession : public Session {
   double NowSeconds() const override { return 0.0; }
   double FrameRateHz() const override { return 30.0; }
   const HeadKinematics& Kinematics() const override { return inner_->Kinematics(); }
-  const ZoomCameraModel& Camera() const override { return inner_->Camera(); }
+  const StereoZoomCamera& Cameras() const override { return inner_->Cameras(); }
 
  private:
   SimSession* inner_;

@@ -234,6 +234,30 @@ TEST(RecordingTest, ALiveRecordingsCameraModelNeverReplacesACalibration) {
   }
   std::ifstream kin(kin_dir + "/kinematics.yml");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kin), {}), "%YAML:1.0\n---\nbaseline_m: 1\n");
+  // The right camera's model of a live session whose two cameras differ: camera_right.yml, gone
+  // with its recording when that is replaced; someone's camera_right.yml is refused, and kept.
+  const std::string pair = ::testing::TempDir() + "/ag_recording_live_pair";
+  fs::remove_all(pair);
+  {
+    RecordingWriter again(pair, true);
+    EXPECT_NO_THROW(again.WriteCameraModel("%YAML:1.0\n---\nfx: 5\n", 320, 240));
+    EXPECT_NO_THROW(again.WriteRightCameraModel("%YAML:1.0\n---\nfx: 6\n"));
+    EXPECT_TRUE(fs::exists(pair + "/camera_right.yml"));
+  }
+  {
+    RecordingWriter again(pair, true);
+    EXPECT_FALSE(fs::exists(pair + "/camera_right.yml"));
+  }
+  const std::string right_dir = ::testing::TempDir() + "/ag_recording_user_right_camera";
+  fs::remove_all(right_dir);
+  fs::create_directories(right_dir);
+  { std::ofstream(right_dir + "/camera_right.yml") << "%YAML:1.0\n---\nfx: 7\n"; }
+  {
+    RecordingWriter other(right_dir, false);
+    EXPECT_THROW(other.WriteCameraModel("%YAML:1.0\n---\nfx: 2\n", 320, 240), CheckError);
+  }
+  std::ifstream right(right_dir + "/camera_right.yml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(right), {}), "%YAML:1.0\n---\nfx: 7\n");
 }
 
 }  // namespace

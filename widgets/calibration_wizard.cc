@@ -146,15 +146,15 @@ void BoardPage::Validate() {
                           .arg(plan.zooms.size())
                           .arg(views);
     if (plan.sweep_station >= 0)
-      summary += "; " + tr("a zoom sweep of %1 steps at station %2")
+      summary += ";\n" + tr("a zoom sweep of %1 steps at station %2")
                             .arg(plan.sweep_steps)
                             .arg(plan.sweep_station);
     if (!plan.move_stations.empty())
-      summary += "; " + tr("the head moving through %1 joint states at each of %n station(s)", "",
+      summary += ";\n" + tr("the head moving through %1 joint states at each of %n station(s)", "",
                            static_cast<int>(plan.move_stations.size()))
                             .arg(plan.moves_per_station);
     if (!plan.check_zooms.empty())
-      summary += "; " + tr("its check at %1 new joint states at %2x")
+      summary += ";\n" + tr("its check at %1 new joint states at %2x")
                             .arg(plan.checks_per_zoom)
                             .arg(QString::fromStdString(FormatZoomList(plan.check_zooms)));
     summary_->setText(summary + ".");

@@ -82,8 +82,10 @@ int OverlayPixels(QWidget* w) {
 
 void Shot(QWidget* w, const char* name) {
   // For the docs: AG_SCREENSHOT_DIR=DIR saves every page as a user sees it.
-  if (const char* dir = std::getenv("AG_SCREENSHOT_DIR"))
+  if (const char* dir = std::getenv("AG_SCREENSHOT_DIR")) {
+    QCoreApplication::processEvents();  // the layouts the last changes asked for, as a user sees
     QVERIFY(w->grab().save(QString(dir) + "/calibration_wizard_" + name + ".png"));
+  }
 }
 
 }  // namespace

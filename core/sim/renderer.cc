@@ -221,7 +221,7 @@ void Renderer::Rasterise(const std::vector<Instance>& scene, const CameraIntrins
       cam_points_[i] = camera_from_object * mesh.vertices[i].position;
       const float lambert =
           std::max(0.0f, (world_rot * mesh.vertices[i].normal).dot(lighting.direction_to_light));
-      light_[i] = inst.material.ambient + inst.material.diffuse * lambert;
+      light_[i] = (inst.material.ambient + inst.material.diffuse * lambert) * lighting.intensity;
     }
     const Eigen::Vector3f tint = inst.material.tint;
     const bool has_alpha = tex.HasAlpha();

@@ -35,6 +35,7 @@ struct Instance {
 
 struct Lighting {
   Eigen::Vector3f direction_to_light = Eigen::Vector3f(0.3f, 0.8f, -0.5f).normalized();  // world
+  float intensity = 1.0f;  // multiplies every surface's light (a dim or a bright room)
 };
 
 struct RenderOptions {

@@ -402,6 +402,16 @@ Scenario ParseScenario(const std::string& text, const std::string& origin) {
     });
     r.Object("wall", [&](Reader& w) {
       s.wall.brick_bgr = w.Vec3("brick_bgr", s.wall.brick_bgr, 0.0, 255.0);
+      s.wall.texture = w.String("texture", "brick", {"brick", "wood", "plain"});
+    });
+    r.Object("floor", [&](Reader& f) {
+      s.floor.colour_bgr = f.Vec3("colour_bgr", s.floor.colour_bgr, 0.0, 255.0);
+      s.floor.texture = f.String("texture", "noise", {"noise", "wood"});
+    });
+    r.Object("lighting", [&](Reader& l) {
+      s.lighting.direction = l.Vec3("direction", s.lighting.direction, -1.0, 1.0);
+      l.Fail(s.lighting.direction.norm() < 0.1, "direction", "must not be (near) zero");
+      s.lighting.intensity = l.Number("intensity", 1.0, 0.2, 2.0);
     });
     r.Object("camera", [&](Reader& c) {
       s.camera.emplace();

@@ -82,8 +82,24 @@ struct TableSpec {
 
 // The back wall 3.5 m ahead: bricks of this colour (BGR) with grey mortar. The default is a
 // grey-blue stone; {70, 90, 150} is red brick, whose chroma lies inside the skin chart.
+// `texture` "wood" panels it in wood of that colour, "plain" paints it that colour (with a
+// faint plaster noise).
 struct WallSpec {
   Eigen::Vector3d brick_bgr = Eigen::Vector3d(125, 108, 92);
+  std::string texture = "brick";  // brick, wood, plain
+};
+
+// The floor: a mottled stone ("noise") or wooden boards ("wood") of this colour.
+struct FloorSpec {
+  Eigen::Vector3d colour_bgr = Eigen::Vector3d(90, 110, 120);
+  std::string texture = "noise";  // noise, wood
+};
+
+// The room's lamp: its direction (world, toward the lamp) and a brightness factor on every
+// surface (1: the default room; a dim room 0.6, a bright one 1.4).
+struct LightingSpec {
+  Eigen::Vector3d direction = Eigen::Vector3d(0.3, 0.8, -0.5);
+  double intensity = 1.0;
 };
 
 struct HeadSpec {
@@ -149,6 +165,8 @@ struct Scenario {
   std::vector<ObjectSpec> objects;
   TableSpec table;
   WallSpec wall;
+  FloorSpec floor;
+  LightingSpec lighting;
   NoiseSpec noise;
   std::optional<CameraSpec> camera;  // absent: the default camera
   // The right camera, when it is not the same as `camera` (the left one's): a real pair's

@@ -16,6 +16,10 @@ StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::
   const NoiseSpec& noise = world_.GetScenario().noise;
   const int samples = noise.motion_blur && noise.exposure_s > 0 ? 4 : 1;
   StereoImages out;
+  Lighting lighting;
+  // Normalised in float, as Lighting's default is, so the default room renders as before.
+  lighting.direction_to_light = world_.GetScenario().lighting.direction.cast<float>().normalized();
+  lighting.intensity = static_cast<float>(world_.GetScenario().lighting.intensity);
   if (samples == 1) world_.Scene(world_.StateAt(t), &scene_);  // one scene for both cameras
   for (int e = 0; e < 2; ++e) {
     const Eye eye = e == 0 ? Eye::kLeft : Eye::kRight;
@@ -27,7 +31,7 @@ StereoImages StereoRig::Render(double t, const JointState& q, double zoom, std::
       const double ts = samples == 1 ? t : t - noise.exposure_s * (1.0 - s / (samples - 1.0));
       if (samples > 1) world_.Scene(world_.StateAt(ts), &scene_);
       RenderResult r =
-          renderer_.Render(scene_, k, kinematics_.WorldFromCamera(q, eye), Lighting(), options);
+          renderer_.Render(scene_, k, kinematics_.WorldFromCamera(q, eye), lighting, options);
       if (samples == 1) {
         acc = r.bgr;
       } else {

@@ -98,17 +98,18 @@ Texture BrickTexture(int size, const cv::Scalar& brick, const cv::Scalar& mortar
   return Texture(out);
 }
 
-Texture WoodTexture(int size, std::uint64_t seed) {
+Texture WoodTexture(int size, std::uint64_t seed, const cv::Scalar& colour) {
   Texture noise = NoiseTexture(size, cv::Scalar(128, 128, 128), 1.0, 32.0, seed);
   cv::Mat img(size, size, CV_8UC3);
   for (int i = 0; i < size; ++i)
     for (int j = 0; j < size; ++j) {
       const double n = noise.Image().at<cv::Vec3b>(i, j)[0] / 128.0 - 1.0;
       const double ring = 0.5 + 0.5 * std::sin(2 * 3.14159265 * (j * 12.0 / size + 2.0 * n));
+      // Rings from 0.75 to 1.0 of the grain's brightest, which is `colour` / 0.875 (the mean).
       const double k = 0.75 + 0.25 * ring;
-      img.at<cv::Vec3b>(i, j) =
-          cv::Vec3b(cv::saturate_cast<uchar>(60 * k), cv::saturate_cast<uchar>(105 * k),
-                    cv::saturate_cast<uchar>(150 * k));
+      img.at<cv::Vec3b>(i, j) = cv::Vec3b(cv::saturate_cast<uchar>(colour[0] / 0.875 * k),
+                                          cv::saturate_cast<uchar>(colour[1] / 0.875 * k),
+                                          cv::saturate_cast<uchar>(colour[2] / 0.875 * k));
     }
   return Texture(img);
 }

@@ -111,7 +111,9 @@ Texture NoiseTexture(int size, const cv::Scalar& base, double contrast, double s
 Texture BrickTexture(int size, const cv::Scalar& brick, const cv::Scalar& mortar,
                      std::uint64_t seed);
 // Wood grain (for the table).
-Texture WoodTexture(int size, std::uint64_t seed);
+// Wood grain of this mean colour (BGR; the default is the table's light oak).
+Texture WoodTexture(int size, std::uint64_t seed,
+                    const cv::Scalar& colour = cv::Scalar(52.5, 91.875, 131.25));
 
 // Loads an image file as a clamped texture; throws CheckError naming the file if unreadable.
 Texture LoadTexture(const std::string& path);

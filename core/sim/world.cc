@@ -167,13 +167,20 @@ World::World(Scenario scenario, const std::string& face_photo_path)
     objects_.push_back(std::move(a));
   }
   wall_ = MakeQuad(10.0f, 4.0f, 10.0f * 256.0f, 4.0f * 256.0f);  // 256 texels per m
-  wall_texture_ =
-      BrickTexture(256,
-                   cv::Scalar(scenario_.wall.brick_bgr.x(), scenario_.wall.brick_bgr.y(),
-                              scenario_.wall.brick_bgr.z()),
-                   cv::Scalar(190, 195, 200), scenario_.seed);
+  const Eigen::Vector3d& wc = scenario_.wall.brick_bgr;
+  const cv::Scalar wall_colour(wc.x(), wc.y(), wc.z());
+  if (scenario_.wall.texture == "wood")
+    wall_texture_ = WoodTexture(256, scenario_.seed + 5, wall_colour);
+  else if (scenario_.wall.texture == "plain")
+    wall_texture_ = NoiseTexture(256, wall_colour, 0.04, 12.0, scenario_.seed + 5);
+  else
+    wall_texture_ = BrickTexture(256, wall_colour, cv::Scalar(190, 195, 200), scenario_.seed);
   floor_ = MakeQuad(10.0f, 10.0f, 10.0f * 128.0f, 10.0f * 128.0f);
-  floor_texture_ = NoiseTexture(256, cv::Scalar(90, 110, 120), 0.45, 20.0, scenario_.seed + 7);
+  const Eigen::Vector3d& fc = scenario_.floor.colour_bgr;
+  const cv::Scalar floor_colour(fc.x(), fc.y(), fc.z());
+  floor_texture_ = scenario_.floor.texture == "wood"
+                       ? WoodTexture(256, scenario_.seed + 7, floor_colour)
+                       : NoiseTexture(256, floor_colour, 0.45, 20.0, scenario_.seed + 7);
   table_ = MakeBox(scenario_.table.size_m.cast<float>(), 400.0f);
   for (auto& v : table_.vertices)
     v.position.y() -= static_cast<float>(scenario_.table.size_m.y() / 2);

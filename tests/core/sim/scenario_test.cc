@@ -104,6 +104,16 @@ TEST(ScenarioTest, MalformedFilesAreRejectedNamingTheField) {
   ExpectRejected("{\"name\": \"x\", \"resolution\": \"1920x1080\"}", "resolution: must be one of");
   ExpectRejected("{\"name\": \"x\", \"wall\": {\"brick_bgr\": [0, 0, 300]}}",
                  "brick_bgr: must be in");
+  ExpectRejected("{\"name\": \"x\", \"wall\": {\"texture\": \"marble\"}}",
+                 "wall.texture: must be one of");
+  ExpectRejected("{\"name\": \"x\", \"floor\": {\"texture\": \"carpet\"}}",
+                 "floor.texture: must be one of");
+  ExpectRejected("{\"name\": \"x\", \"floor\": {\"colour_bgr\": [0, -1, 0]}}",
+                 "floor.colour_bgr: must be in");
+  ExpectRejected("{\"name\": \"x\", \"lighting\": {\"direction\": [0, 0, 0]}}",
+                 "lighting.direction: must not be");
+  ExpectRejected("{\"name\": \"x\", \"lighting\": {\"intensity\": 5}}",
+                 "lighting.intensity: must be in");
   ExpectRejected(
       "{\"name\": \"x\", \"objects\": [{\"id\": \"a\", \"type\": \"cup\", \"position_m\": [0, 0, "
       "1]}]}",

@@ -1,0 +1,196 @@
+// The out-of-sample evaluation (docs/evaluation.md): the gaze-line searches, with the simulated
+// gaze sensor or gaze from the images, over randomised scenes of core/sim/evaluation_scenes.h.
+//   ./build/bench/evaluation_sweep --set tuning|test [--scenes N] [--skip K]
+//       [--search fast|stepping|both] [--gaze-source simulated|vision|both] [--write-scenes DIR]
+//       [--quiet] [--detail]
+// Runs scenes K+1..K+N of the set (24 by default). Prints one line per look (found, error, time),
+// then per method: the looks found (the found point on the looked-at object and within 3 cm of
+// its chord, as search_sweep counts), the median and worst error of those found, the worst
+// t_search, and the misses listed with their reason. With gaze from the images it also prints when
+// each scene's first face model was acquired (t_first_model_s; the person looks at the head,
+// frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with activegaze-cli.
+// --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast), where
+// the true gaze line at the steady gaze passes through the object and the found point's distance
+// from the object's surface.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/pipeline/sim_session.h"
+#include "core/sim/evaluation_scenes.h"
+#include "core/util/allocator.h"
+#include "core/util/logging.h"
+
+using namespace ag;
+
+namespace {
+
+struct Look {
+  std::string object_id;
+  double t_start_s = 0, t_end_s = 0;
+};
+
+std::vector<Look> LooksOf(const sim::Scenario& s) {
+  std::vector<Look> looks;
+  for (std::size_t k = 0; k < s.person.gaze.size(); ++k) {
+    const sim::GazeKeyframe& g = s.person.gaze[k];
+    if (g.target_id.empty() || g.target_id == "head") continue;
+    const double end = k + 1 < s.person.gaze.size() ? s.person.gaze[k + 1].t_s : s.duration_s;
+    looks.push_back({g.target_id, g.t_s, end});
+  }
+  return looks;
+}
+
+struct Tally {
+  int looks = 0, found = 0;
+  std::vector<double> errors;  // of the found
+  double worst_t = 0;
+  std::vector<std::string> misses;
+  std::vector<double> t_first_model;  // per scene (-1: never)
+  std::vector<std::string> no_model;
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string set_name = "test", which = "fast", gaze_which = "simulated", write_dir;
+  int scenes = 24, skip = 0;
+  bool quiet = false, detail = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--detail") {
+      detail = true;
+    } else if (a == "--set" && has_value) {
+      set_name = argv[++i];
+    } else if (a == "--scenes" && has_value) {
+      scenes = std::atoi(argv[++i]);
+    } else if (a == "--skip" && has_value) {
+      skip = std::atoi(argv[++i]);
+    } else if (a == "--search" && has_value) {
+      which = argv[++i];
+    } else if (a == "--gaze-source" && has_value) {
+      gaze_which = argv[++i];
+    } else if (a == "--write-scenes" && has_value) {
+      write_dir = argv[++i];
+    } else {
+      std::fprintf(stderr, "evaluation_sweep: unknown or incomplete option '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  const sim::EvaluationSet set = sim::ParseEvaluationSet(set_name);
+  ConfigureAllocatorForImages();
+  Logger::Instance().SetMinLevel(LogLevel::kError);
+  const unsigned first = sim::EvaluationFirstSeed(set) + static_cast<unsigned>(skip);
+  std::printf("evaluation set '%s': scenes %u-%u\n", sim::EvaluationSetName(set), first,
+              first + scenes - 1);
+  for (const char* gaze : {"simulated", "vision"}) {
+    if (gaze_which != "both" && gaze_which != gaze) continue;
+    for (SearchMethod method : {SearchMethod::kFast, SearchMethod::kStepping}) {
+      if (which != "both" && which != SearchMethodName(method)) continue;
+      Tally tally;
+      for (int i = 0; i < scenes; ++i) {
+        const unsigned seed = first + static_cast<unsigned>(i);
+        if (!write_dir.empty())
+          std::ofstream(write_dir + "/eval_" + std::to_string(seed) + ".json")
+              << sim::EvaluationSceneJson(seed);
+        const sim::Scenario s = sim::EvaluationScene(seed);
+        const std::vector<Look> looks = LooksOf(s);
+        SimRunOptions options;
+        options.engine.behaviour.search = method;
+        options.gaze_source = gaze;
+        SimSession session(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
+        const RunReport r = session.Run();
+        if (std::string(gaze) == "vision") {
+          tally.t_first_model.push_back(r.face.t_first_model_s);
+          if (r.face.t_first_model_s < 0 || r.face.t_first_model_s > 2.0) {
+            char line[160];
+            std::snprintf(line, sizeof line, "eval_%u: first face model %s", seed,
+                          r.face.t_first_model_s < 0
+                              ? "never"
+                              : ("at " + std::to_string(r.face.t_first_model_s) + " s").c_str());
+            tally.no_model.push_back(line);
+          }
+        }
+        for (const Look& look : looks) {
+          ++tally.looks;
+          const SearchEvaluation* e = nullptr;
+          for (const SearchEvaluation& c : r.searches)
+            if (c.true_object_id == look.object_id && c.record.t_steady_s >= look.t_start_s &&
+                c.record.t_steady_s < look.t_end_s) {
+              e = &c;
+              break;
+            }
+          char line[256];
+          if (!e) {
+            std::snprintf(line, sizeof line, "eval_%u %s (%.0f-%.0f s): never searched", seed,
+                          look.object_id.c_str(), look.t_start_s, look.t_end_s);
+          } else {
+            const bool ok = e->found && e->object_error_m >= 0 && e->object_error_m <= 0.03;
+            tally.found += ok;
+            if (ok) tally.errors.push_back(e->object_error_m);
+            tally.worst_t = std::max(tally.worst_t, e->t_search_s);
+            std::snprintf(line, sizeof line,
+                          "eval_%u %s: %s found '%s' error %.3f m ncc_max %.2f t_search %.2f s",
+                          seed, look.object_id.c_str(), ok ? "ok  " : "MISS",
+                          e->found_object_id.c_str(), e->object_error_m, e->record.ncc_max,
+                          e->t_search_s);
+            if (ok) {
+              if (!quiet) std::printf("  %s %s: %s\n", gaze, SearchMethodName(method), line);
+              continue;
+            }
+          }
+          if (!quiet) std::printf("  %s %s: %s\n", gaze, SearchMethodName(method), line);
+          tally.misses.push_back(line);
+          if (detail && e) {
+            std::printf("    hypotheses:");
+            for (const auto& h : e->record.hypotheses)
+              std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
+                          h.confirmed.d_m, h.confirmed.score, h.contrast);
+            const sim::WorldState st = session.World().StateAt(e->record.t_steady_s);
+            const auto span = session.World().IntersectObject(
+                st, look.object_id, st.person.HeadOrigin(), st.person.GazeDirection());
+            if (span) std::printf("; true chord d=%.3f..%.3f", span->first, span->second);
+            const sim::WorldState at = session.World().StateAt(e->record.t_found_s);
+            std::printf(
+                "; found %.3f m from the object\n",
+                session.World().DistanceToObject(at, look.object_id, e->record.found_point_m));
+          }
+        }
+        std::fflush(stdout);
+      }
+      std::printf(
+          "%s gaze, %s search: %d of %d looks found (%.1f%%); error median %.3f m worst %.3f m; "
+          "worst t_search %.2f s\n",
+          gaze, SearchMethodName(method), tally.found, tally.looks,
+          tally.looks ? 100.0 * tally.found / tally.looks : 0.0, Median(tally.errors),
+          tally.errors.empty() ? -1.0 : *std::max_element(tally.errors.begin(), tally.errors.end()),
+          tally.worst_t);
+      for (const std::string& m : tally.misses) std::printf("  miss: %s\n", m.c_str());
+      if (!tally.t_first_model.empty()) {
+        int within = 0;
+        for (double t : tally.t_first_model) within += t >= 0 && t <= 2.0;
+        std::printf(
+            "  face model within 2 s on %d of %zu scenes; t_first_model_s median %.2f s, worst "
+            "%.2f s\n",
+            within, tally.t_first_model.size(), Median(tally.t_first_model),
+            *std::max_element(tally.t_first_model.begin(), tally.t_first_model.end()));
+        for (const std::string& m : tally.no_model) std::printf("  late or none: %s\n", m.c_str());
+      }
+    }
+  }
+  return 0;
+}

@@ -6,9 +6,12 @@
 // Runs scenes K+1..K+N of the set (24 by default). Prints one line per look (found, error, time),
 // then per method: the looks found (the found point on the looked-at object and within 3 cm of
 // its chord, as search_sweep counts), the median and worst error of those found, the worst
-// t_search, and the misses listed with their reason. With gaze from the images it also prints when
-// each scene's first face model was acquired (t_first_model_s; the person looks at the head,
-// frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with activegaze-cli.
+// t_search, and the misses listed, then counted by where they went wrong (never searched; the
+// true gaze line misses the object; no peak of the line scoring on it; a peak on it whose zoomed
+// candidate lies off it; a zoomed candidate on it, but another chosen). With gaze from the images
+// it also prints when each scene's first face model was acquired (t_first_model_s; the person looks
+// at the head, frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with
+// activegaze-cli.
 // --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast), where
 // the true gaze line at the steady gaze passes through the object and the found point's distance
 // from the object's surface.
@@ -17,6 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,9 +54,27 @@ struct Tally {
   std::vector<double> errors;  // of the found
   double worst_t = 0;
   std::vector<std::string> misses;
+  std::map<std::string, int> causes;  // of the misses (MissCause)
   std::vector<double> t_first_model;  // per scene (-1: never)
   std::vector<std::string> no_model;
 };
+
+// Where a miss went wrong, from the search's record and the true gaze line at the steady gaze
+// (a distance on the line within 3 cm of the true chord counts as on the object).
+std::string MissCause(const SearchRecord& rec,
+                      const std::optional<std::pair<double, double>>& chord) {
+  if (!rec.completed) return "not completed";
+  if (!chord) return "the true gaze line misses the object";
+  const auto on = [&](double d) { return d >= chord->first - 0.03 && d <= chord->second + 0.03; };
+  bool confirmed_on = false, peak_on = false;
+  for (const auto& h : rec.hypotheses) {
+    confirmed_on |= on(h.confirmed.d_m);
+    peak_on |= on(h.peak.d_m);
+  }
+  if (confirmed_on) return "a candidate on the object, another chosen";
+  if (peak_on) return "a line peak on the object, its zoomed candidate off it";
+  return "no line peak on the object";
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return -1;
@@ -122,7 +144,12 @@ int main(int argc, char** argv) {
                           r.face.t_first_model_s < 0
                               ? "never"
                               : ("at " + std::to_string(r.face.t_first_model_s) + " s").c_str());
-            tally.no_model.push_back(line);
+            std::string why = line;
+            for (const auto& [reason, n] : r.face.acquisition_failures)
+              why += " " + reason + " x" + std::to_string(n);
+            if (!r.face.last_acquisition_error.empty())
+              why += "; last: " + r.face.last_acquisition_error;
+            tally.no_model.push_back(why);
           }
         }
         for (const Look& look : looks) {
@@ -155,6 +182,14 @@ int main(int argc, char** argv) {
           }
           if (!quiet) std::printf("  %s %s: %s\n", gaze, SearchMethodName(method), line);
           tally.misses.push_back(line);
+          if (!e) {
+            ++tally.causes["never searched"];
+          } else {
+            const sim::WorldState st = session.World().StateAt(e->record.t_steady_s);
+            ++tally.causes[MissCause(e->record, session.World().IntersectObject(
+                                                    st, look.object_id, st.person.HeadOrigin(),
+                                                    st.person.GazeDirection()))];
+          }
           if (detail && e) {
             std::printf("    hypotheses:");
             for (const auto& h : e->record.hypotheses)
@@ -180,14 +215,21 @@ int main(int argc, char** argv) {
           tally.errors.empty() ? -1.0 : *std::max_element(tally.errors.begin(), tally.errors.end()),
           tally.worst_t);
       for (const std::string& m : tally.misses) std::printf("  miss: %s\n", m.c_str());
+      for (const auto& [cause, n] : tally.causes)
+        std::printf("  misses: %d %s\n", n, cause.c_str());
       if (!tally.t_first_model.empty()) {
-        int within = 0;
-        for (double t : tally.t_first_model) within += t >= 0 && t <= 2.0;
+        int within = 0, never = 0;
+        std::vector<double> acquired;
+        for (double t : tally.t_first_model) {
+          within += t >= 0 && t <= 2.0;
+          never += t < 0;
+          if (t >= 0) acquired.push_back(t);
+        }
         std::printf(
-            "  face model within 2 s on %d of %zu scenes; t_first_model_s median %.2f s, worst "
-            "%.2f s\n",
-            within, tally.t_first_model.size(), Median(tally.t_first_model),
-            *std::max_element(tally.t_first_model.begin(), tally.t_first_model.end()));
+            "  face model within 2 s on %d of %zu scenes, never on %d; t_first_model_s of those "
+            "acquired: median %.2f s, worst %.2f s\n",
+            within, tally.t_first_model.size(), never, Median(acquired),
+            acquired.empty() ? -1.0 : *std::max_element(acquired.begin(), acquired.end()));
         for (const std::string& m : tally.no_model) std::printf("  late or none: %s\n", m.c_str());
       }
     }

@@ -16,7 +16,13 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 void FaceAccumulator::Add(const FaceObservation& o) {
   FaceReport& r = counts_;
+  if (o.acquisition_failure != AcquisitionFailure::kNone) {
+    ++r.acquisition_attempts;
+    ++r.acquisition_failures[AcquisitionFailureName(o.acquisition_failure)];
+    r.last_acquisition_error = o.acquisition_error;
+  }
   if (o.acquired) {
+    ++r.acquisition_attempts;
     ++r.models_acquired;
     if (r.t_first_model_s < 0) r.t_first_model_s = o.t_s;
   }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include "core/pipeline/vision_gaze_source.h"
@@ -30,6 +31,11 @@ struct FaceReport {
   double t_recover_s = -1.0;
   int occlusions = 0;             // occlusions seen after the first acquisition
   double t_first_model_s = -1.0;  // when the first model was acquired (-1: never)
+  // Acquisition attempts (successful or not) and the failed ones by reason
+  // (AcquisitionFailureName), the last failure's message: why there is no model yet.
+  int acquisition_attempts = 0;
+  std::map<std::string, int> acquisition_failures;
+  std::string last_acquisition_error;
   int models_acquired = 0;
   int models_anchored = 0;  // later re-measurements of a model's points (a new generation each)
   double tracked_fraction = 0.0;  // of the frames after the first acquisition

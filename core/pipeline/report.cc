@@ -151,6 +151,12 @@ std::string ReportToJson(const RunReport& r) {
     j["face_occlusions"] = f.occlusions;
     j["t_first_model_s"] = num(f.t_first_model_s);
     j["face_models_acquired"] = f.models_acquired;
+    j["face_acquisition_attempts"] = f.acquisition_attempts;
+    j["face_acquisition_failures"] = json::object();
+    for (const auto& [reason, n] : f.acquisition_failures)
+      j["face_acquisition_failures"][reason] = n;
+    j["face_acquisition_last_error"] =
+        f.last_acquisition_error.empty() ? json(nullptr) : json(f.last_acquisition_error);
     j["face_models_anchored"] = f.models_anchored;
     j["face_tracked_fraction"] = f.tracked_fraction;
   }

@@ -73,7 +73,10 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
   acquisition_face_m_.reset();
   if (!a.model) {
-    AG_LOG(INFO) << "face acquisition: " << a.error;
+    obs->acquisition_failure = a.failure;
+    obs->acquisition_error = a.error;
+    AG_LOG(INFO) << "face acquisition (zoom " << last_zoom_ << ", face box "
+                 << a.face_box_left.width << " px): " << a.error;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
     for (int f : {kRightEyeOuter, kRightEyeInner, kLeftEyeInner, kLeftEyeOuter})

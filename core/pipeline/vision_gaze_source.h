@@ -74,6 +74,9 @@ struct FaceObservation {
   bool recovered = false;
   bool confirming = false;              // tracked, but not yet confirmed since a recovery
   bool acquired = false;                // a (new) model was acquired on this frame
+  // An acquisition attempt on this frame failed: why (kNone otherwise), and the message.
+  AcquisitionFailure acquisition_failure = AcquisitionFailure::kNone;
+  std::string acquisition_error;
   bool anchored = false;                // the model's points were re-measured (a new generation)
   int model_generation = 0;             // 0: no model yet; +1 per acquisition
   std::optional<GazeMeasurement> gaze;  // raw, this frame

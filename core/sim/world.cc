@@ -264,8 +264,18 @@ PersonState World::PersonAt(double t, const std::vector<ObjectState>& objects) c
       (p.world_from_body.inverse() * head_target - (pivot_in_body + head_from_pivot)).normalized();
   const double target_yaw = std::atan2(d_body.x(), d_body.z());
   const double target_pitch = std::asin(std::clamp(d_body.y(), -1.0, 1.0));
-  const double head_yaw = std::clamp(spec.head_follow * target_yaw, -1.2, 1.2);
-  const double head_pitch = std::clamp(spec.head_follow * target_pitch, -0.7, 0.7);
+  // The eyes turn at most ~40 deg yaw and ~29 deg pitch in the head (kEyeYawReach, kEyePitchReach,
+  // inside the eyeballs' own limits below): the head makes up the rest of a larger shift, as a
+  // person's does, so the eyes reach what the person looks at whatever head_follow is.
+  constexpr double kEyeYawReach = 0.7, kEyePitchReach = 0.5;
+  const double head_yaw =
+      std::clamp(std::clamp(spec.head_follow * target_yaw, target_yaw - kEyeYawReach,
+                            target_yaw + kEyeYawReach),
+                 -1.2, 1.2);
+  const double head_pitch =
+      std::clamp(std::clamp(spec.head_follow * target_pitch, target_pitch - kEyePitchReach,
+                            target_pitch + kEyePitchReach),
+                 -0.7, 0.7);
   p.world_from_head = p.world_from_body * Pose(RotY(head_yaw) * RotX(-head_pitch), pivot_in_body) *
                       Pose(Eigen::Matrix3d::Identity(), head_from_pivot);
 

@@ -173,7 +173,28 @@ bool FaceAcquisitionOptions::Check() const {
          max_patch_side_px <= 127 && face_template_width_px >= 8 && face_template_width_px <= 128 &&
          min_stereo_ncc > -1 && min_stereo_ncc < 1 && epipolar_band_px > 0 && min_depth_m > 0 &&
          max_depth_m > min_depth_m && max_ray_gap_m > 0 && eyeball_depth_m >= 0 &&
-         eyeball_depth_m < 0.05 && max_upsample >= 0 && max_upsample <= 3;
+         eyeball_depth_m < 0.05 && max_upsample >= 0 && max_upsample <= 3 &&
+         std::isfinite(weak_detection_score);
+}
+
+const char* AcquisitionFailureName(AcquisitionFailure failure) {
+  switch (failure) {
+    case AcquisitionFailure::kNone:
+      return "none";
+    case AcquisitionFailure::kBadInput:
+      return "bad_input";
+    case AcquisitionFailure::kNoFace:
+      return "no_face";
+    case AcquisitionFailure::kWeakFace:
+      return "weak_face";
+    case AcquisitionFailure::kFaceTooSmall:
+      return "face_too_small";
+    case AcquisitionFailure::kStereo:
+      return "stereo";
+    case AcquisitionFailure::kImplausible:
+      return "implausible";
+  }
+  return "none";
 }
 
 cv::Mat ToGrey(const cv::Mat& image) {
@@ -229,16 +250,19 @@ FaceAcquisition AcquireFaceModelAt(
   FaceAcquisition out;
   if (!options.Check()) {
     out.error = "invalid acquisition options";
+    out.failure = AcquisitionFailure::kBadInput;
     return out;
   }
   if (left.empty() || right.empty() || left.depth() != CV_8U || right.depth() != CV_8U) {
     out.error = "acquisition needs two 8-bit images";
+    out.failure = AcquisitionFailure::kBadInput;
     return out;
   }
   const cv::Mat lg = ToGrey(left), rg = ToGrey(right);
   for (const auto& p : left_px) {
     if (!p.allFinite() || p.x() < 0 || p.y() < 0 || p.x() > lg.cols - 1 || p.y() > lg.rows - 1) {
       out.error = "a feature point lies outside the left image";
+      out.failure = AcquisitionFailure::kBadInput;
       return out;
     }
   }
@@ -257,6 +281,7 @@ FaceAcquisition AcquireFaceModelAt(
     // the threshold applies after the warped refinement below.
     if (out.features[f].right_ncc <= -1.5 || out.features[f].ray_gap_m > options.max_ray_gap_m) {
       out.error = std::string(FaceFeatureName(f)) + ": no stereo match along the epipolar line";
+      out.failure = AcquisitionFailure::kStereo;
       return out;
     }
     points[f] = out.features[f].point_m;
@@ -315,12 +340,14 @@ FaceAcquisition AcquireFaceModelAt(
           << ", needs " << stereo.min_stereo_ncc << "; rays " << out.features[f].ray_gap_m * 1000
           << " mm apart)";
       out.error = why.str();
+      out.failure = AcquisitionFailure::kStereo;
       return out;
     }
   }
   frame = ModelFrameFromFeatures(points);
   if (!frame) {
     out.error = "the triangulated features do not span a face";
+    out.failure = AcquisitionFailure::kImplausible;
     return out;
   }
   out.world_from_model = *frame;
@@ -339,6 +366,7 @@ FaceAcquisition AcquireFaceModelAt(
     const auto dv = PixelStepOnPlane(cameras, Eye::kLeft, left_px[f], {0, 1}, points[f], normal);
     if (!du || !dv) {
       out.error = std::string(FaceFeatureName(f)) + ": the face is seen edge-on";
+      out.failure = AcquisitionFailure::kImplausible;
       return out;
     }
     m.u_axis_m = model_from_world.linear() * *du;
@@ -396,6 +424,7 @@ FaceAcquisition AcquireFaceModelAt(
   box &= cv::Rect(0, 0, lg.cols, lg.rows);
   if (box.width < 8 || box.height < 8) {
     out.error = "the face region is too small or outside the image";
+    out.failure = AcquisitionFailure::kFaceTooSmall;
     return out;
   }
   out.face_box_left = box;
@@ -408,6 +437,7 @@ FaceAcquisition AcquireFaceModelAt(
   const std::string problem = model.Problem();
   if (!problem.empty()) {
     out.error = "not a plausible face: " + problem;
+    out.failure = AcquisitionFailure::kImplausible;
     return out;
   }
   out.model = std::move(model);
@@ -418,10 +448,13 @@ std::optional<DetectedFeatures> DetectFaceFeatures(const cv::Mat& image,
                                                    const FaceLandmarkDetector& detector,
                                                    const FaceAcquisitionOptions& options) {
   std::vector<DetectedFace> faces;
+  // The last pass also keeps weak candidates (one detector run either way).
   for (int up = 0; up <= options.max_upsample && faces.empty(); ++up)
-    faces = detector.Detect(image, up);
+    faces = detector.Detect(
+        image, up, up == options.max_upsample ? std::min(0.0, options.weak_detection_score) : 0.0);
   if (faces.empty()) return std::nullopt;
   DetectedFeatures out;
+  out.weak = faces[0].score < 0;
   for (int f = 0; f < kNumFaceFeatures; ++f)
     out.px[f] = faces[0].landmarks[FaceFeatureIbugIndex(f)];
   for (int i = 36; i < 42; ++i) out.eye_outlines_px[0].push_back(faces[0].landmarks[i]);
@@ -437,15 +470,27 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
   FaceAcquisition out;
   if (left.empty() || left.depth() != CV_8U) {
     out.error = "acquisition needs two 8-bit images";
+    out.failure = AcquisitionFailure::kBadInput;
     return out;
   }
   const auto found = DetectFaceFeatures(left, detector, options);
   if (!found) {
     out.error = "no face found in the left image";
+    out.failure = AcquisitionFailure::kNoFace;
     return out;
   }
-  return AcquireFaceModelAt(left, right, cameras, found->px, found->box, "automatic", options,
-                            found->eye_outlines_px);
+  FaceAcquisition a = AcquireFaceModelAt(left, right, cameras, found->px, found->box, "automatic",
+                                         options, found->eye_outlines_px);
+  if (found->weak && !a.model) {
+    // Still where the face is (the features that matched): the caller zooms in and tries again.
+    std::ostringstream why;
+    why << "only a weak face candidate in the left image (score " << found->score << ", box "
+        << found->box.width << " px)";
+    a.error = why.str();
+    a.failure = AcquisitionFailure::kWeakFace;
+  }
+  if (a.face_box_left.area() <= 0) a.face_box_left = found->box;
+  return a;
 }
 
 }  // namespace ag

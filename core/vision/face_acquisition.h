@@ -41,6 +41,16 @@ struct FaceAcquisitionOptions {
   // -z). Adult eyeballs are ~24 mm across and the corners sit near their front.
   double eyeball_depth_m = 0.011;
   int max_upsample = 2;  // dlib's detector misses faces under ~80 px: try 2x, 4x
+  // A frontal face at zoom 1 and 1-1.35 m (a 26-36 px detector box at 320x240) is at the HOG
+  // detector's limit even at 4x: it scores about -0.25..+0.25 against dlib's threshold of 0,
+  // depending on its sub-pixel placement, not on the sensor noise, so every attempt on a still
+  // scene gives the same answer (issue 29), and the head does not zoom in before a face has been
+  // found. So when nothing scores 0, the max_upsample pass keeps candidates scoring at least
+  // weak_detection_score: a weak detection goes through the stereo match and the plausibility
+  // check like any other (the provisional small-face model, replaced once zoomed in); when that
+  // fails, its matched features still say where the face is, so the head zooms in (60 px between
+  // the outer eye corners: the face scores 0.1-0.7 at upsample 0-2). 0 or more: off.
+  double weak_detection_score = -0.4;
   // The eye opening, an ellipse between an eye's two corners with these axes as fractions of the
   // corner distance, is left out of the eye-corner patches (0 height: no mask). Adult eye openings
   // are about a third as high as wide.
@@ -60,12 +70,26 @@ struct StereoFeature {
   double ray_gap_m = 0.0;
 };
 
+// Why an acquisition failed, for the report and the operator (the `error` text says more).
+enum class AcquisitionFailure {
+  kNone,
+  kBadInput,      // not two 8-bit images, options invalid, a point outside the image
+  kNoFace,        // the detector found no face in the left image
+  kWeakFace,      // only a weak candidate, and it did not make a model
+  kFaceTooSmall,  // the face region is too small or outside the image
+  kStereo,        // a feature had no stereo match in the right image
+  kImplausible,   // the triangulated features are not a plausible face
+};
+// "none", "bad_input", "no_face", "weak_face", "face_too_small", "stereo", "implausible".
+const char* AcquisitionFailureName(AcquisitionFailure failure);
+
 struct FaceAcquisition {
-  std::optional<FaceModel> model;  // empty on failure, with `error` saying why
+  std::optional<FaceModel> model;  // empty on failure, with `error` and `failure` saying why
   std::string error;
+  AcquisitionFailure failure = AcquisitionFailure::kNone;
   std::array<StereoFeature, kNumFaceFeatures> features;
   Eigen::Isometry3d world_from_model = Eigen::Isometry3d::Identity();
-  cv::Rect face_box_left;  // the face region in the left image
+  cv::Rect face_box_left;  // the face region in the left image (failed: the detector's box, if any)
 };
 
 // The automatic acquisition's first step on one image: dlib's best face, its six features, its
@@ -76,6 +100,7 @@ struct DetectedFeatures {
   std::array<std::vector<Eigen::Vector2d>, 2> eye_outlines_px;  // the person's right, left eye
   cv::Rect box;
   double score = 0.0;
+  bool weak = false;  // scored below 0 (down to options.weak_detection_score)
 };
 std::optional<DetectedFeatures> DetectFaceFeatures(const cv::Mat& image,
                                                    const FaceLandmarkDetector& detector,

@@ -36,7 +36,8 @@ FaceLandmarkDetector::FaceLandmarkDetector(const std::string& model_path)
 
 FaceLandmarkDetector::~FaceLandmarkDetector() = default;
 
-std::vector<DetectedFace> FaceLandmarkDetector::Detect(const cv::Mat& image, int upsample) const {
+std::vector<DetectedFace> FaceLandmarkDetector::Detect(const cv::Mat& image, int upsample,
+                                                       double threshold) const {
   THROW_CHECK_MSG(
       !image.empty() && image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
       "face detection needs an 8-bit grey or BGR image");
@@ -51,7 +52,7 @@ std::vector<DetectedFace> FaceLandmarkDetector::Detect(const cv::Mat& image, int
   if (upsample > 0) cv::resize(grey, grey, cv::Size(), scale, scale, cv::INTER_LINEAR);
   dlib::cv_image<unsigned char> dimg(grey);
   std::vector<dlib::full_detection> detections;
-  impl_->detector(dimg, detections, 0.0);
+  impl_->detector(dimg, detections, threshold);
   std::sort(detections.begin(), detections.end(), [](const auto& a, const auto& b) {
     return a.detection_confidence > b.detection_confidence;
   });

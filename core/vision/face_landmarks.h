@@ -31,8 +31,10 @@ class FaceLandmarkDetector {
 
   // Faces in a BGR or grey 8-bit image, best score first. `upsample` doubles the image that many
   // times before detection (the HOG detector misses faces under about 80 px); coordinates are in
-  // the input image either way.
-  std::vector<DetectedFace> Detect(const cv::Mat& image, int upsample = 0) const;
+  // the input image either way. `threshold` is the lowest HOG score kept (dlib's own is 0; a
+  // negative one also returns weaker candidates).
+  std::vector<DetectedFace> Detect(const cv::Mat& image, int upsample = 0,
+                                   double threshold = 0.0) const;
 
   static std::string DefaultModelPath();
 

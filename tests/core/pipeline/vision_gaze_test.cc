@@ -69,6 +69,11 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   // before the anchoring).
   EXPECT_GE(f.models_acquired, 1);
   EXPECT_LE(f.t_first_model_s, 1.0);
+  // Every attempt is counted, the failed ones by reason (the one at 0 s: a stereo match).
+  int failed = 0;
+  for (const auto& [reason, n] : f.acquisition_failures) failed += n;
+  EXPECT_EQ(f.acquisition_attempts, f.models_acquired + failed);
+  EXPECT_EQ(failed > 0, !f.last_acquisition_error.empty());
   EXPECT_GT(last_eye_px, 45.0);  // tracked at high resolution (the zoom's aim: 60 px)
   EXPECT_GT(f.tracked_fraction, 0.9);
   EXPECT_LT(f.head_translation_rmse_m, 0.002);  // the issue's 2 mm
@@ -85,6 +90,27 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   // face_zoom_eye_px = 60 at 1.15 m: zoom ~2.7.
   EXPECT_GT(max_zoom, 2.3);
   EXPECT_LT(max_zoom, 3.2);
+}
+
+// A person who never faces the head: no model, and the report says why (issue 29).
+TEST(VisionGazeTest, TheReportSaysWhyThereIsNoModel) {
+  sim::Scenario s = LookAtCup();
+  s.person.path[0].yaw_deg = 180;  // the back of the head toward the cameras
+  SimRunOptions options;
+  options.gaze_source = "vision";
+  options.until_s = 2.0;
+  SimSession session(s, kFace, options);
+  const RunReport report = session.Run();
+  const FaceReport& f = report.face;
+  EXPECT_EQ(f.models_acquired, 0);
+  EXPECT_LT(f.t_first_model_s, 0.0);
+  EXPECT_GE(f.acquisition_attempts, 4);  // every 0.5 s from 0 s
+  EXPECT_EQ(f.acquisition_failures.at("no_face"), f.acquisition_attempts);
+  EXPECT_EQ(f.last_acquisition_error, "no face found in the left image");
+  const std::string json = ReportToJson(report);
+  EXPECT_NE(json.find("\"face_acquisition_failures\": {\n    \"no_face\": "), std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"face_acquisition_last_error\": \"no face found"), std::string::npos);
 }
 
 TEST(VisionGazeTest, TracksTheHeadPoseSweepAndRecoversAfterTheHand) {

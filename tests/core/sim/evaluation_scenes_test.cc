@@ -112,7 +112,9 @@ TEST(EvaluationScenesTest, ScenesKeepTheirRangesAndCoverEveryKind) {
 }
 
 // Nothing stands between the person's eyes or the head's cameras and a looked-at object: the
-// world's own ray caster, not the generator's bounding cylinders, decides.
+// world's own ray caster, not the generator's bounding cylinders, decides. And the person's gaze
+// lands on it: with a low head_follow the eyes alone would not reach an object low on the table
+// (tuning scenes 16, 18, 20 and 23 before the head made up what the eyes cannot turn).
 TEST(EvaluationScenesTest, LookedAtObjectsAreInSightOfThePersonAndTheHead) {
   for (unsigned seed :
        {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 16u, 18u, 20u, 23u, 100001u, 100002u, 100003u, 100004u}) {
@@ -128,6 +130,9 @@ TEST(EvaluationScenesTest, LookedAtObjectsAreInSightOfThePersonAndTheHead) {
         ASSERT_TRUE(hit);
         EXPECT_EQ(hit->id, st.person.gaze_target_id);
       }
+      const auto gaze_hit = world.CastRay(st, st.person.HeadOrigin(), st.person.GazeDirection());
+      ASSERT_TRUE(gaze_hit);
+      EXPECT_EQ(gaze_hit->id, st.person.gaze_target_id);
     }
   }
 }

@@ -25,9 +25,14 @@ class FaceAcquisitionTest : public ::testing::Test {
   static void TearDownTestSuite() { delete detector_; }
 
   // look_at_cup at t = 0 (the person looks at the head, 1.15 m away), the head fixating the face.
-  SimFrame Render(double zoom) {
+  // `person_m` and `seed`, when given, move the person and reseed the sensor noise.
+  SimFrame Render(double zoom, const Eigen::Vector3d* person_m = nullptr, unsigned seed = 0,
+                  double image_sigma = -1) {
     sim::Scenario s =
         sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+    if (person_m) s.person.path[0].position_m = *person_m;
+    if (seed) s.seed = seed;
+    if (image_sigma >= 0) s.noise.image_sigma = image_sigma;
     world_ = std::make_unique<sim::World>(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
     const HeadKinematics kin = sim::ScenarioKinematics(s);
     sim::StereoRig rig(*world_, kin, sim::ScenarioCamera(s));
@@ -106,6 +111,65 @@ TEST_F(FaceAcquisitionTest, AtZoom1TheModelIsCoarse) {
   ASSERT_TRUE(a.model.has_value()) << a.error;
   for (int i = 0; i < kNumFaceFeatures; ++i)
     EXPECT_LT((a.features[i].point_m - TrueFeature(wide, i)).norm(), 0.008) << FaceFeatureName(i);
+}
+
+// A frontal face 1.26 m away at zoom 1 (a 31 px detector box) scores just under dlib's threshold
+// of 0 even at 4x, whatever the frame (its sub-pixel placement decides, issue 29): without weak
+// candidates nothing is found and the head never zooms in; with them (the default, down to -0.4)
+// the acquisition goes on to the stereo match, and says where the face is either way.
+TEST_F(FaceAcquisitionTest, AFaceAtTheDetectorsLimitIsAWeakCandidate) {
+  const Eigen::Vector3d person(0.087, 0.0, 1.256);
+  const SimFrame f = Render(1.0, &person, 688, 1.56);
+  FaceAcquisitionOptions strict;
+  strict.weak_detection_score = 0.0;
+  const FaceAcquisition none =
+      AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_, strict);
+  EXPECT_FALSE(none.model);
+  EXPECT_EQ(none.error, "no face found in the left image");
+
+  const FaceAcquisitionOptions defaults;
+  const auto weak = DetectFaceFeatures(f.images.left, *detector_, defaults);
+  ASSERT_TRUE(weak);
+  EXPECT_TRUE(weak->weak);
+  EXPECT_LT(weak->score, 0.0);
+  EXPECT_GE(weak->score, defaults.weak_detection_score);
+  // The box is on the true face: the eyes' projections inside it.
+  const StereoCameras& c = f.cameras;
+  for (const Eigen::Vector3d& eye :
+       {f.state.person.world_from_head * world_->Person().RightEyeCentre(),
+        f.state.person.world_from_head * world_->Person().LeftEyeCentre()}) {
+    const auto px = c.left.Project(c.world_from_left.inverse() * eye);
+    ASSERT_TRUE(px);
+    EXPECT_TRUE(
+        weak->box.contains(cv::Point(static_cast<int>(px->x()), static_cast<int>(px->y()))));
+  }
+  const FaceAcquisition a =
+      AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_, defaults);
+  EXPECT_GT(a.face_box_left.width, 20);  // where the face is, model or not
+  if (!a.model) {
+    EXPECT_NE(a.error.find("weak face candidate"), std::string::npos) << a.error;
+  }
+}
+
+// No weak candidate where there is no face: distractors_only (a swinging checkered ball and a
+// skin-coloured poster, no person) and the walking scene's red brick wall, at zoom 1 and 3.
+TEST_F(FaceAcquisitionTest, NoWeakCandidateWhereThereIsNoFace) {
+  for (const char* name : {"distractors_only", "walk_brick_wall"}) {
+    sim::Scenario s =
+        sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name + ".json");
+    s.person.present = false;
+    const sim::World world(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
+    const HeadKinematics kin = sim::ScenarioKinematics(s);
+    sim::StereoRig rig(world, kin, sim::ScenarioCamera(s));
+    for (double zoom : {1.0, 3.0})
+      for (double t : {0.0, 1.0, 2.0}) {
+        const cv::Mat left =
+            rig.Render(t, sim::InitialJoints(world, kin), zoom, static_cast<int>(t * 30)).left;
+        EXPECT_TRUE(
+            detector_->Detect(left, 2, FaceAcquisitionOptions().weak_detection_score).empty())
+            << name << " zoom " << zoom << " t " << t;
+      }
+  }
 }
 
 TEST_F(FaceAcquisitionTest, BadInputIsAClearError) {

@@ -2,7 +2,7 @@
 // gaze sensor or gaze from the images, over randomised scenes of core/sim/evaluation_scenes.h.
 //   ./build/bench/evaluation_sweep --set tuning|test [--scenes N] [--skip K]
 //       [--search fast|stepping|both] [--gaze-source simulated|vision|both] [--write-scenes DIR]
-//       [--quiet] [--detail]
+//       [--write-only] [--quiet] [--detail]
 // Runs scenes K+1..K+N of the set (24 by default). Prints one line per look (found, error, time),
 // then per method: the looks found (the found point on the looked-at object and within 3 cm of
 // its chord, as search_sweep counts), the median and worst error of those found, the worst
@@ -11,7 +11,7 @@
 // candidate lies off it; a zoomed candidate on it, but another chosen). With gaze from the images
 // it also prints when each scene's first face model was acquired (t_first_model_s; the person looks
 // at the head, frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with
-// activegaze-cli.
+// activegaze-cli (--write-only: only that, no runs).
 // --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast), where
 // the true gaze line at the steady gaze passes through the object and the found point's distance
 // from the object's surface.
@@ -88,7 +88,7 @@ double Median(std::vector<double> v) {
 int main(int argc, char** argv) {
   std::string set_name = "test", which = "fast", gaze_which = "simulated", write_dir;
   int scenes = 24, skip = 0;
-  bool quiet = false, detail = false;
+  bool quiet = false, detail = false, write_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       quiet = true;
     } else if (a == "--detail") {
       detail = true;
+    } else if (a == "--write-only") {
+      write_only = true;
     } else if (a == "--set" && has_value) {
       set_name = argv[++i];
     } else if (a == "--scenes" && has_value) {
@@ -117,6 +119,20 @@ int main(int argc, char** argv) {
   ConfigureAllocatorForImages();
   Logger::Instance().SetMinLevel(LogLevel::kError);
   const unsigned first = sim::EvaluationFirstSeed(set) + static_cast<unsigned>(skip);
+  if (write_only) {
+    if (write_dir.empty()) {
+      std::fprintf(stderr, "evaluation_sweep: --write-only needs --write-scenes DIR\n");
+      return 2;
+    }
+    for (int i = 0; i < scenes; ++i) {
+      const unsigned seed = first + static_cast<unsigned>(i);
+      std::ofstream(write_dir + "/eval_" + std::to_string(seed) + ".json")
+          << sim::EvaluationSceneJson(seed);
+    }
+    std::printf("wrote %d scenes of the %s set to %s\n", scenes, sim::EvaluationSetName(set),
+                write_dir.c_str());
+    return 0;
+  }
   std::printf("evaluation set '%s': scenes %u-%u\n", sim::EvaluationSetName(set), first,
               first + scenes - 1);
   for (const char* gaze : {"simulated", "vision"}) {

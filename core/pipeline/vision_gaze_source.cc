@@ -137,8 +137,16 @@ FaceTrackResult VisionGazeSource::TrackAcquisitionFrame(const cv::Mat& left, con
 bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
                                 const StereoCameras& cameras, FaceObservation* obs) {
   if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
-  FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
-  if (!a.model) return false;
+  // Lost for long, the head may be looking anywhere (at the table, a skin-coloured wall): only a
+  // full-score detection, no weak candidates.
+  FaceAcquisitionOptions strict = options_.acquisition;
+  strict.weak_detection_score = 0.0;
+  FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, strict);
+  if (!a.model) {
+    obs->acquisition_failure = a.failure;
+    obs->acquisition_error = a.error;
+    return false;
+  }
   const FaceModel& old = tracker_->Model();
   a.model->right_eyeball_m = old.right_eyeball_m;
   a.model->left_eyeball_m = old.left_eyeball_m;
@@ -254,6 +262,9 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
           obs.acquired = true;
           obs.model_generation = generation_;
           ShowFeatures(TrackAcquisitionFrame(left, right, cameras, &obs), &view);
+        } else {
+          obs.acquisition_failure = again.acquisition_failure;
+          obs.acquisition_error = again.acquisition_error;
         }
       }
     }

@@ -136,11 +136,18 @@ EvaluationSet ParseEvaluationSet(const std::string& text) {
 
 std::string EvaluationSceneJson(unsigned seed) {
   Draw d(seed);
-  const Eigen::Vector3d person(Round(d.Uniform(-0.25, 0.25)), 0.0, Round(d.Uniform(1.0, 1.35)));
+  // Each draw its own statement: the order of a call's arguments is unspecified in C++, and a scene
+  // must be the same whichever compiler built it. (The order is the one GCC's builds used when the
+  // sets were first measured.)
+  const double person_z = Round(d.Uniform(1.0, 1.35));
+  const double person_x = Round(d.Uniform(-0.25, 0.25));
+  const Eigen::Vector3d person(person_x, 0.0, person_z);
   // The table between the person and the head, its near edge 17 cm in front of the person.
   const double table_z = person.z() - 0.17 - kTableDepthM / 2;
   const Eigen::Vector3d eye(person.x(), kEyeHeightM, person.z() - 0.08);
-  const Eigen::Vector3d head_camera(0.0, 1.2, 0.0);
+  // The default head's two cameras (baseline 0.30 m, 0.10 m above the pan axis, 3 cm forward).
+  const std::array<Eigen::Vector3d, 2> cameras = {Eigen::Vector3d(0.15, 1.3, 0.03),
+                                                  Eigen::Vector3d(-0.15, 1.3, 0.03)};
 
   // Objects: drawn and placed until 2-4 fit (each on the table, apart from the others, none
   // hiding a looked-at one from the person's eyes or the head's cameras).
@@ -153,8 +160,9 @@ std::string EvaluationSceneJson(unsigned seed) {
     const double half_d = kTableDepthM / 2 - o.radius - 0.02;
     const double x_lo = std::max(-half_w, person.x() - kReachM);
     const double x_hi = std::min(half_w, person.x() + kReachM);
-    o.bottom = Eigen::Vector3d(Round(d.Uniform(x_lo, x_hi)), kTableTopM,
-                               Round(table_z + d.Uniform(-half_d, half_d)));
+    const double z = Round(table_z + d.Uniform(-half_d, half_d));
+    const double x = Round(d.Uniform(x_lo, x_hi));
+    o.bottom = Eigen::Vector3d(x, kTableTopM, z);
     bool ok = true;
     for (const Placed& p : objects) {
       const double apart = std::hypot(o.bottom.x() - p.bottom.x(), o.bottom.z() - p.bottom.z());
@@ -169,7 +177,8 @@ std::string EvaluationSceneJson(unsigned seed) {
       for (std::size_t k = 0; k < all.size() && ok; ++k)
         if (k != t)
           ok = !Blocks(all[k], eye, all[t].Centre()) &&
-               !Blocks(all[k], head_camera, all[t].Centre());
+               !Blocks(all[k], cameras[0], all[t].Centre()) &&
+               !Blocks(all[k], cameras[1], all[t].Centre());
     }
     if (ok) objects.push_back(o);
   }
@@ -226,9 +235,10 @@ std::string EvaluationSceneJson(unsigned seed) {
   const bool wooden_floor = d.Chance(0.4);
   s["floor"] = {{"texture", wooden_floor ? "wood" : "noise"},
                 {"colour_bgr", Vec(wooden_floor ? SkinColour(&d) : d.Colour(50, 170))}};
-  s["lighting"] = {{"direction", Vec(Eigen::Vector3d(Round(d.Uniform(-0.6, 0.6), 100),
-                                                     Round(d.Uniform(0.5, 1.0), 100),
-                                                     Round(d.Uniform(-0.8, 0.2), 100)))},
+  const double lamp_z = Round(d.Uniform(-0.8, 0.2), 100);
+  const double lamp_y = Round(d.Uniform(0.5, 1.0), 100);
+  const double lamp_x = Round(d.Uniform(-0.6, 0.6), 100);
+  s["lighting"] = {{"direction", Vec(Eigen::Vector3d(lamp_x, lamp_y, lamp_z))},
                    {"intensity", Round(d.Uniform(0.75, 1.25), 100)}};
   s["noise"] = {{"image_sigma", Round(d.Uniform(1.0, 3.0), 10)},
                 {"gaze_sensor_sigma_deg", Round(d.Uniform(0.5, 2.0), 100)}};

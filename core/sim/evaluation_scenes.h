@@ -4,9 +4,10 @@
 // 25 cm to the side, who looks at the head for 2 s and then in turn at two or three of the 2-4
 // objects on the table (7 s each), all within 45 cm of their midline; cups, boxes and balls of 3-18
 // cm, textured (stripes, checker, noise) when looked at, solid or textured when not, at least 15 cm
-// apart and none hiding another on the person's or the head's line of sight; head_follow 0.2-0.7,
-// gaze-sensor noise 0.5-2 deg, image noise 1-3 grey levels; brick, plain or wooden walls (a third
-// of them skin-coloured), stone or wooden floors, the lamp's direction and brightness varied.
+// apart and none hiding a looked-at one from the person's eyes or either camera; head_follow
+// 0.2-0.7, gaze-sensor noise 0.5-2 deg, image noise 1-3 grey levels; brick, plain or wooden walls
+// (a third of them skin-coloured), stone or wooden floors, the lamp's direction and brightness
+// varied.
 //
 // Seeds are split into two disjoint sets: parameters are chosen on the tuning set only, and the
 // test set is measured and reported, never used to choose.
@@ -27,7 +28,8 @@ const char* EvaluationSetName(EvaluationSet set);  // "tuning", "test"
 EvaluationSet ParseEvaluationSet(const std::string& text);
 
 // The scene as scenario JSON (a file `activegaze-cli run --scenario` takes), named
-// "eval_<seed>". Deterministic in `seed`.
+// "eval_<seed>". Deterministic in `seed` (std::mt19937 and libstdc++'s distributions, each draw
+// its own statement so no compiler's argument order changes a scene).
 std::string EvaluationSceneJson(unsigned seed);
 // The same scene, parsed.
 Scenario EvaluationScene(unsigned seed);

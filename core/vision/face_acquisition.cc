@@ -485,7 +485,7 @@ FaceAcquisition AcquireFaceModel(const cv::Mat& left, const cv::Mat& right,
     // Still where the face is (the features that matched): the caller zooms in and tries again.
     std::ostringstream why;
     why << "only a weak face candidate in the left image (score " << found->score << ", box "
-        << found->box.width << " px)";
+        << found->box.width << " px): " << a.error;
     a.error = why.str();
     a.failure = AcquisitionFailure::kWeakFace;
   }

@@ -42,14 +42,15 @@ struct FaceAcquisitionOptions {
   double eyeball_depth_m = 0.011;
   int max_upsample = 2;  // dlib's detector misses faces under ~80 px: try 2x, 4x
   // A frontal face at zoom 1 and 1-1.35 m (a 26-36 px detector box at 320x240) is at the HOG
-  // detector's limit even at 4x: it scores about -0.25..+0.25 against dlib's threshold of 0,
+  // detector's limit even at 4x: it scores about -0.25..+0.54 against dlib's threshold of 0,
   // depending on its sub-pixel placement, not on the sensor noise, so every attempt on a still
   // scene gives the same answer (issue 29), and the head does not zoom in before a face has been
   // found. So when nothing scores 0, the max_upsample pass keeps candidates scoring at least
   // weak_detection_score: a weak detection goes through the stereo match and the plausibility
   // check like any other (the provisional small-face model, replaced once zoomed in); when that
   // fails, its matched features still say where the face is, so the head zooms in (60 px between
-  // the outer eye corners: the face scores 0.1-0.7 at upsample 0-2). 0 or more: off.
+  // the outer eye corners: the face scores 0.1-0.7 at upsample 0-2). 0 or more: off. The
+  // re-detection after a long loss (VisionGazeSource) turns it off: the head may look anywhere.
   double weak_detection_score = -0.4;
   // The eye opening, an ellipse between an eye's two corners with these axes as fractions of the
   // corner distance, is left out of the eye-corner patches (0 height: no mask). Adult eye openings

@@ -62,18 +62,22 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
             << f.head_translation_rmse_m * 1000 << " mm, rotation RMSE " << f.head_rotation_rmse_deg
             << " deg, gaze median " << f.eye_gaze_median_err_deg << " deg, max zoom " << max_zoom
             << "\n";
-  // Measured: the attempt at 0 s (zoom 1, 23 px between the eyes) matches the eye corners but not
-  // all six features; its face position brings the zoom in, and the model is acquired at 0.5 s
-  // at 51 px (before, a zoom-1 model was acquired and replaced at 34 and 52 px) and anchored again
-  // at 61 px; tracked on every frame after; 0.38 mm and 1.01 deg RMSE over these 4 s (1.21 deg
-  // before the anchoring).
+  // Measured: the attempt at 0 s (zoom 1, 23 px between the eyes) matches the eye corners but
+  // makes no plausible face (the right eye's outer corner triangulates off); its face position
+  // brings the zoom in, and the model is acquired at 0.5 s at 51 px (before, a zoom-1 model was
+  // acquired and replaced at 34 and 52 px) and anchored again at 61 px; tracked on every frame
+  // after; 0.38 mm and 1.01 deg RMSE over these 4 s (1.21 deg before the anchoring).
   EXPECT_GE(f.models_acquired, 1);
   EXPECT_LE(f.t_first_model_s, 1.0);
-  // Every attempt is counted, the failed ones by reason (the one at 0 s: a stereo match).
-  int failed = 0;
-  for (const auto& [reason, n] : f.acquisition_failures) failed += n;
-  EXPECT_EQ(f.acquisition_attempts, f.models_acquired + failed);
-  EXPECT_EQ(failed > 0, !f.last_acquisition_error.empty());
+  // The attempts, counted apart from the models: the one at 0 s (zoom 1) fails, as the report says,
+  // and the one at 0.5 s makes the model.
+  EXPECT_EQ(f.acquisition_attempts, 2);
+  EXPECT_EQ(f.models_acquired, 1);
+  EXPECT_EQ(f.acquisition_failures.size(), 1u);
+  EXPECT_FALSE(f.last_acquisition_error.empty());
+  std::cout << f.acquisition_attempts << " acquisition attempts;";
+  for (const auto& [reason, n] : f.acquisition_failures) std::cout << " " << reason << " x" << n;
+  std::cout << "; last error: " << f.last_acquisition_error << "\n";
   EXPECT_GT(last_eye_px, 45.0);  // tracked at high resolution (the zoom's aim: 60 px)
   EXPECT_GT(f.tracked_fraction, 0.9);
   EXPECT_LT(f.head_translation_rmse_m, 0.002);  // the 2 mm
@@ -104,7 +108,7 @@ TEST(VisionGazeTest, TheReportSaysWhyThereIsNoModel) {
   const FaceReport& f = report.face;
   EXPECT_EQ(f.models_acquired, 0);
   EXPECT_LT(f.t_first_model_s, 0.0);
-  EXPECT_GE(f.acquisition_attempts, 4);  // every 0.5 s from 0 s
+  EXPECT_EQ(f.acquisition_attempts, 4);  // every 0.5 s: at 0, 0.5, 1 and 1.5 s
   EXPECT_EQ(f.acquisition_failures.at("no_face"), f.acquisition_attempts);
   EXPECT_EQ(f.last_acquisition_error, "no face found in the left image");
   const std::string json = ReportToJson(report);

@@ -1,5 +1,6 @@
 #include "core/sim/evaluation_scenes.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/geometry/head_ik.h"
 #include "core/sim/stereo_rig.h"
 #include "core/sim/world.h"
 #include "core/util/check.h"
@@ -111,30 +113,41 @@ TEST(EvaluationScenesTest, ScenesKeepTheirRangesAndCoverEveryKind) {
   EXPECT_GT(skin_walls, scenes / 5);  // a third are drawn from skin tones
 }
 
-// Nothing stands between the person's eyes or the head's cameras and a looked-at object: the
-// world's own ray caster, not the generator's bounding cylinders, decides. And the person's gaze
-// lands on it: with a low head_follow the eyes alone would not reach an object low on the table
-// (tuning scenes 16, 18, 20 and 23 before the head made up what the eyes cannot turn).
+// Nothing stands between the person's eyes or the head's cameras (fixating it) and a looked-at
+// object: the world's own ray caster, not the generator's bounding cylinders, decides, on every
+// scene of both sets' first 150. And the person's gaze lands on it: with a low head_follow the eyes
+// alone would not reach an object low on the table (tuning scenes 16, 18, 20 and 23 before the
+// head made up what the eyes cannot turn).
 TEST(EvaluationScenesTest, LookedAtObjectsAreInSightOfThePersonAndTheHead) {
-  for (unsigned seed :
-       {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 16u, 18u, 20u, 23u, 100001u, 100002u, 100003u, 100004u}) {
-    SCOPED_TRACE(seed);
-    const World world(EvaluationScene(seed), kFace);
-    const Scenario& s = world.GetScenario();
-    for (std::size_t k = 1; k < s.person.gaze.size(); ++k) {
-      const WorldState st = world.StateAt(s.person.gaze[k].t_s + 1.5);
-      ASSERT_EQ(st.person.gaze_target_id, s.person.gaze[k].target_id);
-      const Eigen::Vector3d target = st.person.gaze_target_m;
-      for (const Eigen::Vector3d& from : {st.person.HeadOrigin(), world.RobotHeadPoint()}) {
-        const auto hit = world.CastRay(st, from, (target - from).normalized());
-        ASSERT_TRUE(hit);
-        EXPECT_EQ(hit->id, st.person.gaze_target_id);
+  int looks = 0;
+  for (EvaluationSet set : {EvaluationSet::kTuning, EvaluationSet::kTest}) {
+    for (unsigned i = 0; i < 150; ++i) {
+      const unsigned seed = EvaluationFirstSeed(set) + i;
+      SCOPED_TRACE(seed);
+      const World world(EvaluationScene(seed), kFace);
+      const Scenario& s = world.GetScenario();
+      const HeadKinematics kin = ScenarioKinematics(s);
+      for (std::size_t k = 1; k < s.person.gaze.size(); ++k) {
+        const WorldState st = world.StateAt(s.person.gaze[k].t_s + 1.5);
+        ASSERT_EQ(st.person.gaze_target_id, s.person.gaze[k].target_id);
+        const Eigen::Vector3d target = st.person.gaze_target_m;
+        const JointState q = SolveFixationIk(kin, target).joints;
+        const std::array<Eigen::Vector3d, 3> viewpoints = {
+            st.person.HeadOrigin(), kin.WorldFromCamera(q, Eye::kLeft).translation(),
+            kin.WorldFromCamera(q, Eye::kRight).translation()};
+        for (const Eigen::Vector3d& from : viewpoints) {
+          const auto hit = world.CastRay(st, from, (target - from).normalized());
+          ASSERT_TRUE(hit);
+          EXPECT_EQ(hit->id, st.person.gaze_target_id);
+        }
+        const auto gaze_hit = world.CastRay(st, st.person.HeadOrigin(), st.person.GazeDirection());
+        ASSERT_TRUE(gaze_hit);
+        EXPECT_EQ(gaze_hit->id, st.person.gaze_target_id);
+        ++looks;
       }
-      const auto gaze_hit = world.CastRay(st, st.person.HeadOrigin(), st.person.GazeDirection());
-      ASSERT_TRUE(gaze_hit);
-      EXPECT_EQ(gaze_hit->id, st.person.gaze_target_id);
     }
   }
+  EXPECT_GT(looks, 600);
 }
 
 // The room varies: a dim lamp darkens the image, a wooden wall is not the brick one.

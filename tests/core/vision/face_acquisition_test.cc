@@ -2,6 +2,8 @@
 // feature is stereo-matched along its epipolar line, and the triangulated features and eyeball
 // centres land near the simulator's ground truth; clicked points give the same; bad input is a
 // clear error.
+#include <iostream>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core/persistence.hpp>
@@ -116,7 +118,7 @@ TEST_F(FaceAcquisitionTest, AtZoom1TheModelIsCoarse) {
 // A frontal face 1.26 m away at zoom 1 (a 31 px detector box) scores just under dlib's threshold
 // of 0 even at 4x, whatever the frame (its sub-pixel placement decides, issue 29): without weak
 // candidates nothing is found and the head never zooms in; with them (the default, down to -0.4)
-// the acquisition goes on to the stereo match, and says where the face is either way.
+// the acquisition goes on to the stereo match and makes a model (measured: score -0.061).
 TEST_F(FaceAcquisitionTest, AFaceAtTheDetectorsLimitIsAWeakCandidate) {
   const Eigen::Vector3d person(0.087, 0.0, 1.256);
   const SimFrame f = Render(1.0, &person, 688, 1.56);
@@ -146,9 +148,8 @@ TEST_F(FaceAcquisitionTest, AFaceAtTheDetectorsLimitIsAWeakCandidate) {
   const FaceAcquisition a =
       AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_, defaults);
   EXPECT_GT(a.face_box_left.width, 20);  // where the face is, model or not
-  if (!a.model) {
-    EXPECT_NE(a.error.find("weak face candidate"), std::string::npos) << a.error;
-  }
+  std::cout << "weak candidate " << weak->score << ": " << (a.model ? "a model" : a.error) << "\n";
+  ASSERT_TRUE(a.model) << a.error;
 }
 
 // No weak candidate where there is no face: distractors_only (a swinging checkered ball and a

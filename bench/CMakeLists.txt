@@ -39,3 +39,6 @@ target_compile_definitions(calibration_bench PRIVATE AG_RESOURCE_DIR="${AG_RESOU
 add_executable(evaluation_sweep evaluation_sweep.cc)
 target_link_libraries(evaluation_sweep PRIVATE ag_core_pipeline)
 target_compile_definitions(evaluation_sweep PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(surface_probe surface_probe.cc)
+target_link_libraries(surface_probe PRIVATE ag_core_sim ag_core_vision)
+target_compile_definitions(surface_probe PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

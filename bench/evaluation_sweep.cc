@@ -12,13 +12,17 @@
 // it also prints when each scene's first face model was acquired (t_first_model_s; the person looks
 // at the head, frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with
 // activegaze-cli (--write-only: only that, no runs).
-// --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast), where
+// Each fast search's line ends with what chose its point (confirmed_by: contrast, surface or line
+// scoring), counted per method at the end.
+// --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast,
+// and the candidate that passed the surface test), where
 // the true gaze line at the steady gaze passes through the object and the found point's distance
 // from the object's surface.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -33,28 +37,13 @@ using namespace ag;
 
 namespace {
 
-struct Look {
-  std::string object_id;
-  double t_start_s = 0, t_end_s = 0;
-};
-
-std::vector<Look> LooksOf(const sim::Scenario& s) {
-  std::vector<Look> looks;
-  for (std::size_t k = 0; k < s.person.gaze.size(); ++k) {
-    const sim::GazeKeyframe& g = s.person.gaze[k];
-    if (g.target_id.empty() || g.target_id == "head") continue;
-    const double end = k + 1 < s.person.gaze.size() ? s.person.gaze[k + 1].t_s : s.duration_s;
-    looks.push_back({g.target_id, g.t_s, end});
-  }
-  return looks;
-}
-
 struct Tally {
   int looks = 0, found = 0;
   std::vector<double> errors;  // of the found
   double worst_t = 0;
   std::vector<std::string> misses;
   std::map<std::string, int> causes;  // of the misses (MissCause)
+  std::map<std::string, std::pair<int, int>> by_rule;  // fast search: per confirmed_by, found / all
   std::vector<double> t_first_model;  // per scene (-1: never)
   std::vector<std::string> no_model;
 };
@@ -81,6 +70,39 @@ double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Experiment knobs for choosing the surface test's parameters on the tuning set (environment
+// variables; unset: the defaults).
+void ApplyExperimentKnobs(BehaviourOptions* b) {
+  const auto num = [](const char* name, double* v) {
+    if (const char* s = std::getenv(name)) *v = std::atof(s);
+  };
+  if (const char* s = std::getenv("AG_SURFACE")) b->confirm_surface = std::atoi(s) != 0;
+  if (const char* s = std::getenv("AG_SURFACE_FIRST")) b->surface_first = std::atoi(s) != 0;
+  if (const char* s = std::getenv("AG_CONFIRM_FIRST")) b->confirm_first = std::atoi(s) != 0;
+  if (const char* s = std::getenv("AG_SPARE")) b->spare_hypotheses = std::atoi(s);
+  if (const char* s = std::getenv("AG_MAX_COVER")) b->confirm_max_cover = std::atoi(s);
+  num("AG_SURFACE_RANGE", &b->surface_range_px);
+  num("AG_SURFACE_TOL", &b->surface_shift_tol_px);
+  num("AG_SURFACE_MIN_NCC", &b->surface_min_ncc);
+  num("AG_SURFACE_UNIQUENESS", &b->surface_min_uniqueness);
+}
+
+// Writes the scene's JSON into dir (created if missing); false, with a message, when it cannot.
+bool WriteScene(const std::string& dir, unsigned seed) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string path = dir + "/eval_" + std::to_string(seed) + ".json";
+  std::ofstream out(path);
+  out << sim::EvaluationSceneJson(seed);
+  out.close();
+  if (!out) {
+    std::fprintf(stderr, "evaluation_sweep: cannot write %s%s%s\n", path.c_str(), ec ? ": " : "",
+                 ec ? ec.message().c_str() : "");
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -126,8 +148,7 @@ int main(int argc, char** argv) {
     }
     for (int i = 0; i < scenes; ++i) {
       const unsigned seed = first + static_cast<unsigned>(i);
-      std::ofstream(write_dir + "/eval_" + std::to_string(seed) + ".json")
-          << sim::EvaluationSceneJson(seed);
+      if (!WriteScene(write_dir, seed)) return 1;
     }
     std::printf("wrote %d scenes of the %s set to %s\n", scenes, sim::EvaluationSetName(set),
                 write_dir.c_str());
@@ -142,14 +163,13 @@ int main(int argc, char** argv) {
       Tally tally;
       for (int i = 0; i < scenes; ++i) {
         const unsigned seed = first + static_cast<unsigned>(i);
-        if (!write_dir.empty())
-          std::ofstream(write_dir + "/eval_" + std::to_string(seed) + ".json")
-              << sim::EvaluationSceneJson(seed);
+        if (!write_dir.empty() && !WriteScene(write_dir, seed)) return 1;
         const sim::Scenario s = sim::EvaluationScene(seed);
-        const std::vector<Look> looks = LooksOf(s);
+        const std::vector<sim::Look> looks = sim::LooksOf(s);
         SimRunOptions options;
         options.engine.behaviour.search = method;
         options.gaze_source = gaze;
+        ApplyExperimentKnobs(&options.engine.behaviour);
         SimSession session(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
         const RunReport r = session.Run();
         if (std::string(gaze) == "vision") {
@@ -168,29 +188,28 @@ int main(int argc, char** argv) {
             tally.no_model.push_back(why);
           }
         }
-        for (const Look& look : looks) {
+        for (const sim::Look& look : looks) {
           ++tally.looks;
-          const SearchEvaluation* e = nullptr;
-          for (const SearchEvaluation& c : r.searches)
-            if (c.true_object_id == look.object_id && c.record.t_steady_s >= look.t_start_s &&
-                c.record.t_steady_s < look.t_end_s) {
-              e = &c;
-              break;
-            }
+          const SearchEvaluation* e = SearchOfLook(r, look.object_id, look.t_start_s, look.t_end_s);
           char line[256];
           if (!e) {
             std::snprintf(line, sizeof line, "eval_%u %s (%.0f-%.0f s): never searched", seed,
                           look.object_id.c_str(), look.t_start_s, look.t_end_s);
           } else {
-            const bool ok = e->found && e->object_error_m >= 0 && e->object_error_m <= 0.03;
+            const bool ok = FoundWithin(*e, 0.03);
             tally.found += ok;
             if (ok) tally.errors.push_back(e->object_error_m);
             tally.worst_t = std::max(tally.worst_t, e->t_search_s);
+            const std::string& rule = e->record.confirmed_by;
+            if (!rule.empty()) {
+              tally.by_rule[rule].first += ok;
+              ++tally.by_rule[rule].second;
+            }
             std::snprintf(line, sizeof line,
-                          "eval_%u %s: %s found '%s' error %.3f m ncc_max %.2f t_search %.2f s",
+                          "eval_%u %s: %s found '%s' error %.3f m ncc_max %.2f t_search %.2f s%s%s",
                           seed, look.object_id.c_str(), ok ? "ok  " : "MISS",
                           e->found_object_id.c_str(), e->object_error_m, e->record.ncc_max,
-                          e->t_search_s);
+                          e->t_search_s, rule.empty() ? "" : " by ", rule.c_str());
             if (ok) {
               if (!quiet) std::printf("  %s %s: %s\n", gaze, SearchMethodName(method), line);
               continue;
@@ -208,9 +227,12 @@ int main(int argc, char** argv) {
           }
           if (detail && e) {
             std::printf("    hypotheses:");
-            for (const auto& h : e->record.hypotheses)
+            for (const auto& h : e->record.hypotheses) {
               std::printf(" d=%.3f(%.3f) -> d=%.3f(%.3f c %.3f)", h.peak.d_m, h.peak.score,
                           h.confirmed.d_m, h.confirmed.score, h.contrast);
+              if (h.surface)
+                std::printf(" surface d=%.3f(%.3f)", h.surface_point.d_m, h.surface_point.score);
+            }
             const sim::WorldState st = session.World().StateAt(e->record.t_steady_s);
             const auto span = session.World().IntersectObject(
                 st, look.object_id, st.person.HeadOrigin(), st.person.GazeDirection());
@@ -233,6 +255,8 @@ int main(int argc, char** argv) {
       for (const std::string& m : tally.misses) std::printf("  miss: %s\n", m.c_str());
       for (const auto& [cause, n] : tally.causes)
         std::printf("  misses: %d %s\n", n, cause.c_str());
+      for (const auto& [rule, n] : tally.by_rule)
+        std::printf("  chosen by %s: %d searches, %d found\n", rule.c_str(), n.second, n.first);
       if (!tally.t_first_model.empty()) {
         int within = 0, never = 0;
         std::vector<double> acquired;

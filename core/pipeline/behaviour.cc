@@ -43,10 +43,12 @@ bool BehaviourOptions::Check() const {
          settle_tol_rad > 0 && show_s >= 0 && fast_view_d_m > 0 &&
          fast_line_end_m > fast_line_start_m && fast_line_start_m > 0 && hypotheses.Check() &&
          confirm_zoom >= 0 && confirm_window_m >= 0 && confirm_window_far_m >= 0 &&
-         confirm_zdf.Check() && spare_hypotheses >= 0 && repeat_search_deg >= 0 &&
-         repeat_search_deg < 90 && joint_margin_rad >= 0 && settle_timeout_s > 0 &&
-         person.Check() && attention_hold_s >= 0 && lost_hold_s > 0 && face_zoom_eye_px >= 0 &&
-         face_zoom_eye_px < 320 && zoom_settle_tol > 0;
+         confirm_zdf.Check() && surface_range_px >= 2 && surface_range_px <= 64 &&
+         surface_shift_tol_px >= 0 && surface_min_ncc > -1 && surface_min_ncc <= 1 &&
+         surface_min_uniqueness >= 0 && confirm_max_cover >= 0 && spare_hypotheses >= 0 &&
+         repeat_search_deg >= 0 && repeat_search_deg < 90 && joint_margin_rad >= 0 &&
+         settle_timeout_s > 0 && person.Check() && attention_hold_s >= 0 && lost_hold_s > 0 &&
+         face_zoom_eye_px >= 0 && face_zoom_eye_px < 320 && zoom_settle_tol > 0;
 }
 
 Behaviour::Behaviour(const HeadKinematics& kinematics, const StereoZoomCamera& cameras,

@@ -80,6 +80,28 @@ struct BehaviourOptions {
   // confirm_min_contrast and the score (NCC + contrast, three-neighbour mean) confirm_min_score.
   double confirm_min_contrast = 0.06;
   double confirm_min_score = 0.45;
+  // The surface test (docs/report.md): a candidate counts when the surface seen there lies at the
+  // candidate's own disparity -- the zoomed fovea's disparity profile over +-surface_range_px (at
+  // 320 px width) peaks inside the range, within half the disparity change between neighbouring
+  // candidates (+ surface_shift_tol_px) of zero, at an NCC of at least surface_min_ncc, and no
+  // other peak 3 px or more away comes within surface_min_uniqueness of it (a repeating texture,
+  // a smooth surface). When no candidate counts by the contrast rule above (after the spares and
+  // the uncovered stretches below), the first along the line that passed wins: the person sees
+  // the first surface the gaze meets. false: no surface test.
+  bool confirm_surface = true;
+  bool surface_first = true;  // of those that passed, the first along the line; false: the best
+  double surface_range_px = 16.0;
+  double surface_shift_tol_px = 1.0;
+  double surface_min_ncc = 0.3;
+  double surface_min_uniqueness = 0.1;
+  // When no hypothesis or spare counts by its contrast, the parts of the segment that no window
+  // covered yet are fixated in turn (nearest first), at most confirm_max_cover times: the line
+  // scoring's peaks can all miss the object, and every part of the line is then looked at zoomed
+  // in before the line scoring alone decides.
+  int confirm_max_cover = 3;
+  // Of the candidates that count by their contrast, the first along the line wins (in a window,
+  // the first local maximum of the score); false: the best score.
+  bool confirm_first = false;
   double first_peak_margin = 0.01;  // none counts: the nearest line peak within this of the best
   int spare_hypotheses = 2;         // when none counts, this many more peaks are visited
   ZdfOptions confirm_zdf = ConfirmZdf();
@@ -131,9 +153,13 @@ struct SearchRecord {
     LinePeak peak;           // on the line scoring
     LinePeak confirmed;      // the best candidate around it, scored zoomed in (score -2: not seen)
     double contrast = -2.0;  // the disparity contrast there (-2: not measured)
+    bool surface = false;    // a candidate around it passed the surface test (confirm_surface)
+    LinePeak surface_point{0.0, -2.0};  // that candidate (score: its NCC)
   };
   std::vector<Hypothesis> hypotheses;  // fast search
   double confirm_zoom = 0.0;           // fast search: the zoom of the confirmation
+  // Fast search: what chose the found point: "contrast", "surface" or "line scoring".
+  std::string confirmed_by;
 };
 
 class Behaviour {
@@ -202,6 +228,8 @@ class Behaviour {
   bool confirming_ = false;             // fast search: visiting the hypotheses
   std::optional<double> final_d_;       // fast search: the winner, being fixated for the true ZDF
   std::vector<LinePeak> spare_hypotheses_;  // fast search: visited when none of the first is
+  std::vector<std::pair<double, double>> covered_;  // fast search: the windows fixated so far
+  int covers_left_ = 0;                             // fast search: gap fixations still allowed
   std::optional<double> zoom_restore_;      // the zoom before a zoomed confirmation (face zoom off)
   std::unique_ptr<PersonTracker> person_;   // attention; null without a skin chart
   std::optional<JointState> default_pose_;  // the head's pose on the first frame

@@ -60,6 +60,19 @@ void Summarise(const sim::World& world, const std::vector<SearchRecord>& records
   report->success_rate = records.empty() ? 0.0 : static_cast<double>(found) / records.size();
 }
 
+const SearchEvaluation* SearchOfLook(const RunReport& report, const std::string& object_id,
+                                     double t_start_s, double t_end_s) {
+  for (const SearchEvaluation& e : report.searches)
+    if (e.true_object_id == object_id && e.record.t_steady_s >= t_start_s &&
+        e.record.t_steady_s < t_end_s)
+      return &e;
+  return nullptr;
+}
+
+bool FoundWithin(const SearchEvaluation& e, double max_error_m) {
+  return e.found && e.object_error_m >= 0 && e.object_error_m <= max_error_m;
+}
+
 std::string ReportToJson(const RunReport& r) {
   using nlohmann::json;
   auto num = [](double v) { return v < 0 ? json(nullptr) : json(v); };
@@ -96,7 +109,9 @@ std::string ReportToJson(const RunReport& r) {
            {"score", h.peak.score},
            {"confirmed_d_m", h.confirmed.d_m},
            {"confirmed_score", h.confirmed.score > -2 ? json(h.confirmed.score) : json(nullptr)},
-           {"contrast", h.contrast > -2 ? json(h.contrast) : json(nullptr)}});
+           {"contrast", h.contrast > -2 ? json(h.contrast) : json(nullptr)},
+           {"surface_d_m", h.surface ? json(h.surface_point.d_m) : json(nullptr)},
+           {"surface_ncc", h.surface ? json(h.surface_point.score) : json(nullptr)}});
     const Eigen::Vector3d& p = e.record.found_point_m;
     searches.push_back(
         {{"found", r.scored ? json(e.found) : json(nullptr)},
@@ -114,7 +129,9 @@ std::string ReportToJson(const RunReport& r) {
          {"confirm_curve", confirm},
          {"hypotheses", hypotheses},
          {"confirm_zoom",
-          e.record.method == SearchMethod::kFast ? json(e.record.confirm_zoom) : json(nullptr)}});
+          e.record.method == SearchMethod::kFast ? json(e.record.confirm_zoom) : json(nullptr)},
+         {"confirmed_by",
+          e.record.confirmed_by.empty() ? json(nullptr) : json(e.record.confirmed_by)}});
   }
   j["searches"] = searches;
   j["scored"] = r.scored;

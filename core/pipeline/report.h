@@ -62,6 +62,14 @@ void Summarise(const sim::World& world, const std::vector<SearchRecord>& records
                RunReport* report);
 std::string ReportToJson(const RunReport& report);
 
+// The search of the report whose steady gaze fell within [t_start_s, t_end_s) while the person
+// looked at object_id; nullptr when there is none (the look was never searched).
+const SearchEvaluation* SearchOfLook(const RunReport& report, const std::string& object_id,
+                                     double t_start_s, double t_end_s);
+// A search counts as having found the looked-at object when its found point is on it and within
+// max_error_m of the true gaze line's chord through it (search_sweep and evaluation_sweep: 3 cm).
+bool FoundWithin(const SearchEvaluation& search, double max_error_m);
+
 // A device's status for the report keys motor_status and zoom_status: "ok", or "fault: ..." /
 // "disconnected: ..." with the driver's message.
 std::string DriverStatusText(DriverStatus status, const std::string& message);

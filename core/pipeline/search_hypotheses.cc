@@ -47,4 +47,17 @@ std::vector<LinePeak> SearchHypotheses(const std::vector<std::pair<double, doubl
   return out;
 }
 
+std::optional<std::pair<double, double>> FirstGap(std::vector<std::pair<double, double>> covered,
+                                                  double lo, double hi, double min_len) {
+  std::sort(covered.begin(), covered.end());
+  double from = lo;
+  for (const auto& [a, b] : covered) {
+    if (std::min(a, hi) - from >= min_len) return std::make_pair(from, std::min(a, hi));
+    from = std::max(from, b);
+    if (from >= hi) return std::nullopt;
+  }
+  if (hi - from >= min_len) return std::make_pair(from, hi);
+  return std::nullopt;
+}
+
 }  // namespace ag

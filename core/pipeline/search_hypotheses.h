@@ -6,6 +6,7 @@
 // peaks and lets a zoomed-in fixation of each decide (docs/report.md). Pure functions.
 #pragma once
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -37,5 +38,11 @@ std::vector<LinePeak> SearchHypotheses(const std::vector<std::pair<double, doubl
 
 // The best of a curve's points (the first of equal scores); nullopt-free: {0, -2} when empty.
 LinePeak BestOnCurve(const std::vector<std::pair<double, double>>& curve);
+
+// The first stretch of [lo, hi] (nearest lo) that none of the intervals covers and that is at
+// least min_len long; nullopt when there is none. The intervals may overlap, be unsorted or reach
+// outside [lo, hi].
+std::optional<std::pair<double, double>> FirstGap(std::vector<std::pair<double, double>> covered,
+                                                  double lo, double hi, double min_len);
 
 }  // namespace ag

@@ -249,4 +249,15 @@ Scenario EvaluationScene(unsigned seed) {
   return ParseScenario(EvaluationSceneJson(seed), "evaluation scene " + std::to_string(seed));
 }
 
+std::vector<Look> LooksOf(const Scenario& s) {
+  std::vector<Look> looks;
+  for (std::size_t k = 0; k < s.person.gaze.size(); ++k) {
+    const GazeKeyframe& g = s.person.gaze[k];
+    if (g.target_id.empty() || g.target_id == "head") continue;
+    const double end = k + 1 < s.person.gaze.size() ? s.person.gaze[k + 1].t_s : s.duration_s;
+    looks.push_back({g.target_id, g.t_s, end});
+  }
+  return looks;
+}
+
 }  // namespace ag::sim

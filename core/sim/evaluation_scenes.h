@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/sim/scenario.h"
 
@@ -33,5 +34,14 @@ EvaluationSet ParseEvaluationSet(const std::string& text);
 std::string EvaluationSceneJson(unsigned seed);
 // The same scene, parsed.
 Scenario EvaluationScene(unsigned seed);
+
+// One look at an object: the person fixates object_id from t_start_s until t_end_s (the next
+// gaze keyframe, or the end of the scenario).
+struct Look {
+  std::string object_id;
+  double t_start_s = 0.0, t_end_s = 0.0;
+};
+// The scenario's looks at objects, in order (looks at the head or at nothing left out).
+std::vector<Look> LooksOf(const Scenario& scenario);
 
 }  // namespace ag::sim

@@ -1,5 +1,6 @@
 #include "core/vision/zdf.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -73,6 +74,42 @@ std::optional<double> ZdfScore(const cv::Mat& l, const cv::Mat& r, const Eigen::
     if (off) worst = std::max(worst, *off);
   }
   return *at_zero - worst;
+}
+
+std::optional<DisparityPeak> FoveaDisparityPeak(const cv::Mat& l, const cv::Mat& r,
+                                                const Eigen::Vector2d& cl,
+                                                const Eigen::Vector2d& cr,
+                                                const ZdfOptions& options, int range_px) {
+  if (range_px < 2) return std::nullopt;
+  const double radius = options.RadiusFor(l.cols);
+  const std::size_t n = 2 * static_cast<std::size_t>(range_px) + 1;
+  std::vector<double> profile(n, -2.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) - range_px;
+    profile[i] = FoveaNcc(l, r, cl, cr + Eigen::Vector2d(s, 0), radius, options).value_or(-2.0);
+  }
+  const std::size_t zero = static_cast<std::size_t>(range_px);
+  if (profile[zero] <= -2.0) return std::nullopt;
+  std::size_t best = zero;
+  for (std::size_t i = 0; i < n; ++i)
+    if (profile[i] > profile[best]) best = i;
+  DisparityPeak peak;
+  peak.ncc = profile[best];
+  peak.interior = best > 0 && best + 1 < n && profile[best - 1] > -2.0 && profile[best + 1] > -2.0;
+  peak.shift_px = static_cast<double>(best) - range_px;
+  if (peak.interior) {
+    const double a = profile[best - 1], b = profile[best], c = profile[best + 1];
+    const double den = a - 2 * b + c;
+    if (den < 0) peak.shift_px += std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool far = i + 3 <= best || i >= best + 3;
+    const bool local_max =
+        (i == 0 || profile[i] >= profile[i - 1]) && (i + 1 == n || profile[i] >= profile[i + 1]);
+    if (far && local_max && profile[i] > -2.0)
+      peak.second_ncc = std::max(peak.second_ncc, profile[i]);
+  }
+  return peak;
 }
 
 std::optional<double> CentreZdf(const cv::Mat& l, const cv::Mat& r, const ZdfOptions& options) {

@@ -51,6 +51,24 @@ std::optional<double> ZdfScore(const cv::Mat& left, const cv::Mat& right,
                                const Eigen::Vector2d& left_centre,
                                const Eigen::Vector2d& right_centre, const ZdfOptions& options);
 
+// The disparity of the surface seen at a candidate, relative to the candidate's own: the fovea
+// NCC with the right centre moved horizontally by every whole pixel in [-range, range] (px at the
+// image's own width). A candidate on a surface peaks at shift 0; one in mid-air sees the surface
+// behind it at another shift, a smooth surface (a shirt) gives no interior peak, and a repeating
+// texture several peaks (the CV-head paper's rejection test E_C3: a distant second peak nearly as
+// good means the match is ambiguous).
+struct DisparityPeak {
+  double shift_px = 0.0;     // sub-pixel (parabola through the best and its neighbours)
+  double ncc = -2.0;         // at the best whole-pixel shift
+  double second_ncc = -2.0;  // the best other local maximum at least 3 px away (-2: none)
+  bool interior = false;     // the best is inside the range, not at either end
+};
+// nullopt when the fovea at shift 0 is not measurable (FoveaNcc) or range_px < 2.
+std::optional<DisparityPeak> FoveaDisparityPeak(const cv::Mat& left, const cv::Mat& right,
+                                                const Eigen::Vector2d& left_centre,
+                                                const Eigen::Vector2d& right_centre,
+                                                const ZdfOptions& options, int range_px);
+
 // Eq 7 at the image centres: the ZDF response of the current fixation (prepared images).
 std::optional<double> CentreZdf(const cv::Mat& left, const cv::Mat& right,
                                 const ZdfOptions& options);

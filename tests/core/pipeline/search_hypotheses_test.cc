@@ -84,5 +84,29 @@ TEST(SearchHypothesesTest, BestOnCurveTakesTheFirstOfEqualScores) {
   EXPECT_DOUBLE_EQ(BestOnCurve({}).score, -2.0);
 }
 
+TEST(SearchHypothesesTest, FirstGapIsTheNearestUncoveredStretch) {
+  // Nothing covered: the whole segment.
+  auto g = FirstGap({}, 0.25, 0.90, 0.02);
+  ASSERT_TRUE(g);
+  EXPECT_DOUBLE_EQ(g->first, 0.25);
+  EXPECT_DOUBLE_EQ(g->second, 0.90);
+  // Unsorted, overlapping windows, one reaching outside: the stretch between them.
+  g = FirstGap({{0.55, 0.77}, {0.15, 0.40}, {0.30, 0.47}}, 0.25, 0.90, 0.02);
+  ASSERT_TRUE(g);
+  EXPECT_DOUBLE_EQ(g->first, 0.47);
+  EXPECT_DOUBLE_EQ(g->second, 0.55);
+  // A stretch shorter than min_len is no gap; the next one is.
+  g = FirstGap({{0.25, 0.47}, {0.48, 0.70}}, 0.25, 0.90, 0.02);
+  ASSERT_TRUE(g);
+  EXPECT_DOUBLE_EQ(g->first, 0.70);
+  EXPECT_DOUBLE_EQ(g->second, 0.90);
+  // Covered to the end (and beyond): none.
+  EXPECT_FALSE(FirstGap({{0.20, 0.60}, {0.59, 0.95}}, 0.25, 0.90, 0.02));
+  // A window beyond the segment does not cut the last gap short of hi.
+  g = FirstGap({{0.25, 0.60}, {0.95, 1.10}}, 0.25, 0.90, 0.02);
+  ASSERT_TRUE(g);
+  EXPECT_DOUBLE_EQ(g->second, 0.90);
+}
+
 }  // namespace
 }  // namespace ag

@@ -141,5 +141,61 @@ TEST(ZdfTest, CandidateScoresFromOnePairPeakWhereTheLineMeetsThePlane) {
   EXPECT_GT(best, 0.8);
 }
 
+TEST(ZdfTest, DisparityPeakFindsTheSurfacesShiftAndRejectsAmbiguity) {
+  ZdfOptions o;
+  o.fovea_radius_px = 30.0;
+  const auto [l8, r8] = RandomDotPair(5, 3);
+  const cv::Mat l = PrepareZdfImage(l8, o), r = PrepareZdfImage(r8, o);
+  // A candidate whose own correspondence is 5 px off sees the surface at +5 px.
+  const auto off = FoveaDisparityPeak(l, r, {160, 120}, {160, 120}, o, 12);
+  ASSERT_TRUE(off);
+  EXPECT_NEAR(off->shift_px, 5.0, 0.05);  // an exact whole-pixel shift
+  EXPECT_NEAR(off->ncc, 1.0, 1e-9);
+  EXPECT_TRUE(off->interior);
+  EXPECT_LT(off->second_ncc, 0.3);  // random dots: no second match
+  // On the surface: the peak at 0.
+  const auto on = FoveaDisparityPeak(l, r, {160, 120}, {165, 120}, o, 12);
+  ASSERT_TRUE(on);
+  EXPECT_NEAR(on->shift_px, 0.0, 0.05);
+  // Beyond the range: random dots decorrelate (no match), a coarse texture rises to the end of
+  // the range (not interior).
+  const auto far = FoveaDisparityPeak(l, r, {160, 120}, {150, 120}, o, 12);
+  ASSERT_TRUE(far);
+  EXPECT_LT(far->ncc, 0.3);
+  cv::Mat coarse_l, coarse_r;
+  cv::GaussianBlur(l8, coarse_l, cv::Size(0, 0), 8.0);
+  cv::GaussianBlur(r8, coarse_r, cv::Size(0, 0), 8.0);
+  const auto rising = FoveaDisparityPeak(PrepareZdfImage(coarse_l, o), PrepareZdfImage(coarse_r, o),
+                                         {160, 120}, {150, 120}, o, 12);
+  ASSERT_TRUE(rising);
+  EXPECT_FALSE(rising->interior);
+  EXPECT_EQ(rising->shift_px, 12.0);
+  // A half-pixel shift comes out within 0.25 px (the parabola's bias on blurred dots).
+  cv::Mat half;
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 2.5, 0, 1, 0);
+  cv::warpAffine(l8, half, shift, l8.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  const auto sub = FoveaDisparityPeak(l, PrepareZdfImage(half, o), {160, 120}, {160, 120}, o, 12);
+  ASSERT_TRUE(sub);
+  EXPECT_NEAR(sub->shift_px, 2.5, 0.25);
+  // Vertical stripes 8 px apart match every 8 px: a second peak as good as the first.
+  cv::Mat stripes(240, 320, CV_8UC1);
+  for (int x = 0; x < 320; ++x) stripes.col(x).setTo((x / 4) % 2 ? 200 : 50);
+  cv::GaussianBlur(stripes, stripes, cv::Size(5, 5), 1.0);
+  const cv::Mat s = PrepareZdfImage(stripes, o);
+  const auto repeat = FoveaDisparityPeak(s, s, {160, 120}, {160, 120}, o, 12);
+  ASSERT_TRUE(repeat);
+  EXPECT_GT(repeat->second_ncc, repeat->ncc - 0.05);
+  // A smooth ramp correlates at every shift: the second as good as the best.
+  cv::Mat ramp(240, 320, CV_8UC1);
+  for (int x = 0; x < 320; ++x) ramp.col(x).setTo(x * 200 / 320 + 20);
+  const cv::Mat rr = PrepareZdfImage(ramp, o);
+  const auto flat = FoveaDisparityPeak(rr, rr, {160, 120}, {160, 120}, o, 12);
+  ASSERT_TRUE(flat);
+  EXPECT_GT(flat->second_ncc, flat->ncc - 0.05);
+  // Not measurable, or no range: nullopt.
+  EXPECT_FALSE(FoveaDisparityPeak(l, r, {-500, 120}, {-500, 120}, o, 12));
+  EXPECT_FALSE(FoveaDisparityPeak(l, r, {160, 120}, {160, 120}, o, 1));
+}
+
 }  // namespace
 }  // namespace ag

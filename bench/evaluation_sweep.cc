@@ -81,6 +81,8 @@ void ApplyExperimentKnobs(BehaviourOptions* b) {
   if (const char* s = std::getenv("AG_SURFACE")) b->confirm_surface = std::atoi(s) != 0;
   if (const char* s = std::getenv("AG_SURFACE_FIRST")) b->surface_first = std::atoi(s) != 0;
   if (const char* s = std::getenv("AG_CONFIRM_FIRST")) b->confirm_first = std::atoi(s) != 0;
+  if (const char* s = std::getenv("AG_FALLBACK_ZOOMED"))
+    b->fallback_best_zoomed = std::atoi(s) != 0;
   if (const char* s = std::getenv("AG_SPARE")) b->spare_hypotheses = std::atoi(s);
   if (const char* s = std::getenv("AG_MAX_COVER")) b->confirm_max_cover = std::atoi(s);
   num("AG_SURFACE_RANGE", &b->surface_range_px);

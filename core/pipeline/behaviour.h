@@ -102,6 +102,7 @@ struct BehaviourOptions {
   // Of the candidates that count by their contrast, the first along the line wins (in a window,
   // the first local maximum of the score); false: the best score.
   bool confirm_first = false;
+  bool fallback_best_zoomed = true;  // none counts: the best zoomed score before the line scoring
   double first_peak_margin = 0.01;  // none counts: the nearest line peak within this of the best
   int spare_hypotheses = 2;         // when none counts, this many more peaks are visited
   ZdfOptions confirm_zdf = ConfirmZdf();
@@ -158,7 +159,8 @@ struct SearchRecord {
   };
   std::vector<Hypothesis> hypotheses;  // fast search
   double confirm_zoom = 0.0;           // fast search: the zoom of the confirmation
-  // Fast search: what chose the found point: "contrast", "surface" or "line scoring".
+  // Fast search: what chose the found point: "contrast", "surface", "zoomed score" or
+  // "line scoring".
   std::string confirmed_by;
 };
 

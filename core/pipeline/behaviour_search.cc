@@ -211,7 +211,8 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
   }
   if (!step_distances_.empty()) return Fixate(rec.line.PointAt(step_distances_.front()), t);
   // All visited: the best candidate confirmed by its contrast wins (of equal scores the nearer to
-  // the person); without one, the surface test's (the first or the best surface).
+  // the person); without one, the surface test's (the first or the best surface); without one,
+  // the best zoomed score below the thresholds (fallback_best_zoomed); then the line scoring.
   const SearchRecord::Hypothesis* best = nullptr;
   for (const auto& h : rec.hypotheses)
     if (by_contrast(h) &&
@@ -228,6 +229,12 @@ std::optional<JointState> Behaviour::ConfirmStep(const StereoFrame& frame, const
                                             : h.surface_point.score > best->surface_point.score)))
         best = &h;
     if (best) final_d_ = best->surface_point.d_m, rule = "surface";
+  }
+  if (!best && options_.fallback_best_zoomed) {
+    // The best zoomed score, below the thresholds.
+    for (const auto& h : rec.hypotheses)
+      if (h.confirmed.score > -2 && (!best || h.confirmed.score > best->confirmed.score)) best = &h;
+    if (best) final_d_ = best->confirmed.d_m, rule = "zoomed score";
   }
   if (!best) {
     rule = "line scoring";

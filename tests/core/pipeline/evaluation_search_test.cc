@@ -39,7 +39,7 @@ std::pair<int, int> RunTestScenes(unsigned first, int count) {
 
 const unsigned kFirst = sim::EvaluationFirstSeed(sim::EvaluationSet::kTest);
 
-// Measured 2026-12-25: 37 of the set's 54 looks (68.5 %), 20 of 25 in the first half and 17 of 29
+// Measured 2026-12-25: 38 of the set's 54 looks (70.4 %), 19 of 25 in the first half and 19 of 29
 // in the second. The runs are deterministic; each bound is one look below its measurement, so
 // that an unrelated change flipping one look does not fail the suite, and a real loss does. The
 // issue's target is 97 %: far off (docs/evaluation.md lists where the misses go wrong).
@@ -48,14 +48,14 @@ TEST(EvaluationSearchTest, FastSearchOnTheFirstHalfOfTheTestSet) {
   const auto [found, looks] = RunTestScenes(kFirst, 12);
   RecordProperty("found", found);
   EXPECT_EQ(looks, 25);
-  EXPECT_GE(found, 19);
+  EXPECT_GE(found, 18);
 }
 #else
 TEST(EvaluationSearchTest, FastSearchOnTheSecondHalfOfTheTestSet) {
   const auto [found, looks] = RunTestScenes(kFirst + 12, 12);
   RecordProperty("found", found);
   EXPECT_EQ(looks, 29);
-  EXPECT_GE(found, 16);
+  EXPECT_GE(found, 18);
 }
 #endif
 

@@ -42,3 +42,6 @@ target_compile_definitions(evaluation_sweep PRIVATE AG_RESOURCE_DIR="${AG_RESOUR
 add_executable(surface_probe surface_probe.cc)
 target_link_libraries(surface_probe PRIVATE ag_core_sim ag_core_vision)
 target_compile_definitions(surface_probe PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
+add_executable(acquisition_probe acquisition_probe.cc)
+target_link_libraries(acquisition_probe PRIVATE ag_core_sim ag_core_vision)
+target_compile_definitions(acquisition_probe PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")

@@ -2,7 +2,7 @@
 // gaze sensor or gaze from the images, over randomised scenes of core/sim/evaluation_scenes.h.
 //   ./build/bench/evaluation_sweep --set tuning|test [--scenes N] [--skip K]
 //       [--search fast|stepping|both] [--gaze-source simulated|vision|both] [--write-scenes DIR]
-//       [--write-only] [--quiet] [--detail]
+//       [--write-only] [--quiet] [--detail] [--face-only]
 // Runs scenes K+1..K+N of the set (24 by default). Prints one line per look (found, error, time),
 // then per method: the looks found (the found point on the looked-at object and within 3 cm of
 // its chord, as search_sweep counts), the median and worst error of those found, the worst
@@ -11,7 +11,9 @@
 // candidate lies off it; a zoomed candidate on it, but another chosen). With gaze from the images
 // it also prints when each scene's first face model was acquired (t_first_model_s; the person looks
 // at the head, frontal, from t = 0). --write-scenes writes each scene's JSON, to run it with
-// activegaze-cli (--write-only: only that, no runs).
+// activegaze-cli (--write-only: only that, no runs). --face-only runs each scene with gaze from the
+// images for its first 2 s only (the person looks at the head, frontal) and prints only when the
+// first face model came: the acquisition's figure over many scenes in minutes (issue 29).
 // Each fast search's line ends with what chose its point (confirmed_by: contrast, surface or line
 // scoring), counted per method at the end.
 // --detail adds, for each miss, the hypotheses (line score -> confirmed score, contrast,
@@ -112,7 +114,7 @@ bool WriteScene(const std::string& dir, unsigned seed) {
 int main(int argc, char** argv) {
   std::string set_name = "test", which = "fast", gaze_which = "simulated", write_dir;
   int scenes = 24, skip = 0;
-  bool quiet = false, detail = false, write_only = false;
+  bool quiet = false, detail = false, write_only = false, face_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -122,6 +124,8 @@ int main(int argc, char** argv) {
       detail = true;
     } else if (a == "--write-only") {
       write_only = true;
+    } else if (a == "--face-only") {
+      face_only = true;
     } else if (a == "--set" && has_value) {
       set_name = argv[++i];
     } else if (a == "--scenes" && has_value) {
@@ -158,6 +162,7 @@ int main(int argc, char** argv) {
   }
   std::printf("evaluation set '%s': scenes %u-%u\n", sim::EvaluationSetName(set), first,
               first + scenes - 1);
+  if (face_only) gaze_which = "vision", which = "fast";
   for (const char* gaze : {"simulated", "vision"}) {
     if (gaze_which != "both" && gaze_which != gaze) continue;
     for (SearchMethod method : {SearchMethod::kFast, SearchMethod::kStepping}) {
@@ -172,6 +177,7 @@ int main(int argc, char** argv) {
         options.engine.behaviour.search = method;
         options.gaze_source = gaze;
         ApplyExperimentKnobs(&options.engine.behaviour);
+        if (face_only) options.until_s = 2.0 + 0.5 / 30;  // the frame at 2 s included
         SimSession session(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png", options);
         const RunReport r = session.Run();
         if (std::string(gaze) == "vision") {
@@ -188,6 +194,13 @@ int main(int argc, char** argv) {
             if (!r.face.last_acquisition_error.empty())
               why += "; last: " + r.face.last_acquisition_error;
             tally.no_model.push_back(why);
+          }
+          if (face_only) {
+            if (!quiet)
+              std::printf("  eval_%u: first face model %.2f s (%d attempts)\n", seed,
+                          r.face.t_first_model_s, r.face.acquisition_attempts);
+            std::fflush(stdout);
+            continue;
           }
         }
         for (const sim::Look& look : looks) {
@@ -247,13 +260,15 @@ int main(int argc, char** argv) {
         }
         std::fflush(stdout);
       }
-      std::printf(
-          "%s gaze, %s search: %d of %d looks found (%.1f%%); error median %.3f m worst %.3f m; "
-          "worst t_search %.2f s\n",
-          gaze, SearchMethodName(method), tally.found, tally.looks,
-          tally.looks ? 100.0 * tally.found / tally.looks : 0.0, Median(tally.errors),
-          tally.errors.empty() ? -1.0 : *std::max_element(tally.errors.begin(), tally.errors.end()),
-          tally.worst_t);
+      if (!face_only)
+        std::printf(
+            "%s gaze, %s search: %d of %d looks found (%.1f%%); error median %.3f m worst %.3f m; "
+            "worst t_search %.2f s\n",
+            gaze, SearchMethodName(method), tally.found, tally.looks,
+            tally.looks ? 100.0 * tally.found / tally.looks : 0.0, Median(tally.errors),
+            tally.errors.empty() ? -1.0
+                                 : *std::max_element(tally.errors.begin(), tally.errors.end()),
+            tally.worst_t);
       for (const std::string& m : tally.misses) std::printf("  miss: %s\n", m.c_str());
       for (const auto& [cause, n] : tally.causes)
         std::printf("  misses: %d %s\n", n, cause.c_str());
@@ -272,6 +287,8 @@ int main(int argc, char** argv) {
             "acquired: median %.2f s, worst %.2f s\n",
             within, tally.t_first_model.size(), never, Median(acquired),
             acquired.empty() ? -1.0 : *std::max_element(acquired.begin(), acquired.end()));
+        if (face_only)
+          std::printf("  (--face-only: each run ends at 2 s; never is not within 2 s)\n");
         for (const std::string& m : tally.no_model) std::printf("  late or none: %s\n", m.c_str());
       }
     }

@@ -1,5 +1,6 @@
 #include "core/pipeline/vision_gaze_source.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/util/check.h"
@@ -33,7 +34,7 @@ double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
 bool VisionGazeOptions::Check() const {
   return acquisition.Check() && tracker.Check() && eyes.Check() && smoothing.Check() &&
          acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0 &&
-         confirm_frames >= 1 && redetect_after_s >= 0;
+         eye_calibration_frames >= 1 && confirm_frames >= 1 && redetect_after_s >= 0;
 }
 
 VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics,
@@ -85,14 +86,43 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
     if (n >= 2) acquisition_face_m_ = sum / n;
     return false;
   }
-  // The person looks at the head while being acquired: calibrate the eyeballs on it.
-  if (!CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
-                         options_.eyes))
+  // The person looks at the head while being acquired: calibrate the eyeballs on it (and on the
+  // next frames: eye_calibration_frames).
+  eye_calibrations_.clear();
+  calibrating_eyes_ = options_.eye_calibration_frames > 1;
+  if (CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
+                        options_.eyes))
+    AddEyeCalibration(*a.model);
+  else
     AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
   StartModel(*a.model, a.world_from_model, left, right, cameras, obs);
   AG_LOG(INFO) << "face model acquired at t = " << obs->t_s << " s (generation " << generation_
                << ", outer eye corners " << model_eye_px_ << " px apart)";
   return true;
+}
+
+void VisionGazeSource::AddEyeCalibration(const FaceModel& calibrated) {
+  eye_calibrations_.push_back(
+      {{calibrated.right_eyeball_m, calibrated.left_eyeball_m}, calibrated.iris_angle_rad});
+  if (!calibrating_eyes_ ||
+      static_cast<int>(eye_calibrations_.size()) < options_.eye_calibration_frames || !tracker_)
+    return;
+  calibrating_eyes_ = false;
+  auto median = [&](auto get) {
+    std::vector<double> v;
+    for (const auto& c : eye_calibrations_) v.push_back(get(c));
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::array<Eigen::Vector3d, 2> centres;
+  std::array<double, 2> angles;
+  for (int e = 0; e < 2; ++e) {
+    for (int i = 0; i < 3; ++i)
+      centres[e][i] = median([&](const EyeCalibrationSample& c) { return c.centres[e][i]; });
+    angles[e] = median([&](const EyeCalibrationSample& c) { return c.angles[e]; });
+  }
+  tracker_->SetEyeballs(centres[0], centres[1], angles);
+  AG_LOG(INFO) << "eyeballs calibrated on " << eye_calibrations_.size() << " frames";
 }
 
 bool VisionGazeSource::MaybeAnchor(double t_s, const cv::Mat& left, const cv::Mat& right,
@@ -148,6 +178,7 @@ bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
     return false;
   }
   const FaceModel& old = tracker_->Model();
+  calibrating_eyes_ = false;
   a.model->right_eyeball_m = old.right_eyeball_m;
   a.model->left_eyeball_m = old.left_eyeball_m;
   a.model->iris_angle_rad = old.iris_angle_rad;
@@ -255,8 +286,17 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       const Eigen::Vector3d to_head = (cameras.Midpoint() - g.origin_m).normalized();
       const double off_deg =
           std::acos(std::clamp(to_head.dot(g.direction), -1.0, 1.0)) * 180.0 / M_PI;
+      // Still looking at the head after an acquisition: one more eyeball calibration.
+      if (calibrating_eyes_ && !obs.acquired && !obs.recovered &&
+          off_deg <= options_.look_at_head_deg) {
+        FaceModel m = tracker_->Model();
+        if (CalibrateEyeballs(&m, left, right, cameras, obs.world_from_model, cameras.Midpoint(),
+                              options_.eyes))
+          AddEyeCalibration(m);
+      }
       if (model_eye_px_ * width_scale < options_.reacquire_below_eye_px &&
-          eye_px >= 1.5 * model_eye_px_ && off_deg <= options_.look_at_head_deg) {
+          eye_px >= 1.5 * model_eye_px_ && off_deg <= options_.look_at_head_deg &&
+          still_zoom_frames_ >= options_.anchor_still_frames) {
         FaceObservation again = obs;
         if (Acquire(left, right, cameras, &again)) {
           obs.acquired = true;

@@ -57,6 +57,13 @@ struct VisionGazeOptions {
   // the direction its patch was cut from. The sub-pixel biases of the stereo match change with the
   // image size (the model cut at 47 px between the eyes and tracked at 60 px: a still face 0.6-1.2
   // deg from its acquisition pose).
+  // The eyeballs are calibrated on the acquisition frame and on the next frames the face is
+  // tracked on while the person still looks at the head, eye_calibration_frames in all; the model
+  // keeps the median of those calibrations (per coordinate in the model frame, and the iris's
+  // half-angle). One frame's calibration on look_at_cup, at 12 acquisition times with the true
+  // pose, left the later gaze 0.5-1.1 deg off on 10 and 2.0-2.5 deg on 2 (an eyeball 0.6-0.7 mm
+  // off; bench/acquisition_probe with AG_PROBE_GAZE=1). 1: the acquisition frame only.
+  int eye_calibration_frames = 7;
   bool anchor_model = true;
   double anchor_size_change = 0.1;
   int anchor_still_frames = 5;
@@ -136,6 +143,15 @@ class VisionGazeSource : public GazeSource {
   // the behaviour keeps the face in view and zooms in for the next attempt.
   std::optional<Eigen::Vector3d> acquisition_face_m_;
   std::optional<Eigen::Vector3d> last_face_m_;
+  // The current model's eyeball calibrations so far (model frame: right, left centre; the iris
+  // half-angles), until eye_calibration_frames are in.
+  struct EyeCalibrationSample {
+    std::array<Eigen::Vector3d, 2> centres;
+    std::array<double, 2> angles;
+  };
+  std::vector<EyeCalibrationSample> eye_calibrations_;
+  bool calibrating_eyes_ = false;
+  void AddEyeCalibration(const FaceModel& calibrated);
   int streak_ = 0;  // consecutive tracked frames since the last loss
   std::optional<double> lost_since_s_;
   std::optional<Eigen::Isometry3d> confirmed_pose_;  // the last confirmed tracked pose

@@ -174,7 +174,7 @@ bool FaceAcquisitionOptions::Check() const {
          min_stereo_ncc > -1 && min_stereo_ncc < 1 && epipolar_band_px > 0 && min_depth_m > 0 &&
          max_depth_m > min_depth_m && max_ray_gap_m > 0 && eyeball_depth_m >= 0 &&
          eyeball_depth_m < 0.05 && max_upsample >= 0 && max_upsample <= 3 &&
-         std::isfinite(weak_detection_score);
+         std::isfinite(weak_detection_score) && max_feature_depth_spread_m > 0;
 }
 
 const char* AcquisitionFailureName(AcquisitionFailure failure) {
@@ -286,9 +286,37 @@ FaceAcquisition AcquireFaceModelAt(
     }
     points[f] = out.features[f].point_m;
   }
+  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
+  // One feature's best unwarped match can be another part of the face (a smiling mouth's corner
+  // on the teeth, 30 px along the line at 1.1 m and zoom 2.7): 20 cm off, it also turns the model
+  // frame that the warps below rely on, and every feature then matches worse. A face's six
+  // features lie within a few centimetres of depth, so a feature farther than
+  // max_feature_depth_spread_m from the median depth is searched again within that distance of it.
+  std::array<double, kNumFaceFeatures> depth;
+  for (int f = 0; f < kNumFaceFeatures; ++f) depth[f] = (points[f] - cameras_mid).norm();
+  std::array<double, kNumFaceFeatures> sorted = depth;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = 0.5 * (sorted[kNumFaceFeatures / 2 - 1] + sorted[kNumFaceFeatures / 2]);
+  const double spread = options.max_feature_depth_spread_m;
+  for (int f = 0; f < kNumFaceFeatures; ++f) {
+    if (std::abs(depth[f] - median) <= spread) continue;
+    const StereoFeature again =
+        MatchAlongEpipolar(lg, rg, cameras, left_px[f], side, masks[f],
+                           std::max(options.min_depth_m, median - spread), median + spread, stereo);
+    if (again.right_ncc <= -1.5 || again.ray_gap_m > options.max_ray_gap_m) {
+      std::ostringstream why;
+      why << FaceFeatureName(f) << ": no stereo match within " << spread * 100
+          << " cm of the other features' depth (" << median << " m; its best match lies at "
+          << depth[f] << " m)";
+      out.error = why.str();
+      out.failure = AcquisitionFailure::kStereo;
+      return out;
+    }
+    out.features[f] = again;
+    points[f] = again.point_m;
+  }
   // Two refinement passes with the patch warped by the face plane: first facing the cameras'
   // midpoint, then the plane of the model frame the first pass gives.
-  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
   std::optional<Eigen::Isometry3d> frame;
   std::array<Eigen::Vector3d, kNumFaceFeatures> normals;
   for (int pass = 0; pass < 2; ++pass) {

@@ -37,6 +37,10 @@ struct FaceAcquisitionOptions {
   double min_depth_m = 0.3;       // the epipolar search covers depths min..max
   double max_depth_m = 3.0;
   double max_ray_gap_m = 0.005;  // rays passing farther apart than this are not one point
+  // A feature whose stereo match lies farther than this from the median depth of the six is
+  // searched again within this distance of it (a face is a few centimetres deep; at zoom 1 and
+  // 1.35 m one pixel of disparity is about 2 cm).
+  double max_feature_depth_spread_m = 0.08;
   // The eyeball centre lies this far behind the midpoint of its two corners (along the model's
   // -z). Adult eyeballs are ~24 mm across and the corners sit near their front.
   double eyeball_depth_m = 0.011;

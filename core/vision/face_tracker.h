@@ -108,6 +108,14 @@ class FaceTracker {
   // tracked 0.3-0.9 deg from its acquisition pose. Returns how many features moved (a feature the
   // tracker cannot match keeps its point).
   int AnchorModel(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras);
+  // Replaces the model's eyeball centres (model frame) and iris half-angles, e.g. with a
+  // calibration over several frames; the features and templates stay.
+  void SetEyeballs(const Eigen::Vector3d& right_m, const Eigen::Vector3d& left_m,
+                   const std::array<double, 2>& iris_angle_rad) {
+    model_.right_eyeball_m = right_m;
+    model_.left_eyeball_m = left_m;
+    model_.iris_angle_rad = iris_angle_rad;
+  }
   // Forgets the pose: the next frame searches.
   void Lose();
   // While searching: where the face was last known for sure (a caller that confirms recoveries

@@ -62,19 +62,20 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
             << f.head_translation_rmse_m * 1000 << " mm, rotation RMSE " << f.head_rotation_rmse_deg
             << " deg, gaze median " << f.eye_gaze_median_err_deg << " deg, max zoom " << max_zoom
             << "\n";
-  // Measured: the attempt at 0 s (zoom 1, 23 px between the eyes) matches the eye corners but
-  // makes no plausible face (the right eye's outer corner triangulates off); its face position
-  // brings the zoom in, and the model is acquired at 0.5 s at 51 px (before, a zoom-1 model was
-  // acquired and replaced at 34 and 52 px) and anchored again at 61 px; tracked on every frame
-  // after; 0.38 mm and 1.01 deg RMSE over these 4 s (1.21 deg before the anchoring).
+  // Measured: the attempt at 0 s (zoom 1, 22 px between the eyes) makes a model (its one
+  // stray stereo match, a mouth corner on the teeth, is searched again near the other features'
+  // depth); its face position brings the zoom in, and once the zoom is still the small model is
+  // replaced by one cut at 61 px (0.4 s); tracked on every frame after; 0.36 mm and 1.34 deg RMSE
+  // over these 4 s, the frames of the 22 px model included (before: no model at 0 s, the model
+  // at 0.5 s, 1.01 deg), eye gaze median 0.85 deg.
   EXPECT_GE(f.models_acquired, 1);
   EXPECT_LE(f.t_first_model_s, 1.0);
-  // The attempts, counted apart from the models: the one at 0 s (zoom 1) fails, as the report says,
-  // and the one at 0.5 s makes the model.
+  // The attempts, counted apart from the models: the one at 0 s (zoom 1) and the one once the
+  // zoom is still, both successful.
   EXPECT_EQ(f.acquisition_attempts, 2);
-  EXPECT_EQ(f.models_acquired, 1);
-  EXPECT_EQ(f.acquisition_failures.size(), 1u);
-  EXPECT_FALSE(f.last_acquisition_error.empty());
+  EXPECT_EQ(f.models_acquired, 2);
+  EXPECT_TRUE(f.acquisition_failures.empty());
+  EXPECT_TRUE(f.last_acquisition_error.empty());
   std::cout << f.acquisition_attempts << " acquisition attempts;";
   for (const auto& [reason, n] : f.acquisition_failures) std::cout << " " << reason << " x" << n;
   std::cout << "; last error: " << f.last_acquisition_error << "\n";
@@ -138,12 +139,11 @@ TEST(VisionGazeTest, TracksTheHeadPoseSweepAndRecoversAfterTheHand) {
             << " mm, rotation RMSE " << f.head_rotation_rmse_deg << " deg, eye gaze median "
             << f.eye_gaze_median_err_deg << " deg; " << f.models_acquired << " models acquired, "
             << f.models_anchored << " anchored again\n";
-  // The model cut at 47 px between the eyes (the zoom still coming in) has its points measured
-  // again once the face is tracked at 60 px.
-  EXPECT_GE(f.models_anchored, 1);
-  // Measured 0.43 mm, 0.76 deg and 2.6 deg on this (the default) seed; over seeds 1-10
-  // 0.73-1.15 deg (docs/report.md). Before the anchoring 0.63 mm, 1.06 deg, 4.1 deg. The
-  // issue's bounds: 2 mm, 1 deg, 5 deg.
+  // The model cut at zoom 1 (22 px between the eyes) is replaced once the zoom is still: by a
+  // model cut again (measured: at 0.4 s, 61 px) or by its points measured again (anchored).
+  EXPECT_GE(f.models_acquired + f.models_anchored, 2);
+  // Measured 0.40 mm, 0.78 deg and 1.42 deg on this (the default) seed (before the eyeballs were
+  // calibrated over 7 frames: 0.43 mm, 0.76 deg, 2.6 deg). The issue's bounds: 2 mm, 1 deg, 5 deg.
   EXPECT_LT(f.head_translation_rmse_m, 0.002);
   EXPECT_LT(f.head_rotation_rmse_deg, 1.0);
   EXPECT_LT(f.eye_gaze_median_err_deg, 5.0);
@@ -153,8 +153,9 @@ TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {
   // look_at_cup and three_objects from the images alone: the person looks at the objects 30-45
   // deg below the head. Each steady gaze starts a fast search, which zooms out and turns the head
   // away from the face; back at the face, the track is recovered from the last orientation.
-  // Measured: look_at_cup 1/1 (2.9 cm), three_objects 3/3 (0.9, 3.8, 2.3 cm); eye gaze median
-  // 1.6 and 2.2 deg; back on the face 2.7 s after each search started.
+  // Measured: look_at_cup 1/1 (3.1 cm), three_objects 3/3 (1.5, 2.7, 1.3 cm); eye gaze median
+  // 0.47 and 1.23 deg (the eyeballs calibrated over 7 frames); back on the face 2.7 s after each
+  // search started.
   for (const auto& [name, searches] :
        std::vector<std::pair<std::string, std::size_t>>{{"look_at_cup", 1}, {"three_objects", 3}}) {
     SimRunOptions options;
@@ -170,7 +171,7 @@ TEST(VisionGazeTest, FindsTheLookedAtObjectsFromTheEyes) {
       EXPECT_EQ(s.found_object_id, s.true_object_id) << name;
     }
     EXPECT_EQ(report.success_rate, 1.0) << name;
-    // The issue asks 5 deg for the eye gaze; measured 1.6-2.2.
+    // The issue asks 5 deg for the eye gaze; measured 0.47-1.23.
     EXPECT_LT(report.face.eye_gaze_median_err_deg, 5.0) << name;
   }
 }

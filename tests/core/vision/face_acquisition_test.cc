@@ -9,6 +9,7 @@
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include "core/geometry/head_ik.h"
+#include "core/sim/evaluation_scenes.h"
 #include "core/sim/stereo_rig.h"
 #include "core/vision/face_acquisition.h"
 
@@ -171,6 +172,40 @@ TEST_F(FaceAcquisitionTest, NoWeakCandidateWhereThereIsNoFace) {
             << name << " zoom " << zoom << " t " << t;
       }
   }
+}
+
+// One feature's best unwarped stereo match can be another part of the face: on the evaluation's
+// tuning scene 5 at 0.5 s (zoom 2.7, the person 1.2 m away, an 86 px face) the smiling mouth's
+// right corner matched 30 px along the line, on the teeth, 200 mm off in depth; the model frame
+// that the slant warps rely on turned with it, every feature then correlated 0.45-0.9, and the
+// acquisition failed (issue 29; measured with max_feature_depth_spread_m off). Searched again
+// within 8 cm of the other features' depth, it matches; measured: every point 0.7-5.7 mm from the
+// truth, ncc 0.91-0.99.
+TEST_F(FaceAcquisitionTest, AFeatureMatchedOnAnotherPartOfTheFaceIsSearchedAgain) {
+  const sim::Scenario s = sim::EvaluationScene(5);
+  const sim::World world(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
+  const HeadKinematics kin = sim::ScenarioKinematics(s);
+  sim::StereoRig rig(world, kin, sim::ScenarioCameras(s));
+  const double t = 0.5, zoom = 2.7;
+  const sim::WorldState st = world.StateAt(t);
+  std::array<Eigen::Vector3d, kNumFaceFeatures> truth;
+  for (int i = 0; i < kNumFaceFeatures; ++i)
+    truth[i] = st.person.world_from_head * world.Person().Features()[i];
+  const JointState q =
+      SolveFixationIk(kin, 0.5 * (truth[kRightEyeInner] + truth[kLeftEyeInner])).joints;
+  const sim::StereoImages im = rig.Render(t, q, zoom, 7);
+  const StereoCameras cameras = StereoCameras::FromHead(kin, q, rig.Intrinsics(Eye::kLeft, zoom),
+                                                        rig.Intrinsics(Eye::kRight, zoom));
+  const FaceAcquisition a = AcquireFaceModel(im.left, im.right, cameras, *detector_);
+  ASSERT_TRUE(a.model) << a.error;
+  for (int i = 0; i < kNumFaceFeatures; ++i) {
+    // dlib's 2-D error (up to ~1.5 px, 2.5 mm here) plus a pixel of disparity (5 mm of depth).
+    EXPECT_LT((a.features[i].point_m - truth[i]).norm(), 0.008) << FaceFeatureName(i);
+    EXPECT_GT(a.features[i].right_ncc, 0.85) << FaceFeatureName(i);
+  }
+  FaceAcquisitionOptions bad;
+  bad.max_feature_depth_spread_m = 0;
+  EXPECT_FALSE(bad.Check());
 }
 
 TEST_F(FaceAcquisitionTest, BadInputIsAClearError) {

@@ -309,6 +309,50 @@
         <source>torque switch failed</source>
         <translation>Drehmoment-Schalten fehlgeschlagen</translation>
     </message>
+    <message>
+        <source>bad input</source>
+        <translation>ungültige Eingabe</translation>
+    </message>
+    <message>
+        <source>no face found</source>
+        <translation>kein Gesicht gefunden</translation>
+    </message>
+    <message>
+        <source>only a doubtful face found</source>
+        <translation>nur ein unsicheres Gesicht gefunden</translation>
+    </message>
+    <message>
+        <source>face too small</source>
+        <translation>Gesicht zu klein</translation>
+    </message>
+    <message>
+        <source>stereo match failed</source>
+        <translation>Stereo-Zuordnung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>not a plausible face</source>
+        <translation>kein plausibles Gesicht</translation>
+    </message>
+    <message>
+        <source>Face: tracked</source>
+        <translation>Gesicht: verfolgt</translation>
+    </message>
+    <message>
+        <source>Face: lost, searching</source>
+        <translation>Gesicht: verloren, Suche läuft</translation>
+    </message>
+    <message>
+        <source>Face: no model yet</source>
+        <translation>Gesicht: noch kein Modell</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
+        <translation>Gesicht: noch kein Modell; Gesicht vor %1 s gesehen, %2 Versuche, zuletzt: %3</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; no face found in %1 s, %2 attempts</source>
+        <translation>Gesicht: noch kein Modell; in %1 s kein Gesicht gefunden, %2 Versuche</translation>
+    </message>
 </context>
 <context>
     <name>ag::BoardPage</name>

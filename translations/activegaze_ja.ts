@@ -309,6 +309,50 @@
         <source>torque switch failed</source>
         <translation>トルク切替に失敗</translation>
     </message>
+    <message>
+        <source>bad input</source>
+        <translation>不正な入力</translation>
+    </message>
+    <message>
+        <source>no face found</source>
+        <translation>顔が見つかりません</translation>
+    </message>
+    <message>
+        <source>only a doubtful face found</source>
+        <translation>不確かな顔のみ検出</translation>
+    </message>
+    <message>
+        <source>face too small</source>
+        <translation>顔が小さすぎます</translation>
+    </message>
+    <message>
+        <source>stereo match failed</source>
+        <translation>ステレオ対応付けに失敗</translation>
+    </message>
+    <message>
+        <source>not a plausible face</source>
+        <translation>妥当な顔ではありません</translation>
+    </message>
+    <message>
+        <source>Face: tracked</source>
+        <translation>顔: 追跡中</translation>
+    </message>
+    <message>
+        <source>Face: lost, searching</source>
+        <translation>顔: 見失い、探索中</translation>
+    </message>
+    <message>
+        <source>Face: no model yet</source>
+        <translation>顔: モデルはまだありません</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
+        <translation>顔: モデルはまだありません。顔を検出してから %1 秒、試行 %2 回、最後: %3</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; no face found in %1 s, %2 attempts</source>
+        <translation>顔: モデルはまだありません。%1 秒間顔が見つかりません、試行 %2 回</translation>
+    </message>
 </context>
 <context>
     <name>ag::BoardPage</name>

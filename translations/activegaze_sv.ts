@@ -309,6 +309,50 @@
         <source>torque switch failed</source>
         <translation>vridmomentet kunde inte växlas</translation>
     </message>
+    <message>
+        <source>bad input</source>
+        <translation>ogiltig indata</translation>
+    </message>
+    <message>
+        <source>no face found</source>
+        <translation>inget ansikte hittat</translation>
+    </message>
+    <message>
+        <source>only a doubtful face found</source>
+        <translation>bara ett osäkert ansikte hittat</translation>
+    </message>
+    <message>
+        <source>face too small</source>
+        <translation>ansiktet för litet</translation>
+    </message>
+    <message>
+        <source>stereo match failed</source>
+        <translation>stereomatchning misslyckades</translation>
+    </message>
+    <message>
+        <source>not a plausible face</source>
+        <translation>inget rimligt ansikte</translation>
+    </message>
+    <message>
+        <source>Face: tracked</source>
+        <translation>Ansikte: följs</translation>
+    </message>
+    <message>
+        <source>Face: lost, searching</source>
+        <translation>Ansikte: förlorat, söker</translation>
+    </message>
+    <message>
+        <source>Face: no model yet</source>
+        <translation>Ansikte: ingen modell ännu</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
+        <translation>Ansikte: ingen modell ännu; ansiktet sågs för %1 s sedan, %2 försök, senast: %3</translation>
+    </message>
+    <message>
+        <source>Face: no model yet; no face found in %1 s, %2 attempts</source>
+        <translation>Ansikte: ingen modell ännu; inget ansikte hittat på %1 s, %2 försök</translation>
+    </message>
 </context>
 <context>
     <name>ag::BoardPage</name>

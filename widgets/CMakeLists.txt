@@ -44,7 +44,10 @@ foreach(lang ${AG_LANGUAGES})
     "<file alias=\"activegaze_${lang}.qm\">${CMAKE_CURRENT_BINARY_DIR}/activegaze_${lang}.qm</file>\n")
 endforeach()
 string(APPEND AG_QRC_TEXT "</qresource></RCC>\n")
-file(GENERATE OUTPUT ${AG_QRC} CONTENT "${AG_QRC_TEXT}")
+# Written at configure time (not file(GENERATE)), so that qt5_add_resources can read it and make
+# the embedded resources depend on the .qm files: an edited .ts then reaches the binary in an
+# incremental build (with file(GENERATE) the qrc did not exist yet and rcc never ran again).
+file(CONFIGURE OUTPUT ${AG_QRC} CONTENT "${AG_QRC_TEXT}" @ONLY)
 qt5_add_resources(AG_QM_RCC ${AG_QRC})
 add_custom_target(ag_translations DEPENDS ${AG_QM_FILES})
 target_sources(ag_widgets PRIVATE language.cc ${AG_QM_RCC})

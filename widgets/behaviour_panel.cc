@@ -22,6 +22,26 @@ QString StateDisplayName(BehaviourState state) {
   return QString();
 }
 
+QString AcquisitionFailureDisplayName(AcquisitionFailure failure) {
+  switch (failure) {
+    case AcquisitionFailure::kNone:
+      return QString();
+    case AcquisitionFailure::kBadInput:
+      return BehaviourPanel::tr("bad input");
+    case AcquisitionFailure::kNoFace:
+      return BehaviourPanel::tr("no face found");
+    case AcquisitionFailure::kWeakFace:
+      return BehaviourPanel::tr("only a doubtful face found");
+    case AcquisitionFailure::kFaceTooSmall:
+      return BehaviourPanel::tr("face too small");
+    case AcquisitionFailure::kStereo:
+      return BehaviourPanel::tr("stereo match failed");
+    case AcquisitionFailure::kImplausible:
+      return BehaviourPanel::tr("not a plausible face");
+  }
+  return QString();
+}
+
 QString EventDisplayName(const std::string& name) {
   if (name.rfind("state:", 0) == 0) {
     for (int i = 0; i <= static_cast<int>(BehaviourState::kTrackPerson); ++i) {
@@ -60,7 +80,10 @@ QString EventDisplayName(const std::string& name) {
 }
 
 BehaviourPanel::BehaviourPanel(QWidget* parent)
-    : QWidget(parent), state_(new QLabel(this)), table_(new QTableWidget(0, 3, this)) {
+    : QWidget(parent),
+      state_(new QLabel(this)),
+      face_(new QLabel(this)),
+      table_(new QTableWidget(0, 3, this)) {
   QFont big = state_->font();
   big.setPointSizeF(big.pointSizeF() * 1.4);
   big.setBold(true);
@@ -73,6 +96,9 @@ BehaviourPanel::BehaviourPanel(QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(state_);
+  face_->setWordWrap(true);
+  face_->hide();
+  layout->addWidget(face_);
   layout->addWidget(table_, 1);
   Retranslate();
 }
@@ -80,6 +106,37 @@ BehaviourPanel::BehaviourPanel(QWidget* parent)
 void BehaviourPanel::SetState(BehaviourState state) {
   current_ = state;
   state_->setText(StateDisplayName(state));
+}
+
+void BehaviourPanel::ShowFace(const std::optional<FaceView>& face, double t_s) {
+  last_face_ = face;
+  last_t_s_ = t_s;
+  if (!face) {
+    face_->hide();
+    return;
+  }
+  face_->show();
+  if (face->has_model) {
+    face_->setText(face->pose_valid ? tr("Face: tracked") : tr("Face: lost, searching"));
+    face_->setToolTip(QString());
+    return;
+  }
+  if (face->acquisition_attempts == 0) {
+    face_->setText(tr("Face: no model yet"));
+    face_->setToolTip(QString());
+    return;
+  }
+  const QString why = AcquisitionFailureDisplayName(face->last_failure);
+  if (face->face_first_seen_s >= 0)
+    face_->setText(tr("Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3")
+                       .arg(t_s - face->face_first_seen_s, 0, 'f', 1)
+                       .arg(face->acquisition_attempts)
+                       .arg(why));
+  else
+    face_->setText(tr("Face: no model yet; no face found in %1 s, %2 attempts")
+                       .arg(t_s - face->first_attempt_s, 0, 'f', 1)
+                       .arg(face->acquisition_attempts));
+  face_->setToolTip(QString::fromStdString(face->last_error));
 }
 
 void BehaviourPanel::AddEvent(const EngineEvent& event) {
@@ -97,6 +154,7 @@ void BehaviourPanel::AddEvent(const EngineEvent& event) {
 
 void BehaviourPanel::Clear() {
   table_->setRowCount(0);
+  ShowFace(std::nullopt, 0.0);
   SetState(BehaviourState::kIdle);
 }
 
@@ -108,6 +166,7 @@ void BehaviourPanel::changeEvent(QEvent* event) {
 void BehaviourPanel::Retranslate() {
   table_->setHorizontalHeaderLabels({tr("t (s)"), tr("event"), tr("detail")});
   SetState(current_);
+  ShowFace(last_face_, last_t_s_);
   for (int row = 0; row < table_->rowCount(); ++row) {
     QTableWidgetItem* item = table_->item(row, 1);
     item->setText(EventDisplayName(item->data(Qt::UserRole).toString().toStdString()));

@@ -281,6 +281,7 @@ void MainWindow::Wire() {
         stereo_->ShowSnapshot(s);
         scene_->ShowSnapshot(s);
         motors_->ShowJoints(s->joints, s->zoom);
+        behaviour_->ShowFace(s->face, s->t_s);
         const Session* session = controller_.CurrentSession();
         if (session && session->Stepped() && std::isfinite(session->DurationSeconds())) {
           run_progress_->setVisible(true);

@@ -31,6 +31,9 @@ struct FaceReport {
   double t_recover_s = -1.0;
   int occlusions = 0;             // occlusions seen after the first acquisition
   double t_first_model_s = -1.0;  // when the first model was acquired (-1: never)
+  // When an acquisition attempt first found a face (a model, or a failure after the detector
+  // found one: weak, too small, stereo, implausible; -1: never).
+  double t_face_first_seen_s = -1.0;
   // Acquisition attempts (successful or not) and the failed ones by reason
   // (AcquisitionFailureName), the last failure's message: why there is no model yet.
   int acquisition_attempts = 0;

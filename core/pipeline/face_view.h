@@ -5,9 +5,11 @@
 
 #include <array>
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
+#include "core/vision/face_acquisition.h"
 #include "core/vision/face_features.h"
 #include "core/vision/face_tracker.h"
 
@@ -27,6 +29,14 @@ struct FaceView {
   // The pupils (or iris centres) found, per eye of the person (right, left) and per image (left,
   // right).
   std::array<std::array<std::optional<Eigen::Vector2d>, 2>, 2> pupils_px;
+  // Why there is no model yet (issue 29): the acquisition attempts so far, when the first was
+  // made and when one first found a face (-1: not yet), the last failure and its message.
+  bool has_model = false;
+  int acquisition_attempts = 0;
+  double first_attempt_s = -1.0;
+  double face_first_seen_s = -1.0;
+  AcquisitionFailure last_failure = AcquisitionFailure::kNone;
+  std::string last_error;
 };
 
 }  // namespace ag

@@ -167,6 +167,7 @@ std::string ReportToJson(const RunReport& r) {
     j["t_recover_s"] = num(f.t_recover_s);
     j["face_occlusions"] = f.occlusions;
     j["t_first_model_s"] = num(f.t_first_model_s);
+    j["t_face_first_seen_s"] = num(f.t_face_first_seen_s);
     j["face_models_acquired"] = f.models_acquired;
     j["face_acquisition_attempts"] = f.acquisition_attempts;
     j["face_acquisition_failures"] = json::object();

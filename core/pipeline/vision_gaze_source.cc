@@ -73,6 +73,14 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   if (!detector_) detector_ = std::make_unique<FaceLandmarkDetector>();
   FaceAcquisition a = AcquireFaceModel(left, right, cameras, *detector_, options_.acquisition);
   acquisition_face_m_.reset();
+  FaceView& v = acquisition_view_;
+  ++v.acquisition_attempts;
+  if (v.first_attempt_s < 0) v.first_attempt_s = obs->t_s;
+  if (v.face_first_seen_s < 0 && a.failure != AcquisitionFailure::kNoFace &&
+      a.failure != AcquisitionFailure::kBadInput)
+    v.face_first_seen_s = obs->t_s;
+  v.last_failure = a.failure;
+  v.last_error = a.error;
   if (!a.model) {
     obs->acquisition_failure = a.failure;
     obs->acquisition_error = a.error;
@@ -322,7 +330,12 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     s.confidence = 0.0;
     pending_.push_back(s);
   }
+  if (!tracker_) view_ = acquisition_view_;
   if (tracker_) {
+    view.has_model = true;
+    view.acquisition_attempts = acquisition_view_.acquisition_attempts;
+    view.first_attempt_s = acquisition_view_.first_attempt_s;
+    view.face_first_seen_s = acquisition_view_.face_first_seen_s;
     view.state = obs.state;
     view.pose_valid = obs.pose_valid;
     if (obs.gaze)

@@ -143,6 +143,7 @@ class VisionGazeSource : public GazeSource {
   // the behaviour keeps the face in view and zooms in for the next attempt.
   std::optional<Eigen::Vector3d> acquisition_face_m_;
   std::optional<Eigen::Vector3d> last_face_m_;
+  FaceView acquisition_view_;  // the attempts and the last failure, shown until a model comes
   // The current model's eyeball calibrations so far (model frame: right, left centre; the iris
   // half-angles), until eye_calibration_frames are in.
   struct EyeCalibrationSample {

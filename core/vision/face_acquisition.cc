@@ -349,6 +349,15 @@ FaceAcquisition AcquireFaceModelAt(
           const Eigen::Vector3d view =
               (cameras.world_from_left.translation() - out.features[f].point_m).normalized();
           if (std::abs(view.dot(n)) < 0.3) continue;
+          // ... and one whose image pixels would land on it as a strongly sheared footprint (a
+          // slant about the face's vertical axis while the face is rolled or pitched in the
+          // image): the model would fail its own check (FaceModel::Problem, the pixel axes more
+          // than 60 deg from perpendicular).
+          const auto du =
+              PixelStepOnPlane(cameras, Eye::kLeft, left_px[f], {1, 0}, out.features[f].point_m, n);
+          const auto dv =
+              PixelStepOnPlane(cameras, Eye::kLeft, left_px[f], {0, 1}, out.features[f].point_m, n);
+          if (!du || !dv || std::abs(du->normalized().dot(dv->normalized())) > 0.5) continue;
           const StereoFeature refined =
               RefineStereoMatch(lg, rg, cameras, out.features[f], n, side, masks[f], 2, stereo);
           if (refined.right_ncc > best.right_ncc) {

@@ -210,6 +210,30 @@ class ViewsTest : public QObject {
     QCOMPARE(panel.EventCount(), 0);
   }
 
+  void BehaviourPanelSaysWhyThereIsNoFaceModel() {
+    BehaviourPanel panel;
+    panel.ShowFace(std::nullopt, 1.0);
+    QVERIFY(panel.FaceText().isEmpty());  // the simulated gaze sensor: no face line
+    FaceView face;
+    face.acquisition_attempts = 3;
+    face.first_attempt_s = 0.0;
+    face.last_failure = AcquisitionFailure::kNoFace;
+    panel.ShowFace(face, 1.3);
+    QCOMPARE(panel.FaceText(), QString("Face: no model yet; no face found in 1.3 s, 3 attempts"));
+    face.face_first_seen_s = 0.5;
+    face.last_failure = AcquisitionFailure::kStereo;
+    face.last_error = "mouth_right: no stereo match";
+    panel.ShowFace(face, 1.5);
+    QCOMPARE(panel.FaceText(), QString("Face: no model yet; the face seen 1.0 s ago, 3 attempts, "
+                                       "last: stereo match failed"));
+    face.has_model = true;
+    face.pose_valid = true;
+    panel.ShowFace(face, 2.0);
+    QCOMPARE(panel.FaceText(), QString("Face: tracked"));
+    panel.Clear();
+    QVERIFY(panel.FaceText().isEmpty());
+  }
+
   void JoggingNeedsManualControl() {
     MotorPanel panel;
     QSignalSpy jog(&panel, &MotorPanel::jogRequested);

@@ -3,6 +3,7 @@
 // the report carries the face-tracking keys. Also: a bad gaze-source name is a clear error.
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -73,6 +74,7 @@ TEST(VisionGazeTest, AcquiresZoomsAndTracksTheFace) {
   // The attempts, counted apart from the models: the one at 0 s (zoom 1) and the one once the
   // zoom is still, both successful.
   EXPECT_EQ(f.acquisition_attempts, 2);
+  EXPECT_EQ(f.t_face_first_seen_s, 0.0);
   EXPECT_EQ(f.models_acquired, 2);
   EXPECT_TRUE(f.acquisition_failures.empty());
   EXPECT_TRUE(f.last_acquisition_error.empty());
@@ -105,8 +107,18 @@ TEST(VisionGazeTest, TheReportSaysWhyThereIsNoModel) {
   options.gaze_source = "vision";
   options.until_s = 2.0;
   SimSession session(s, kFace, options);
+  std::optional<FaceView> last_view;  // what the GUI shows (the behaviour panel's face line)
+  session.SetFrameCallback(
+      [&](const StereoFrame&, const Snapshot& snap) { last_view = snap.face; });
   const RunReport report = session.Run();
   const FaceReport& f = report.face;
+  ASSERT_TRUE(last_view);
+  EXPECT_FALSE(last_view->has_model);
+  EXPECT_EQ(last_view->acquisition_attempts, 4);
+  EXPECT_EQ(last_view->first_attempt_s, 0.0);
+  EXPECT_LT(last_view->face_first_seen_s, 0.0);
+  EXPECT_EQ(last_view->last_failure, AcquisitionFailure::kNoFace);
+  EXPECT_LT(f.t_face_first_seen_s, 0.0);
   EXPECT_EQ(f.models_acquired, 0);
   EXPECT_LT(f.t_first_model_s, 0.0);
   EXPECT_EQ(f.acquisition_attempts, 4);  // every 0.5 s: at 0, 0.5, 1 and 1.5 s

@@ -174,6 +174,30 @@ TEST_F(FaceAcquisitionTest, NoWeakCandidateWhereThereIsNoFace) {
   }
 }
 
+// An evaluation scene (core/sim/evaluation_scenes.h) at time t, the head fixating the true face
+// (midway between the inner eye corners) at `zoom`, as bench/acquisition_probe does.
+struct EvaluationFrame {
+  sim::StereoImages images;
+  StereoCameras cameras;
+  std::array<Eigen::Vector3d, kNumFaceFeatures> truth;
+};
+EvaluationFrame RenderEvaluation(unsigned seed, double t, double zoom) {
+  const sim::Scenario s = sim::EvaluationScene(seed);
+  const sim::World world(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
+  const HeadKinematics kin = sim::ScenarioKinematics(s);
+  sim::StereoRig rig(world, kin, sim::ScenarioCameras(s));
+  const sim::WorldState st = world.StateAt(t);
+  EvaluationFrame out;
+  for (int i = 0; i < kNumFaceFeatures; ++i)
+    out.truth[i] = st.person.world_from_head * world.Person().Features()[i];
+  const JointState q =
+      SolveFixationIk(kin, 0.5 * (out.truth[kRightEyeInner] + out.truth[kLeftEyeInner])).joints;
+  out.images = rig.Render(t, q, zoom, 7);
+  out.cameras = StereoCameras::FromHead(kin, q, rig.Intrinsics(Eye::kLeft, zoom),
+                                        rig.Intrinsics(Eye::kRight, zoom));
+  return out;
+}
+
 // One feature's best unwarped stereo match can be another part of the face: on the evaluation's
 // tuning scene 5 at 0.5 s (zoom 2.7, the person 1.2 m away, an 86 px face) the smiling mouth's
 // right corner matched 30 px along the line, on the teeth, 200 mm off in depth; the model frame
@@ -182,30 +206,34 @@ TEST_F(FaceAcquisitionTest, NoWeakCandidateWhereThereIsNoFace) {
 // within 8 cm of the other features' depth, it matches; measured: every point 0.7-5.7 mm from the
 // truth, ncc 0.91-0.99.
 TEST_F(FaceAcquisitionTest, AFeatureMatchedOnAnotherPartOfTheFaceIsSearchedAgain) {
-  const sim::Scenario s = sim::EvaluationScene(5);
-  const sim::World world(s, std::string(AG_RESOURCE_DIR) + "/faces/astronaut.png");
-  const HeadKinematics kin = sim::ScenarioKinematics(s);
-  sim::StereoRig rig(world, kin, sim::ScenarioCameras(s));
-  const double t = 0.5, zoom = 2.7;
-  const sim::WorldState st = world.StateAt(t);
-  std::array<Eigen::Vector3d, kNumFaceFeatures> truth;
-  for (int i = 0; i < kNumFaceFeatures; ++i)
-    truth[i] = st.person.world_from_head * world.Person().Features()[i];
-  const JointState q =
-      SolveFixationIk(kin, 0.5 * (truth[kRightEyeInner] + truth[kLeftEyeInner])).joints;
-  const sim::StereoImages im = rig.Render(t, q, zoom, 7);
-  const StereoCameras cameras = StereoCameras::FromHead(kin, q, rig.Intrinsics(Eye::kLeft, zoom),
-                                                        rig.Intrinsics(Eye::kRight, zoom));
-  const FaceAcquisition a = AcquireFaceModel(im.left, im.right, cameras, *detector_);
+  const EvaluationFrame f = RenderEvaluation(5, 0.5, 2.7);
+  const FaceAcquisition a = AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_);
   ASSERT_TRUE(a.model) << a.error;
   for (int i = 0; i < kNumFaceFeatures; ++i) {
     // dlib's 2-D error (up to ~1.5 px, 2.5 mm here) plus a pixel of disparity (5 mm of depth).
-    EXPECT_LT((a.features[i].point_m - truth[i]).norm(), 0.008) << FaceFeatureName(i);
+    EXPECT_LT((a.features[i].point_m - f.truth[i]).norm(), 0.008) << FaceFeatureName(i);
     EXPECT_GT(a.features[i].right_ncc, 0.85) << FaceFeatureName(i);
   }
   FaceAcquisitionOptions bad;
   bad.max_feature_depth_spread_m = 0;
   EXPECT_FALSE(bad.Check());
+}
+
+// The slant search must not choose a plane on which the left image's pixels land as a strongly
+// sheared footprint: on tuning scene 176 the left outer eye corner's best slant did, and every
+// attempt at zoom 1, 2 and 2.7 failed the model's own check ("pixel axes ... not parallel"),
+// although all six points lay within 8 mm of the truth (issue 29: the one miss of 200 tuning
+// scenes). Such slants are skipped; the model is acquired and passes its check.
+TEST_F(FaceAcquisitionTest, NoSlantThatShearsThePatchBeyondTheModelsCheck) {
+  for (double zoom : {1.0, 2.7}) {
+    const EvaluationFrame f = RenderEvaluation(176, 0.5, zoom);
+    const FaceAcquisition a =
+        AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_);
+    ASSERT_TRUE(a.model) << "zoom " << zoom << ": " << a.error;
+    EXPECT_TRUE(a.model->Check()) << a.model->Problem();
+    for (int i = 0; i < kNumFaceFeatures; ++i)  // zoom 1: 4 mm a pixel, so 1 cm
+      EXPECT_LT((a.features[i].point_m - f.truth[i]).norm(), 0.010) << FaceFeatureName(i);
+  }
 }
 
 TEST_F(FaceAcquisitionTest, BadInputIsAClearError) {

@@ -346,8 +346,8 @@
         <translation>Gesicht: noch kein Modell</translation>
     </message>
     <message>
-        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
-        <translation>Gesicht: noch kein Modell; Gesicht vor %1 s gesehen, %2 Versuche, zuletzt: %3</translation>
+        <source>Face: no model yet; a face in view for %1 s, %2 attempts, last: %3</source>
+        <translation>Gesicht: noch kein Modell; ein Gesicht seit %1 s im Bild, %2 Versuche, zuletzt: %3</translation>
     </message>
     <message>
         <source>Face: no model yet; no face found in %1 s, %2 attempts</source>

@@ -346,8 +346,8 @@
         <translation>顔: モデルはまだありません</translation>
     </message>
     <message>
-        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
-        <translation>顔: モデルはまだありません。顔を検出してから %1 秒、試行 %2 回、最後: %3</translation>
+        <source>Face: no model yet; a face in view for %1 s, %2 attempts, last: %3</source>
+        <translation>顔: モデルはまだありません。顔が映って %1 秒、試行 %2 回、最後: %3</translation>
     </message>
     <message>
         <source>Face: no model yet; no face found in %1 s, %2 attempts</source>

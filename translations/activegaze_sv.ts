@@ -346,8 +346,8 @@
         <translation>Ansikte: ingen modell ännu</translation>
     </message>
     <message>
-        <source>Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3</source>
-        <translation>Ansikte: ingen modell ännu; ansiktet sågs för %1 s sedan, %2 försök, senast: %3</translation>
+        <source>Face: no model yet; a face in view for %1 s, %2 attempts, last: %3</source>
+        <translation>Ansikte: ingen modell ännu; ett ansikte i bild i %1 s, %2 försök, senast: %3</translation>
     </message>
     <message>
         <source>Face: no model yet; no face found in %1 s, %2 attempts</source>

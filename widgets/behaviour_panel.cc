@@ -128,7 +128,7 @@ void BehaviourPanel::ShowFace(const std::optional<FaceView>& face, double t_s) {
   }
   const QString why = AcquisitionFailureDisplayName(face->last_failure);
   if (face->face_first_seen_s >= 0)
-    face_->setText(tr("Face: no model yet; the face seen %1 s ago, %2 attempts, last: %3")
+    face_->setText(tr("Face: no model yet; a face in view for %1 s, %2 attempts, last: %3")
                        .arg(t_s - face->face_first_seen_s, 0, 'f', 1)
                        .arg(face->acquisition_attempts)
                        .arg(why));

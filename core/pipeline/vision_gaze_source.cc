@@ -34,7 +34,8 @@ double OuterEyePx(const StereoCameras& cameras, const FaceModel& model,
 bool VisionGazeOptions::Check() const {
   return acquisition.Check() && tracker.Check() && eyes.Check() && smoothing.Check() &&
          acquire_interval_s >= 0 && reacquire_below_eye_px >= 0 && look_at_head_deg > 0 &&
-         eye_calibration_frames >= 1 && confirm_frames >= 1 && redetect_after_s >= 0;
+         eye_calibration_frames >= 1 && eye_calibration_window_s >= 0 && confirm_frames >= 1 &&
+         redetect_after_s >= 0;
 }
 
 VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics,
@@ -47,6 +48,8 @@ VisionGazeSource::VisionGazeSource(const HeadKinematics& kinematics,
 VisionGazeSource::~VisionGazeSource() = default;
 
 void VisionGazeSource::SetModel(const FaceModel& model) {
+  calibrating_eyes_ = false;  // a given model keeps its own eyeball calibration
+  eye_calibrations_.clear();
   tracker_.emplace(model, options_.tracker);
   model_eye_px_ = 1e9;     // a given model is never replaced automatically ...
   anchored_eye_px_ = 0.0;  // ... but its points are measured on the first frame that allows it
@@ -97,25 +100,36 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   // The person looks at the head while being acquired: calibrate the eyeballs on it (and on the
   // next frames: eye_calibration_frames).
   eye_calibrations_.clear();
-  calibrating_eyes_ = options_.eye_calibration_frames > 1;
-  if (CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model, cameras.Midpoint(),
-                        options_.eyes))
-    AddEyeCalibration(*a.model);
-  else
+  calibrating_eyes_ = false;
+  const bool calibrated = CalibrateEyeballs(&*a.model, left, right, cameras, a.world_from_model,
+                                            cameras.Midpoint(), options_.eyes);
+  if (!calibrated) {
     AG_LOG(INFO) << "face acquisition: eyeballs not calibrated (no pupils found)";
+  }
   StartModel(*a.model, a.world_from_model, left, right, cameras, obs);
+  calibrating_eyes_ = options_.eye_calibration_frames > 1;
+  calibration_start_s_ = obs->t_s;
+  if (calibrated) AddEyeCalibration(*a.model);
   AG_LOG(INFO) << "face model acquired at t = " << obs->t_s << " s (generation " << generation_
                << ", outer eye corners " << model_eye_px_ << " px apart)";
   return true;
 }
 
 void VisionGazeSource::AddEyeCalibration(const FaceModel& calibrated) {
-  eye_calibrations_.push_back(
-      {{calibrated.right_eyeball_m, calibrated.left_eyeball_m}, calibrated.iris_angle_rad});
-  if (!calibrating_eyes_ ||
-      static_cast<int>(eye_calibrations_.size()) < options_.eye_calibration_frames || !tracker_)
-    return;
+  const EyeCalibrationSample sample{{calibrated.right_eyeball_m, calibrated.left_eyeball_m},
+                                    calibrated.iris_angle_rad};
+  if (sample.centres[0].allFinite() && sample.centres[1].allFinite() &&
+      std::isfinite(sample.angles[0]) && std::isfinite(sample.angles[1]))
+    eye_calibrations_.push_back(sample);
+  if (static_cast<int>(eye_calibrations_.size()) >= options_.eye_calibration_frames)
+    FinishEyeCalibration();
+}
+
+void VisionGazeSource::FinishEyeCalibration() {
+  const bool was_calibrating = calibrating_eyes_;
   calibrating_eyes_ = false;
+  if (!was_calibrating || eye_calibrations_.empty() || !tracker_) return;
+  // The median per coordinate (the upper middle one of an even count).
   auto median = [&](auto get) {
     std::vector<double> v;
     for (const auto& c : eye_calibrations_) v.push_back(get(c));
@@ -131,6 +145,7 @@ void VisionGazeSource::AddEyeCalibration(const FaceModel& calibrated) {
   }
   tracker_->SetEyeballs(centres[0], centres[1], angles);
   AG_LOG(INFO) << "eyeballs calibrated on " << eye_calibrations_.size() << " frames";
+  eye_calibrations_.clear();
 }
 
 bool VisionGazeSource::MaybeAnchor(double t_s, const cv::Mat& left, const cv::Mat& right,
@@ -185,8 +200,8 @@ bool VisionGazeSource::Redetect(const cv::Mat& left, const cv::Mat& right,
     obs->acquisition_error = a.error;
     return false;
   }
+  FinishEyeCalibration();  // the old model's, if one was still going: its eyeballs are kept
   const FaceModel& old = tracker_->Model();
-  calibrating_eyes_ = false;
   a.model->right_eyeball_m = old.right_eyeball_m;
   a.model->left_eyeball_m = old.left_eyeball_m;
   a.model->iris_angle_rad = old.iris_angle_rad;
@@ -294,8 +309,9 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       const Eigen::Vector3d to_head = (cameras.Midpoint() - g.origin_m).normalized();
       const double off_deg =
           std::acos(std::clamp(to_head.dot(g.direction), -1.0, 1.0)) * 180.0 / M_PI;
-      // Still looking at the head after an acquisition: one more eyeball calibration.
+      // Still looking at the head shortly after an acquisition: one more eyeball calibration.
       if (calibrating_eyes_ && !obs.acquired && !obs.recovered &&
+          frame.t_s - calibration_start_s_ <= options_.eye_calibration_window_s &&
           off_deg <= options_.look_at_head_deg) {
         FaceModel m = tracker_->Model();
         if (CalibrateEyeballs(&m, left, right, cameras, obs.world_from_model, cameras.Midpoint(),
@@ -330,6 +346,11 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
     s.confidence = 0.0;
     pending_.push_back(s);
   }
+  // The calibration ends with the window, or when the track is lost or recovered meanwhile.
+  if (calibrating_eyes_ && !obs.acquired &&
+      (frame.t_s - calibration_start_s_ > options_.eye_calibration_window_s || obs.recovered ||
+       (!obs.pose_valid && !obs.confirming)))
+    FinishEyeCalibration();
   if (!tracker_) view_ = acquisition_view_;
   if (tracker_) {
     view.has_model = true;

@@ -49,6 +49,16 @@ struct VisionGazeOptions {
   // the old model's eyeball calibration (the person need not look at the head; both models share
   // the frame the eye corners define). Tried every acquire_interval_s. 0: never.
   double redetect_after_s = 1.5;
+  // The eyeballs are calibrated on the acquisition frame and on the frames tracked within
+  // eye_calibration_window_s after it on which the person still looks at the head (the measured
+  // gaze within look_at_head_deg), eye_calibration_frames in all at most; the model keeps the
+  // median of those calibrations (per coordinate in the model frame, and the iris's half-angle).
+  // A loss or a recovery ends the calibration early. One frame's calibration on look_at_cup, at 12
+  // acquisition times with the true pose, left the later gaze 0.5-1.1 deg off on 10 and 2.0-2.5
+  // deg on 2 (an eyeball 0.6-0.7 mm off; bench/acquisition_probe with AG_PROBE_GAZE=1). 1: the
+  // acquisition frame only.
+  int eye_calibration_frames = 7;
+  double eye_calibration_window_s = 0.5;
   // A new model's points are re-measured on its acquisition frame by the tracker's own search
   // (FaceTracker::AnchorModel), and again (a new generation) once the face is tracked at another
   // size: when the outer eye corners are more than anchor_size_change apart (relative) from where
@@ -57,13 +67,6 @@ struct VisionGazeOptions {
   // the direction its patch was cut from. The sub-pixel biases of the stereo match change with the
   // image size (the model cut at 47 px between the eyes and tracked at 60 px: a still face 0.6-1.2
   // deg from its acquisition pose).
-  // The eyeballs are calibrated on the acquisition frame and on the next frames the face is
-  // tracked on while the person still looks at the head, eye_calibration_frames in all; the model
-  // keeps the median of those calibrations (per coordinate in the model frame, and the iris's
-  // half-angle). One frame's calibration on look_at_cup, at 12 acquisition times with the true
-  // pose, left the later gaze 0.5-1.1 deg off on 10 and 2.0-2.5 deg on 2 (an eyeball 0.6-0.7 mm
-  // off; bench/acquisition_probe with AG_PROBE_GAZE=1). 1: the acquisition frame only.
-  int eye_calibration_frames = 7;
   bool anchor_model = true;
   double anchor_size_change = 0.1;
   int anchor_still_frames = 5;
@@ -127,13 +130,18 @@ class VisionGazeSource : public GazeSource {
                 FaceObservation* obs);
   bool Acquire(const cv::Mat& left, const cv::Mat& right, const StereoCameras& cameras,
                FaceObservation* obs);
+  // One frame's eyeball calibration (a copy of the model with its eyeballs calibrated); the
+  // calibration is finished once eye_calibration_frames are in.
+  void AddEyeCalibration(const FaceModel& calibrated);
+  // Applies the median of the calibrations so far to the tracked model and stops calibrating.
+  void FinishEyeCalibration();
 
   HeadKinematics kinematics_;
   StereoZoomCamera cameras_;
   VisionGazeOptions options_;
   std::unique_ptr<FaceLandmarkDetector> detector_;  // loaded on first use (about a second)
   std::optional<FaceTracker> tracker_;
-  std::optional<FaceView> view_;  // of the last frame, once a model exists
+  std::optional<FaceView> view_;  // of the last frame (before a model: the acquisition's status)
   double model_eye_px_ = 0.0;     // outer-eye distance in the image the model was cut from
   double anchored_eye_px_ = 0.0;  // ... and where its points were last measured
   double last_zoom_ = -1.0;
@@ -152,7 +160,7 @@ class VisionGazeSource : public GazeSource {
   };
   std::vector<EyeCalibrationSample> eye_calibrations_;
   bool calibrating_eyes_ = false;
-  void AddEyeCalibration(const FaceModel& calibrated);
+  double calibration_start_s_ = 0.0;
   int streak_ = 0;  // consecutive tracked frames since the last loss
   std::optional<double> lost_since_s_;
   std::optional<Eigen::Isometry3d> confirmed_pose_;  // the last confirmed tracked pose

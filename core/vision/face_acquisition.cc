@@ -292,17 +292,20 @@ FaceAcquisition AcquireFaceModelAt(
   // frame that the warps below rely on, and every feature then matches worse. A face's six
   // features lie within a few centimetres of depth, so a feature farther than
   // max_feature_depth_spread_m from the median depth is searched again within that distance of it.
+  // Depth as the epipolar search takes it: along the left optical axis, from the left camera.
+  const Eigen::Vector3d left_axis = cameras.world_from_left.linear().col(2);
   std::array<double, kNumFaceFeatures> depth;
-  for (int f = 0; f < kNumFaceFeatures; ++f) depth[f] = (points[f] - cameras_mid).norm();
+  for (int f = 0; f < kNumFaceFeatures; ++f)
+    depth[f] = (points[f] - cameras.world_from_left.translation()).dot(left_axis);
   std::array<double, kNumFaceFeatures> sorted = depth;
   std::sort(sorted.begin(), sorted.end());
   const double median = 0.5 * (sorted[kNumFaceFeatures / 2 - 1] + sorted[kNumFaceFeatures / 2]);
   const double spread = options.max_feature_depth_spread_m;
   for (int f = 0; f < kNumFaceFeatures; ++f) {
     if (std::abs(depth[f] - median) <= spread) continue;
-    const StereoFeature again =
-        MatchAlongEpipolar(lg, rg, cameras, left_px[f], side, masks[f],
-                           std::max(options.min_depth_m, median - spread), median + spread, stereo);
+    const StereoFeature again = MatchAlongEpipolar(
+        lg, rg, cameras, left_px[f], side, masks[f], std::max(options.min_depth_m, median - spread),
+        std::min(options.max_depth_m, median + spread), stereo);
     if (again.right_ncc <= -1.5 || again.ray_gap_m > options.max_ray_gap_m) {
       std::ostringstream why;
       why << FaceFeatureName(f) << ": no stereo match within " << spread * 100
@@ -365,7 +368,7 @@ FaceAcquisition AcquireFaceModelAt(
             normals[f] = n;
           }
         }
-        out.features[f] = best;
+        if (best.right_ncc > -1.5) out.features[f] = best;  // else no slant could be tried
       }
       points[f] = out.features[f].point_m;
     }

@@ -224,7 +224,7 @@ class ViewsTest : public QObject {
     face.last_failure = AcquisitionFailure::kStereo;
     face.last_error = "mouth_right: no stereo match";
     panel.ShowFace(face, 1.5);
-    QCOMPARE(panel.FaceText(), QString("Face: no model yet; the face seen 1.0 s ago, 3 attempts, "
+    QCOMPARE(panel.FaceText(), QString("Face: no model yet; a face in view for 1.0 s, 3 attempts, "
                                        "last: stereo match failed"));
     face.has_model = true;
     face.pose_valid = true;

@@ -223,14 +223,14 @@ TEST_F(FaceAcquisitionTest, AFeatureMatchedOnAnotherPartOfTheFaceIsSearchedAgain
 // sheared footprint: on tuning scene 176 the left outer eye corner's best slant did, and every
 // attempt at zoom 1, 2 and 2.7 failed the model's own check ("pixel axes ... not parallel"),
 // although all six points lay within 8 mm of the truth (issue 29: the one miss of 200 tuning
-// scenes). Such slants are skipped; the model is acquired and passes its check.
+// scenes). Such slants are skipped; the model is acquired (an acquired model has passed its
+// check).
 TEST_F(FaceAcquisitionTest, NoSlantThatShearsThePatchBeyondTheModelsCheck) {
   for (double zoom : {1.0, 2.7}) {
     const EvaluationFrame f = RenderEvaluation(176, 0.5, zoom);
     const FaceAcquisition a =
         AcquireFaceModel(f.images.left, f.images.right, f.cameras, *detector_);
-    ASSERT_TRUE(a.model) << "zoom " << zoom << ": " << a.error;
-    EXPECT_TRUE(a.model->Check()) << a.model->Problem();
+    ASSERT_TRUE(a.model) << "zoom " << zoom << ": " << a.error;  // failed before (checked)
     for (int i = 0; i < kNumFaceFeatures; ++i)  // zoom 1: 4 mm a pixel, so 1 cm
       EXPECT_LT((a.features[i].point_m - f.truth[i]).norm(), 0.010) << FaceFeatureName(i);
   }

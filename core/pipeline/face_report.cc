@@ -21,10 +21,9 @@ void FaceAccumulator::Add(const FaceObservation& o) {
     ++r.acquisition_failures[AcquisitionFailureName(o.acquisition_failure)];
     r.last_acquisition_error = o.acquisition_error;
   }
-  const AcquisitionFailure f = o.acquisition_failure;
   if (r.t_face_first_seen_s < 0 &&
-      (o.acquired || (f != AcquisitionFailure::kNone && f != AcquisitionFailure::kNoFace &&
-                      f != AcquisitionFailure::kBadInput)))
+      (o.acquired || (o.acquisition_failure != AcquisitionFailure::kNone &&
+                      AcquisitionFoundFace(o.acquisition_failure))))
     r.t_face_first_seen_s = o.t_s;
   if (o.acquired) {
     ++r.acquisition_attempts;

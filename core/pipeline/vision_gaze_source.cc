@@ -79,9 +79,7 @@ bool VisionGazeSource::Acquire(const cv::Mat& left, const cv::Mat& right,
   FaceView& v = acquisition_view_;
   ++v.acquisition_attempts;
   if (v.first_attempt_s < 0) v.first_attempt_s = obs->t_s;
-  if (v.face_first_seen_s < 0 && a.failure != AcquisitionFailure::kNoFace &&
-      a.failure != AcquisitionFailure::kBadInput)
-    v.face_first_seen_s = obs->t_s;
+  if (v.face_first_seen_s < 0 && AcquisitionFoundFace(a.failure)) v.face_first_seen_s = obs->t_s;
   v.last_failure = a.failure;
   v.last_error = a.error;
   if (!a.model) {
@@ -351,8 +349,9 @@ void VisionGazeSource::OnFrame(const StereoFrame& frame) {
       (frame.t_s - calibration_start_s_ > options_.eye_calibration_window_s || obs.recovered ||
        (!obs.pose_valid && !obs.confirming)))
     FinishEyeCalibration();
-  if (!tracker_) view_ = acquisition_view_;
-  if (tracker_) {
+  if (!tracker_) {
+    view_ = acquisition_view_;
+  } else {
     view.has_model = true;
     view.acquisition_attempts = acquisition_view_.acquisition_attempts;
     view.first_attempt_s = acquisition_view_.first_attempt_s;

@@ -286,7 +286,6 @@ FaceAcquisition AcquireFaceModelAt(
     }
     points[f] = out.features[f].point_m;
   }
-  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
   // One feature's best unwarped match can be another part of the face (a smiling mouth's corner
   // on the teeth, 30 px along the line at 1.1 m and zoom 2.7): 20 cm off, it also turns the model
   // frame that the warps below rely on, and every feature then matches worse. A face's six
@@ -320,6 +319,7 @@ FaceAcquisition AcquireFaceModelAt(
   }
   // Two refinement passes with the patch warped by the face plane: first facing the cameras'
   // midpoint, then the plane of the model frame the first pass gives.
+  const Eigen::Vector3d cameras_mid = cameras.Midpoint();
   std::optional<Eigen::Isometry3d> frame;
   std::array<Eigen::Vector3d, kNumFaceFeatures> normals;
   for (int pass = 0; pass < 2; ++pass) {

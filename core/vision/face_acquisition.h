@@ -87,6 +87,11 @@ enum class AcquisitionFailure {
 };
 // "none", "bad_input", "no_face", "weak_face", "face_too_small", "stereo", "implausible".
 const char* AcquisitionFailureName(AcquisitionFailure failure);
+// Whether an attempt that ended so had found a face in the left image: a model (kNone) or a
+// failure after the detection (weak, too small, stereo, implausible).
+inline bool AcquisitionFoundFace(AcquisitionFailure failure) {
+  return failure != AcquisitionFailure::kNoFace && failure != AcquisitionFailure::kBadInput;
+}
 
 struct FaceAcquisition {
   std::optional<FaceModel> model;  // empty on failure, with `error` and `failure` saying why

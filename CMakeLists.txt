@@ -53,6 +53,7 @@ include(cmake/activegaze_helpers.cmake)
 set(AG_RESOURCE_DIR "${CMAKE_SOURCE_DIR}/resources")
 
 add_subdirectory(core)
+add_subdirectory(bridge)
 if(AG_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

@@ -12,9 +12,10 @@ add_executable(activegaze-cli
   cli/skin_chart_command.cc
   cli/emulate_command.cc
   cli/live_command.cc
-  cli/calibrate_command.cc cli/calibrate_kinematics.cc)
+  cli/calibrate_command.cc cli/calibrate_kinematics.cc
+  cli/ros2_cli.cc)
 target_include_directories(activegaze-cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(activegaze-cli PRIVATE ag_core_geometry ag_core_vision ag_core_sim ag_core_pipeline ag_core_dynamixel ag_core_visca ag_core_calibration opencv_imgcodecs opencv_videoio)
+target_link_libraries(activegaze-cli PRIVATE ag_core_geometry ag_core_vision ag_core_sim ag_core_pipeline ag_core_dynamixel ag_core_visca ag_core_calibration ag_bridge opencv_imgcodecs opencv_videoio)
 target_compile_definitions(activegaze-cli PRIVATE
   AG_VERSION="${PROJECT_VERSION}" AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
 

@@ -4,6 +4,8 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib
 find_package(nlohmann_json 3 REQUIRED)
 find_package(dlib REQUIRED)
 find_package(Threads REQUIRED)
+# The ROS 2 bridge (bridge/): Cyclone DDS and its IDL compiler (cyclonedds-dev, cyclonedds-tools).
+find_package(CycloneDDS 0.10 REQUIRED)
 
 if(AG_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts SerialPort LinguistTools Test)

@@ -13,6 +13,7 @@ AG_PACKAGES=(
   libvtk9-dev libvtk9-qt-dev
   libdlib-dev libdlib-data
   nlohmann-json3-dev
+  cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core fonts-ipafont-gothic

@@ -14,6 +14,7 @@ target_compile_definitions(ag_test_main PUBLIC
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(bridge)
 add_subdirectory(layout)
 if(AG_BUILD_GUI)
   add_subdirectory(widgets)

@@ -13,6 +13,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
+#include "app/cli/ros2_cli.h"
 #include "core/geometry/camera_io.h"
 #include "core/geometry/kinematics_io.h"
 #include "core/pipeline/live_head.h"
@@ -35,9 +36,12 @@ const char kLiveUsage[] =
     "                         (default 0: never)\n";
 
 int LiveCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(
-      args, {"head", "report", "duration", "record", "gaze-source", "search", "reconnect-s"},
-      {"overwrite"});
+  std::set<std::string> valued = {"head",        "report", "duration",   "record",
+                                  "gaze-source", "search", "reconnect-s"};
+  std::set<std::string> switches = {"overwrite"};
+  AddRos2Options(&valued, &switches);
+  const CommandLine cl(args, valued, switches);
+  const ros2::Ros2Options ros2_options = ParseRos2Options(cl);
   const auto head_path = cl.Value("head"), report_path = cl.Value("report");
   if (!head_path || !report_path)
     throw std::invalid_argument("live needs --head HEAD.yml --report OUT.json");
@@ -89,6 +93,7 @@ int LiveCommand(const std::vector<std::string>& args) {
   }
   std::fprintf(stderr, "live session on %s: %s, motors %s, zoom %s\n", head.name.c_str(),
                session.Describe().c_str(), head.motors.driver.c_str(), head.zoom.driver.c_str());
+  const std::unique_ptr<ros2::Ros2Bridge> bridge = StartRos2Bridge(ros2_options, &session);
   session.StartLive();
   bool signalled = false;
   double last_reconnect = -1e9;
@@ -113,6 +118,7 @@ int LiveCommand(const std::vector<std::string>& args) {
     }
   }
   session.StopLive();
+  if (bridge) PrintRos2Summary(*bridge);
   const RunReport report = session.Report();
   const std::string json = ReportToJson(report) + "\n";
   if (const auto dir = cl.Value("record")) ReplaceTextFile(*dir + "/events.json", json, "events");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/ros2_cli.h"
 #include "core/util/allocator.h"
 
 namespace {
@@ -37,6 +38,8 @@ void PrintUsage() {
             << ag::cli::kSkinChartUsage << "\n"
             << ag::cli::kCalibrateUsage << "\n"
             << ag::cli::kLiveUsage << "\n"
+            << "run and live, the ROS 2 bridge:\n"
+            << ag::cli::kRos2Usage << "\n"
             << ag::cli::kEmulateUsage;
 }
 

@@ -11,6 +11,7 @@
 #include "app/cli/command_line.h"
 #include "app/cli/commands.h"
 #include "app/cli/resources.h"
+#include "app/cli/ros2_cli.h"
 #include "core/pipeline/engine_parameters.h"
 #include "core/pipeline/head_config.h"
 #include "core/pipeline/sim_session.h"
@@ -51,6 +52,7 @@ const char kRunUsage[] =
     "  --overwrite            replace the recording in --record DIR\n"
     "  --telemetry OUT.csv    write only the per-frame telemetry (no images)\n"
     "  --report OUT.json      the run report (required)\n";
+// The bridge's options follow the run's in the usage (kRos2Usage, app/cli/ros2_cli.h).
 
 static void ApplyParameterSettings(const std::string& list, EngineOptions* options) {
   std::size_t begin = 0;
@@ -74,10 +76,13 @@ static void ApplyParameterSettings(const std::string& list, EngineOptions* optio
 }
 
 int RunCommand(const std::vector<std::string>& args) {
-  const CommandLine cl(args,
-                       {"scenario", "search", "gaze-source", "seed", "set", "record", "telemetry",
-                        "report", "motors", "zoom", "head", "camera", "right-camera", "kinematics"},
-                       {"realtime", "overwrite"});
+  std::set<std::string> valued = {"scenario", "search",    "gaze-source",  "seed",      "set",
+                                  "record",   "telemetry", "report",       "motors",    "zoom",
+                                  "head",     "camera",    "right-camera", "kinematics"};
+  std::set<std::string> switches = {"realtime", "overwrite"};
+  AddRos2Options(&valued, &switches);
+  const CommandLine cl(args, valued, switches);
+  const ros2::Ros2Options ros2_options = ParseRos2Options(cl);
   const auto scenario_path = cl.Value("scenario");
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
@@ -170,7 +175,9 @@ int RunCommand(const std::vector<std::string>& args) {
     recorder = RecordingWriter::TelemetryOnly(*csv);
   }
   if (recorder) session.GetEngine().SetRecorder(recorder.get());
+  const std::unique_ptr<ros2::Ros2Bridge> bridge = StartRos2Bridge(ros2_options, &session);
   const RunReport report = session.Run();
+  if (bridge) PrintRos2Summary(*bridge);
   const std::string json = ReportToJson(report) + "\n";
   if (const auto dir = cl.Value("record")) ReplaceTextFile(*dir + "/events.json", json, "events");
   ReplaceTextFile(*report_path, json, "report");

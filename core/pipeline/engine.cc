@@ -90,10 +90,16 @@ class Engine::ControlWorker : public Worker {
     while (!IsStopped()) {
       e_->clock_->SleepUntil(next);
       next += period;
-      e_->ControlTick(e_->clock_->NowSeconds());
+      const double t_s = e_->clock_->NowSeconds();
+      e_->ControlTick(t_s);
       // In real time the encoders are read every tick and kept, so a camera frame can be given
       // the joint angles at its exposure (EncoderHistory), not at its grab.
-      if (e_->safe_.Status() == DriverStatus::kOk) e_->encoders_.Add(e_->safe_.Read());
+      std::optional<EncoderReading> reading;
+      if (e_->safe_.Status() == DriverStatus::kOk) {
+        reading = e_->safe_.Read();
+        e_->encoders_.Add(*reading);
+      }
+      for (const auto& observer : e_->tick_observers_) observer(t_s, reading ? &*reading : nullptr);
     }
   }
 
@@ -246,7 +252,7 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
       RecordingFailed(e.what());
     }
   }
-  if (snapshot_observer_) snapshot_observer_(*published);
+  for (const auto& observer : snapshot_observers_) observer(*published);
   if (frame_callback_) frame_callback_(frame, *published);
 }
 
@@ -263,6 +269,11 @@ void Engine::SetManualTarget(std::optional<JointState> target) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
     behaviour_.AddEvent(clock_->NowSeconds(), target ? "manual_on" : "manual_off");
   }
+}
+
+void Engine::LogEvent(const std::string& name, const std::string& detail) {
+  std::lock_guard<std::mutex> lock(behaviour_mutex_);
+  behaviour_.AddEvent(clock_->NowSeconds(), name, detail);
 }
 
 std::optional<JointState> Engine::ManualTarget() const {
@@ -400,6 +411,12 @@ void Engine::RunStepped(VirtualClock* clock, double until_s,
         clock->AdvanceTo(t_tick);
         ++n;
         ControlTick(t_tick);
+        if (!tick_observers_.empty()) {
+          std::optional<EncoderReading> reading;
+          if (safe_.Status() == DriverStatus::kOk) reading = safe_.Read();
+          for (const auto& observer : tick_observers_)
+            observer(t_tick, reading ? &*reading : nullptr);
+        }
       }
     }
   } catch (const std::exception& e) {

@@ -101,11 +101,23 @@ class Engine {
     frame_callback_ = std::move(callback);
   }
 
-  // Also called on the vision thread after each frame, for the session's own bookkeeping (the
-  // frame callback stays free for the session's user).
-  void SetSnapshotObserver(std::function<void(const Snapshot&)> observer) {
-    snapshot_observer_ = std::move(observer);
+  // Also called on the vision thread after each frame, in the order added: the session's own
+  // bookkeeping, a bridge to other processes (bridge/). The frame callback stays free for the
+  // session's user. Add before the run starts (not thread-safe).
+  void AddSnapshotObserver(std::function<void(const Snapshot&)> observer) {
+    snapshot_observers_.push_back(std::move(observer));
   }
+  // Called on the control thread after every control tick, in the order added, with the tick's
+  // time (the engine's clock) and the encoders read then: nullptr while the motors are not OK
+  // (in real time the reading is the one the engine keeps anyway; in stepped mode the motors are
+  // read for the observers only). An observer may command the engine (SetManualTarget,
+  // EmergencyStop): no lock is held. Add before the run starts (not thread-safe).
+  void AddTickObserver(std::function<void(double t_s, const EncoderReading*)> observer) {
+    tick_observers_.push_back(std::move(observer));
+  }
+  // An event from outside the behaviour (a bridge's command, a front end's action), logged with
+  // the behaviour's own: in Events(), the report and the GUI's log. Thread-safe.
+  void LogEvent(const std::string& name, const std::string& detail = "");
 
   std::shared_ptr<const Snapshot> Latest() const { return latest_.Get(); }
   std::vector<std::shared_ptr<const Snapshot>> History() const;
@@ -154,7 +166,8 @@ class Engine {
   mutable std::mutex history_mutex_;
   std::deque<std::shared_ptr<const Snapshot>> history_;
   std::function<void(const StereoFrame&, const Snapshot&)> frame_callback_;
-  std::function<void(const Snapshot&)> snapshot_observer_;
+  std::vector<std::function<void(const Snapshot&)>> snapshot_observers_;
+  std::vector<std::function<void(double, const EncoderReading*)>> tick_observers_;
   std::mutex recorder_mutex_;  // held through each frame that may be recorded
   RecordingWriter* recorder_ = nullptr;
   ZoomDriver* zoom_ = nullptr;

@@ -88,7 +88,7 @@ SimSession::SimSession(sim::Scenario scenario, const std::string& face_photo_pat
   engine_ = std::make_unique<Engine>(engine_kinematics_, engine_cameras_, source_.get(), motors_,
                                      gaze_.get(), clock_.get(), options_.engine);
   engine_->SetZoomDriver(zoom_);
-  engine_->SetSnapshotObserver([this](const Snapshot& s) {
+  engine_->AddSnapshotObserver([this](const Snapshot& s) {
     if (auto a = AttentionSampleOf(s)) {
       std::lock_guard<std::mutex> lock(attention_mutex_);
       attention_->Add(*a);

@@ -1527,6 +1527,22 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
         <source>right camera: %1</source>
         <translation>rechte Kamera: %1</translation>
     </message>
+    <message>
+        <source>ROS 2: domain %1</source>
+        <translation>ROS 2: Domäne %1</translation>
+    </message>
+    <message>
+        <source>ROS 2 off: %1</source>
+        <translation>ROS 2 aus: %1</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2</source>
+        <translation>Auf ROS 2 veröffentlichen</translation>
+    </message>
+    <message>
+        <source>Publish the joint states, images, poses, markers, state and events on ROS 2 topics and take look_at, stop and resume commands (reopens the scenario)</source>
+        <translation>Gelenkstellungen, Bilder, Posen, Marker, Zustand und Ereignisse auf ROS-2-Topics veröffentlichen und die Befehle look_at, stop und resume annehmen (öffnet das Szenario neu)</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1920,6 +1936,30 @@ oder ein Side-by-Side-Strom (eine Datei oder eine Gerätenummer):</translation>
     <message>
         <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
         <translation>--camera, --right-camera und --kinematics gelten für Szenarien und Aufzeichnungen; ein Kopf nimmt seine Dateien aus seiner Kopfdatei</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2 topics and take look_at, stop and resume commands (docs/ros2.md; Run &gt; Publish on ROS 2).</source>
+        <translation>Auf ROS-2-Topics veröffentlichen und die Befehle look_at, stop und resume annehmen (docs/ros2.md; Lauf &gt; Auf ROS 2 veröffentlichen).</translation>
+    </message>
+    <message>
+        <source>The ROS 2 domain id, 0-232 (default: ROS_DOMAIN_ID, else 0).</source>
+        <translation>Die ROS-2-Domänen-ID, 0-232 (Vorgabe: ROS_DOMAIN_ID, sonst 0).</translation>
+    </message>
+    <message>
+        <source>Keep every DDS packet on this machine (loopback, no multicast).</source>
+        <translation>Jedes DDS-Paket auf diesem Rechner halten (Loopback, kein Multicast).</translation>
+    </message>
+    <message>
+        <source>Also publish the stereo images, at most HZ a second.</source>
+        <translation>Auch die Stereobilder veröffentlichen, höchstens HZ pro Sekunde.</translation>
+    </message>
+    <message>
+        <source>--ros2-domain must be a whole number from 0 to 232</source>
+        <translation>--ros2-domain muss eine ganze Zahl von 0 bis 232 sein</translation>
+    </message>
+    <message>
+        <source>--ros2-images needs 0 to 1000 Hz</source>
+        <translation>--ros2-images braucht 0 bis 1000 Hz</translation>
     </message>
 </context>
 </TS>

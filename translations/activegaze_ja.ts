@@ -1517,6 +1517,22 @@ or one side-by-side stream (a file or a device number):</source>
         <source>right camera: %1</source>
         <translation>右カメラ: %1</translation>
     </message>
+    <message>
+        <source>ROS 2: domain %1</source>
+        <translation>ROS 2: ドメイン %1</translation>
+    </message>
+    <message>
+        <source>ROS 2 off: %1</source>
+        <translation>ROS 2 オフ: %1</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2</source>
+        <translation>ROS 2 に配信</translation>
+    </message>
+    <message>
+        <source>Publish the joint states, images, poses, markers, state and events on ROS 2 topics and take look_at, stop and resume commands (reopens the scenario)</source>
+        <translation>関節状態・画像・姿勢・マーカー・状態・イベントを ROS 2 トピックに配信し、look_at・stop・resume コマンドを受け付けます（シナリオを開き直します）</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1909,6 +1925,30 @@ or one side-by-side stream (a file or a device number):</source>
     <message>
         <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
         <translation>--camera、--right-camera と --kinematics はシナリオと記録用です。ヘッドはヘッドファイルのファイルを使います</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2 topics and take look_at, stop and resume commands (docs/ros2.md; Run &gt; Publish on ROS 2).</source>
+        <translation>ROS 2 トピックに配信し、look_at・stop・resume コマンドを受け付けます（docs/ros2.md、実行 &gt; ROS 2 に配信）。</translation>
+    </message>
+    <message>
+        <source>The ROS 2 domain id, 0-232 (default: ROS_DOMAIN_ID, else 0).</source>
+        <translation>ROS 2 のドメイン ID、0〜232（既定: ROS_DOMAIN_ID、なければ 0）。</translation>
+    </message>
+    <message>
+        <source>Keep every DDS packet on this machine (loopback, no multicast).</source>
+        <translation>すべての DDS パケットをこのマシン内に留めます（ループバック、マルチキャストなし）。</translation>
+    </message>
+    <message>
+        <source>Also publish the stereo images, at most HZ a second.</source>
+        <translation>ステレオ画像も配信します（毎秒最大 HZ 回）。</translation>
+    </message>
+    <message>
+        <source>--ros2-domain must be a whole number from 0 to 232</source>
+        <translation>--ros2-domain には 0〜232 の整数を指定してください</translation>
+    </message>
+    <message>
+        <source>--ros2-images needs 0 to 1000 Hz</source>
+        <translation>--ros2-images には 0〜1000 Hz を指定してください</translation>
     </message>
 </context>
 </TS>

@@ -1527,6 +1527,22 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
         <source>right camera: %1</source>
         <translation>höger kamera: %1</translation>
     </message>
+    <message>
+        <source>ROS 2: domain %1</source>
+        <translation>ROS 2: domän %1</translation>
+    </message>
+    <message>
+        <source>ROS 2 off: %1</source>
+        <translation>ROS 2 av: %1</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2</source>
+        <translation>Publicera på ROS 2</translation>
+    </message>
+    <message>
+        <source>Publish the joint states, images, poses, markers, state and events on ROS 2 topics and take look_at, stop and resume commands (reopens the scenario)</source>
+        <translation>Publicera ledvinklar, bilder, poser, markörer, tillstånd och händelser på ROS 2-ämnen och ta emot kommandona look_at, stop och resume (öppnar scenariot igen)</translation>
+    </message>
 </context>
 <context>
     <name>ag::MotorPanel</name>
@@ -1920,6 +1936,30 @@ eller en sida-vid-sida-ström (en fil eller ett enhetsnummer):</translation>
     <message>
         <source>--camera, --right-camera and --kinematics are for scenarios and recordings; a head takes its files from its head file</source>
         <translation>--camera, --right-camera och --kinematics gäller scenarier och inspelningar; ett huvud tar sina filer från sin huvudfil</translation>
+    </message>
+    <message>
+        <source>Publish on ROS 2 topics and take look_at, stop and resume commands (docs/ros2.md; Run &gt; Publish on ROS 2).</source>
+        <translation>Publicera på ROS 2-ämnen och ta emot kommandona look_at, stop och resume (docs/ros2.md; Körning &gt; Publicera på ROS 2).</translation>
+    </message>
+    <message>
+        <source>The ROS 2 domain id, 0-232 (default: ROS_DOMAIN_ID, else 0).</source>
+        <translation>ROS 2-domänens id, 0-232 (standard: ROS_DOMAIN_ID, annars 0).</translation>
+    </message>
+    <message>
+        <source>Keep every DDS packet on this machine (loopback, no multicast).</source>
+        <translation>Håll varje DDS-paket på den här datorn (loopback, ingen multicast).</translation>
+    </message>
+    <message>
+        <source>Also publish the stereo images, at most HZ a second.</source>
+        <translation>Publicera även stereobilderna, högst HZ per sekund.</translation>
+    </message>
+    <message>
+        <source>--ros2-domain must be a whole number from 0 to 232</source>
+        <translation>--ros2-domain måste vara ett heltal från 0 till 232</translation>
+    </message>
+    <message>
+        <source>--ros2-images needs 0 to 1000 Hz</source>
+        <translation>--ros2-images behöver 0 till 1000 Hz</translation>
     </message>
 </context>
 </TS>

@@ -25,7 +25,7 @@ add_library(ag_widgets STATIC
   stereo_view.cc)
 target_include_directories(ag_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ag_widgets PUBLIC
-  ag_core_pipeline ag_core_calibration Qt5::Widgets Qt5::Charts ${VTK_LIBRARIES})
+  ag_core_pipeline ag_core_calibration ag_bridge Qt5::Widgets Qt5::Charts ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS ag_widgets MODULES ${VTK_LIBRARIES})
 
 # Translations: translations/activegaze_<lang>.ts -> .qm (lrelease, at build time) -> embedded in

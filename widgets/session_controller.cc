@@ -128,6 +128,7 @@ void SessionController::Open(const QString& description, Factory factory) {
             return;
           }
           self->session_ = std::move(made);
+          self->StartRos2();  // before the runner: the bridge watches the engine from its start
           self->runner_ = std::make_unique<SessionRunner>(self->session_.get(), self->speed_);
           self->bridge_->SetFeed(SnapshotFeed::FromEngine(&self->session_->GetEngine()));
           self->last_mode_ = -1;
@@ -147,8 +148,26 @@ void SessionController::Close() {
   bridge_->SetFeed(SnapshotFeed());
   runner_.reset();  // joins the runner thread (and stops a live session)
   session_.reset();
+  ros2_.reset();  // after the engine: nothing calls it any more
+  ros2_status_.clear();
   manual_target_.reset();
   last_mode_ = -1;
+}
+
+void SessionController::StartRos2() {
+  ros2_.reset();
+  ros2_status_.clear();
+  if (!ros2_options_.enabled) return;
+  try {
+    ros2_ = std::make_unique<ros2::Ros2Bridge>(ros2_options_, session_.get());
+    ros2_status_ = QString::fromStdString(ros2_->Describe());
+    AG_LOG(INFO) << ros2_->Describe();
+  } catch (const std::exception& e) {
+    // The session runs on without the bridge; the status bar and the log say why.
+    ros2_status_ = QString::fromStdString(e.what());
+    AG_LOG(ERROR) << "ROS 2 bridge not started: " << e.what();
+  }
+  emit ros2Changed(ros2_status_, ros2_ != nullptr);
 }
 
 void SessionController::Play() {

@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "bridge/ros2_bridge.h"
 #include "core/pipeline/engine_calibration.h"
 #include "core/pipeline/session.h"
 #include "core/pipeline/session_runner.h"
@@ -42,6 +43,12 @@ class SessionController : public QObject {
   // own. The simulator and the scoring keep the truth. A live head takes its files from its head
   // file and ignores this.
   void SetCalibration(const EngineCalibration& calibration) { calibration_ = calibration; }
+  // The ROS 2 bridge (docs/ros2.md) on every session opened from now on; not enabled: none.
+  void SetRos2(const ros2::Ros2Options& options) { ros2_options_ = options; }
+  const ros2::Ros2Options& Ros2() const { return ros2_options_; }
+  // The open session's bridge ("ROS 2 domain 0 ..."), why it could not start, or "" (none).
+  QString Ros2Status() const { return ros2_status_; }
+  bool Ros2Ok() const { return ros2_ != nullptr; }
   const EngineCalibration& Calibration() const { return calibration_; }
 
   // Each builds the session on a worker thread; sessionOpened or openFailed follows.
@@ -102,9 +109,12 @@ class SessionController : public QObject {
   void manualChanged(bool manual);
   void torqueChanged(bool on);
   void recordingChanged(bool recording);
+  // The bridge of the session just opened started (ok) or could not (the status says why).
+  void ros2Changed(const QString& status, bool ok);
 
  private:
   void PollMode();
+  void StartRos2();                   // the bridge on the session just opened, when enabled
   EngineOptions LiveOptions() const;  // the options with the skin chart for a live session
 
   CoreBridge* bridge_;
@@ -114,6 +124,9 @@ class SessionController : public QObject {
   double speed_ = 1.0;
   std::shared_ptr<Session> session_;  // shared only to cross from the loading thread
   std::unique_ptr<SessionRunner> runner_;
+  ros2::Ros2Options ros2_options_;
+  std::unique_ptr<ros2::Ros2Bridge> ros2_;  // on session_'s engine
+  QString ros2_status_;
   std::optional<JointState> manual_target_;
   QTimer mode_timer_;
   int last_mode_ = -1;

@@ -104,8 +104,27 @@ int main(int argc, char** argv) {
       QCoreApplication::translate(
           "main", "The head geometry the engine works with in the scenario or replay (YAML)."),
       "HEAD_KINEMATICS.yml");
+  const QCommandLineOption ros2(
+      "ros2", QCoreApplication::translate(
+                  "main",
+                  "Publish on ROS 2 topics and take look_at, stop and resume commands "
+                  "(docs/ros2.md; Run > Publish on ROS 2)."));
+  const QCommandLineOption ros2_domain(
+      "ros2-domain",
+      QCoreApplication::translate("main",
+                                  "The ROS 2 domain id, 0-232 (default: ROS_DOMAIN_ID, else 0)."),
+      "N");
+  const QCommandLineOption ros2_loopback(
+      "ros2-loopback",
+      QCoreApplication::translate(
+          "main", "Keep every DDS packet on this machine (loopback, no multicast)."));
+  const QCommandLineOption ros2_images(
+      "ros2-images",
+      QCoreApplication::translate("main", "Also publish the stereo images, at most HZ a second."),
+      "HZ");
   parser.addOptions({scenario, recording, head, screenshot, quit_after, language, speed, layer,
-                     plot, gaze_source, camera, right_camera, kinematics});
+                     plot, gaze_source, camera, right_camera, kinematics, ros2, ros2_domain,
+                     ros2_loopback, ros2_images});
   parser.process(app);
 
   auto fail = [](const QString& message) {
@@ -173,6 +192,31 @@ int main(int argc, char** argv) {
   }
 
   QSettings settings;
+  // The ROS 2 bridge: the command line's, else what was used last (Run > Publish on ROS 2).
+  ag::ros2::Ros2Options ros2_options;
+  ros2_options.enabled = parser.isSet(ros2) || settings.value("ros2/enabled", false).toBool();
+  ros2_options.loopback =
+      parser.isSet(ros2_loopback) || settings.value("ros2/loopback", false).toBool();
+  ros2_options.image_rate_hz = settings.value("ros2/image_rate_hz", 0.0).toDouble();
+  try {
+    ros2_options.domain_id = settings.value("ros2/domain", ag::ros2::DefaultDomainId()).toInt();
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));  // ROS_DOMAIN_ID is not a domain id
+  }
+  if (parser.isSet(ros2_domain)) {
+    const auto id = ag::ros2::ParseDomainId(parser.value(ros2_domain).toStdString());
+    if (!id)
+      return fail(QCoreApplication::translate(
+          "main", "--ros2-domain must be a whole number from 0 to 232"));
+    ros2_options.domain_id = *id;
+  }
+  if (parser.isSet(ros2_images)) {
+    const std::optional<double> hz = number(ros2_images);
+    if (!hz || !(*hz >= 0 && *hz <= 1000))
+      return fail(QCoreApplication::translate("main", "--ros2-images needs 0 to 1000 Hz"));
+    ros2_options.image_rate_hz = *hz;
+  }
+  if (std::string error; !ros2_options.Check(&error)) ros2_options = ag::ros2::Ros2Options();
   ag::LanguageManager languages;
   const QString lang =
       parser.isSet(language) ? parser.value(language) : settings.value("language", "en").toString();
@@ -190,6 +234,7 @@ int main(int argc, char** argv) {
   window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
   window.SetVisionGaze(parser.value(gaze_source) == "vision");
   window.SetEngineCalibration(calibration);
+  window.SetRos2(ros2_options);  // before a session opens: nothing to reopen yet
   window.show();
   if (parser.isSet(head)) {
     window.OpenHead(QFileInfo(parser.value(head)).absoluteFilePath(), true);

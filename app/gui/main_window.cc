@@ -77,6 +77,10 @@ MainWindow::MainWindow(const QString& resource_dir, LanguageManager* languages, 
   device_label_ = new QLabel;
   device_label_->setObjectName("device_status");
   statusBar()->addPermanentWidget(device_label_);
+  ros2_label_ = new QLabel;
+  ros2_label_->setObjectName("ros2_status");
+  ros2_label_->setVisible(false);
+  statusBar()->addPermanentWidget(ros2_label_);
   connect(&device_timer_, &QTimer::timeout, this, [this] { UpdateDeviceStatus(); });
   device_timer_.start(250);
   run_progress_ = new QProgressBar;
@@ -123,6 +127,9 @@ void MainWindow::BuildActions() {
   record_->setObjectName("record_action");
   vision_gaze_ = new QAction(this);
   vision_gaze_->setCheckable(true);
+  ros2_ = new QAction(this);
+  ros2_->setCheckable(true);
+  ros2_->setObjectName("ros2_action");
   face_model_->setObjectName("face_model_action");
   quit_ = new QAction(this);
   quit_->setShortcut(QKeySequence::Quit);
@@ -166,6 +173,12 @@ void MainWindow::BuildActions() {
   });
   connect(face_model_, &QAction::triggered, this, [this] { OpenFaceModelDialog(); });
   connect(vision_gaze_, &QAction::toggled, this, [this](bool on) { SetVisionGaze(on); });
+  connect(ros2_, &QAction::toggled, this, [this](bool on) {
+    ros2::Ros2Options options = controller_.Ros2();
+    if (options.enabled == on) return;
+    options.enabled = on;
+    SetRos2(options);
+  });
   connect(quit_, &QAction::triggered, this, &QWidget::close);
   connect(reset_view_, &QAction::triggered, this, [this] {
     scene_->ResetView();
@@ -253,6 +266,7 @@ void MainWindow::BuildMenus() {
   run_menu_->addAction(record_);
   run_menu_->addSeparator();
   run_menu_->addAction(vision_gaze_);
+  run_menu_->addAction(ros2_);
   view_menu_ = menuBar()->addMenu(QString());
   view_menu_->addAction(reset_view_);
   view_menu_->addSeparator();
@@ -321,6 +335,14 @@ void MainWindow::Wire() {
     progress_->show();
     UpdateRunActions();
   });
+  connect(
+      &controller_, &SessionController::ros2Changed, this, [this](const QString& status, bool ok) {
+        ros2_label_->setText(ok ? tr("ROS 2: domain %1").arg(controller_.Ros2().domain_id)
+                                : tr("ROS 2 off: %1").arg(status));
+        ros2_label_->setToolTip(status);
+        ros2_label_->setStyleSheet(ok ? QString() : QStringLiteral("QLabel { color: #c62828; }"));
+        ros2_label_->setVisible(true);
+      });
   connect(&controller_, &SessionController::sessionOpened, this, [this](Session* session) {
     if (progress_) progress_->hide();
     scene_->SetWorld(session->GroundTruth());
@@ -341,6 +363,7 @@ void MainWindow::Wire() {
                          tr("%1 could not be opened:\n%2").arg(loading_what_, message));
   });
   connect(&controller_, &SessionController::sessionClosing, this, [this] {
+    ros2_label_->setVisible(false);  // the next session's bridge says its own
     run_progress_->setVisible(false);
     scene_->SetWorld(nullptr);
     motors_->SetEnabledForRun(false);
@@ -544,6 +567,29 @@ void MainWindow::SetVisionGaze(bool vision) {
   if (!controller_.ScenarioPath().isEmpty()) RestartSession();  // a scenario is open or loading
 }
 
+void MainWindow::SetRos2(const ros2::Ros2Options& options) {
+  if (ros2_->isChecked() != options.enabled) {
+    const QSignalBlocker block(ros2_);
+    ros2_->setChecked(options.enabled);
+  }
+  controller_.SetRos2(options);
+  if (settings_) {
+    settings_->setValue("ros2/enabled", options.enabled);
+    settings_->setValue("ros2/domain", options.domain_id);
+    settings_->setValue("ros2/loopback", options.loopback);
+    settings_->setValue("ros2/image_rate_hz", options.image_rate_hz);
+  }
+  AG_LOG(INFO) << "ROS 2 bridge " << (options.enabled ? "on" : "off") << " for the next session";
+  if (!controller_.ScenarioPath().isEmpty() || !controller_.ReplayDir().isEmpty())
+    RestartSession();
+  else if (!options.enabled)
+    ros2_label_->setVisible(false);
+}
+
+QString MainWindow::Ros2StatusText() const {
+  return ros2_label_->isVisible() ? ros2_label_->text() : QString();
+}
+
 void MainWindow::OpenRecording(const QString& dir, bool play) {
   play_when_loaded_ = play;
   controller_.OpenRecording(dir);
@@ -687,6 +733,10 @@ void MainWindow::Retranslate() {
   vision_gaze_->setToolTip(
       tr("Track the face and measure the eye gaze in the images instead of using the simulated "
          "gaze sensor (reopens the scenario)"));
+  ros2_->setText(tr("Publish on ROS 2"));
+  ros2_->setToolTip(
+      tr("Publish the joint states, images, poses, markers, state and events on ROS 2 topics and "
+         "take look_at, stop and resume commands (reopens the scenario)"));
   quit_->setText(tr("Quit"));
   reset_view_->setText(tr("Reset views"));
   file_menu_->setTitle(tr("&File"));

@@ -89,6 +89,12 @@ class MainWindow : public QMainWindow {
   // scenario that is loaded.
   void SetVisionGaze(bool vision);
   QAction* VisionGazeAction() { return vision_gaze_; }
+  // Run > Publish on ROS 2: the bridge (docs/ros2.md) on the sessions opened from now on, with
+  // these options (their `enabled` sets the action); reopens the scenario or replay that is open.
+  // Saved in the settings.
+  void SetRos2(const ros2::Ros2Options& options);
+  QAction* Ros2Action() { return ros2_; }
+  QString Ros2StatusText() const;
   // Polls the engine now and renders every view (before a screenshot).
   void RefreshAll();
 
@@ -147,7 +153,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *behaviour_dock_, *motors_dock_, *parameters_dock_, *log_dock_;
 
   QAction *start_, *pause_, *step_, *stop_, *open_scenario_, *open_recording_, *open_cameras_,
-      *face_model_, *quit_, *reset_view_, *vision_gaze_, *open_head_, *devices_, *record_,
+      *face_model_, *quit_, *reset_view_, *vision_gaze_, *ros2_, *open_head_, *devices_, *record_,
       *calibrate_, *engine_camera_, *engine_kinematics_, *scenario_calibration_;
   QMenu *file_menu_, *run_menu_, *view_menu_, *language_menu_;
   std::vector<QAction*> language_actions_;
@@ -159,6 +165,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_label_;
   QLabel* device_label_;       // the session's devices and their state
   QLabel* calibration_label_;  // the engine's camera and kinematics files
+  QLabel* ros2_label_;         // the ROS 2 bridge of the session, or why it did not start
   QTimer device_timer_;
   QStringList head_ports_;  // the serial ports of the head file last opened
   // The head file's calibration files, last opened ("" for the defaults; for cameras alone too).

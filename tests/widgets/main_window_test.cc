@@ -266,6 +266,34 @@ class MainWindowTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(source_of_current(), std::string("simulated"), 30000);
   }
 
+  void TheRos2SwitchPutsTheBridgeOnTheScenario() {
+    // Run > Publish on ROS 2: the scenario reopens with the bridge on its engine (loopback only,
+    // this test's own domain), the status bar says so, the settings keep it; and off again.
+    SessionController* controller = window_->Controller();
+    ros2::Ros2Options options;
+    options.loopback = true;
+    options.domain_id = 93;
+    window_->SetRos2(options);
+    window_->OpenScenario(QString(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json", false);
+    QTRY_VERIFY_WITH_TIMEOUT(controller->CurrentSession() && !controller->Loading(), 30000);
+    QVERIFY(!controller->Ros2Ok());
+    QVERIFY(window_->Ros2StatusText().isEmpty());
+    QSignalSpy ros2(controller, &SessionController::ros2Changed);
+    window_->Ros2Action()->trigger();
+    QVERIFY(ros2.wait(30000));
+    QVERIFY(ros2.takeFirst().at(1).toBool());
+    QVERIFY(controller->Ros2Ok());
+    QCOMPARE(window_->Ros2StatusText(), QString("ROS 2: domain 93"));
+    QVERIFY(controller->Ros2Status().contains("loopback only"));
+    QVERIFY(settings_->value("ros2/enabled").toBool());
+    QCOMPARE(settings_->value("ros2/domain").toInt(), 93);
+    window_->Ros2Action()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(controller->CurrentSession() && !controller->Loading(), 30000);
+    QVERIFY(!controller->Ros2Ok());
+    QVERIFY(window_->Ros2StatusText().isEmpty());
+    QVERIFY(!settings_->value("ros2/enabled").toBool());
+  }
+
   void ChoosingEngineFilesRestartsTheScenarioOnThem() {
     // File > Engine camera file... and Head kinematics file...: each restarts the scenario with
     // the engine on the file's model while the simulator keeps the scenario's truth; the status

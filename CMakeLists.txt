@@ -59,6 +59,8 @@ if(AG_BUILD_GUI)
 endif()
 add_subdirectory(app)
 
+include(cmake/packaging.cmake)
+
 if(AG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

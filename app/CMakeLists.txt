@@ -29,5 +29,5 @@ if(AG_BUILD_GUI)
   target_link_libraries(activegaze PRIVATE ag_gui_window)
   target_compile_definitions(activegaze PRIVATE
     AG_VERSION="${PROJECT_VERSION}" AG_RESOURCE_DIR="${AG_RESOURCE_DIR}")
-  vtk_module_autoinit(TARGETS activegaze MODULES ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS activegaze MODULES ${AG_VTK_MODULES})
 endif()

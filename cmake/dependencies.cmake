@@ -11,6 +11,12 @@ if(AG_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts SerialPort LinguistTools Test)
   # find_package(VTK COMPONENTS ...) fails on Debian 12 over jsoncpp/MPI targets; the plain form works.
   find_package(VTK REQUIRED)
+  # The modules the 3-D view uses (and their object factories: OpenGL2 rendering, the interactor
+  # styles, fonts), not VTK_LIBRARIES: that is every module Debian ships, Java's and MPI's among
+  # them, and an installed binary would need libjvm, found only through the build tree's RPATH.
+  set(AG_VTK_MODULES
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)
 endif()
 
 if(AG_BUILD_TESTS)

@@ -15,6 +15,9 @@ target_compile_definitions(ag_test_main PUBLIC
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(bridge)
+if(AG_BUILD_GUI)
+  add_subdirectory(package)  # the package holds the GUI
+endif()
 add_subdirectory(layout)
 if(AG_BUILD_GUI)
   add_subdirectory(widgets)

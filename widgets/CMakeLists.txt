@@ -25,8 +25,8 @@ add_library(ag_widgets STATIC
   stereo_view.cc)
 target_include_directories(ag_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ag_widgets PUBLIC
-  ag_core_pipeline ag_core_calibration ag_bridge Qt5::Widgets Qt5::Charts ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS ag_widgets MODULES ${VTK_LIBRARIES})
+  ag_core_pipeline ag_core_calibration ag_bridge Qt5::Widgets Qt5::Charts ${AG_VTK_MODULES})
+vtk_module_autoinit(TARGETS ag_widgets MODULES ${AG_VTK_MODULES})
 
 # Translations: translations/activegaze_<lang>.ts -> .qm (lrelease, at build time) -> embedded in
 # the binary under :/translations/ (widgets/language.cc loads them).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/resources.h"
 #include "app/cli/ros2_cli.h"
 #include "core/util/allocator.h"
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!args.empty() && args[0] == "--version") {
-    std::cout << "activegaze-cli " AG_VERSION "\n";
+    std::cout << "activegaze-cli " AG_VERSION "\nresources: " << ag::cli::ResourceDir() << "\n";
     return 0;
   }
   try {

@@ -24,7 +24,7 @@ namespace ag::cli {
 
 const char kRunUsage[] =
     "run options:\n"
-    "  --scenario FILE        scenario JSON\n"
+    "  --scenario FILE        scenario JSON, or a shipped scenario's name (look_at_cup)\n"
     "  --search stepping|fast the gaze-line search (default fast)\n"
     "  --gaze-source simulated|vision  the simulated gaze sensor (default) or gaze from the\n"
     "                         images: face tracker, eye gaze, face zoom\n"
@@ -83,7 +83,8 @@ int RunCommand(const std::vector<std::string>& args) {
   AddRos2Options(&valued, &switches);
   const CommandLine cl(args, valued, switches);
   const ros2::Ros2Options ros2_options = ParseRos2Options(cl);
-  const auto scenario_path = cl.Value("scenario");
+  std::optional<std::string> scenario_path = cl.Value("scenario");
+  if (scenario_path) scenario_path = ScenarioPath(*scenario_path);
   const auto report_path = cl.Value("report");
   if (!scenario_path || !report_path)
     throw std::invalid_argument("run needs --scenario FILE --report OUT.json");

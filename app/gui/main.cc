@@ -29,15 +29,15 @@
 #include "core/sim/stereo_rig.h"
 #include "core/util/allocator.h"
 #include "core/util/file_io.h"
+#include "core/util/resource_dir.h"
 #include "core/util/strict_number.h"
 #include "widgets/language.h"
 
 namespace {
 
-QString ResourceDir() {
-  const QByteArray env = qgetenv("AG_RESOURCE_DIR");
-  return env.isEmpty() ? QString(AG_RESOURCE_DIR) : QString::fromLocal8Bit(env);
-}
+// $AG_RESOURCE_DIR, the installed share/activegaze/resources, or the source tree's
+// (core/util/resource_dir.h).
+QString ResourceDir() { return QString::fromStdString(ag::FindResourceDir(AG_RESOURCE_DIR)); }
 
 }  // namespace
 

@@ -8,7 +8,7 @@ function(ag_add_qtest name)
   target_link_libraries(${target} PRIVATE ag_gui_window Qt5::Test)
   target_compile_definitions(${target} PRIVATE AG_RESOURCE_DIR="${AG_RESOURCE_DIR}"
                                                AG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS ${target} MODULES ${AG_VTK_MODULES})
   add_test(NAME widgets/${name}
            COMMAND ${AG_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
   set_tests_properties(widgets/${name} PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

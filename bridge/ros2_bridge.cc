@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -138,9 +139,13 @@ struct Ros2Bridge::Impl {
       LoopbackDomains::Get().Acquire(options.domain_id, where);
       holds_domain = true;
     }
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    const std::string config = options.loopback ? " (the loopback configuration)"
+                               : uri && *uri    ? std::string(" (CYCLONEDDS_URI='") + uri + "')"
+                                                : " (Cyclone DDS's defaults)";
     participant = CheckDds(
         dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), nullptr, nullptr),
-        where + (options.loopback ? "" : " (CYCLONEDDS_URI or Cyclone DDS's defaults)"));
+        where + config + ": cannot start DDS (Cyclone's reason is logged above)");
     w.joint_states = Writer(&sensor_msgs_msg_dds__JointState__desc, Topic("joint_states"));
     w.tf = Writer(&tf2_msgs_msg_dds__TFMessage__desc, "rt/tf");
     w.tf_static =

@@ -151,7 +151,10 @@ int main(int argc, char** argv) {
       return fail(QString::fromStdString(e.what()));
     }
   }
-  if (parser.isSet(scenario) && !QFileInfo::exists(parser.value(scenario)))
+  // A file, or a shipped scenario's name (look_at_cup).
+  const QString scenario_file = QString::fromStdString(
+      ag::ScenarioFile(parser.value(scenario).toStdString(), ResourceDir().toStdString()));
+  if (parser.isSet(scenario) && !QFileInfo::exists(scenario_file))
     return fail(QCoreApplication::translate("main", "no such scenario file: %1")
                     .arg(parser.value(scenario)));
 
@@ -177,7 +180,7 @@ int main(int argc, char** argv) {
       calibration = ag::EngineCalibration::Load(parser.value(camera).toStdString(),
                                                 parser.value(kinematics).toStdString(),
                                                 parser.value(right_camera).toStdString());
-      const QString scenario_path = parser.isSet(scenario) ? parser.value(scenario)
+      const QString scenario_path = parser.isSet(scenario) ? scenario_file
                                     : parser.isSet(recording)
                                         ? QString()
                                         : ResourceDir() + "/scenarios/look_at_cup.json";
@@ -241,7 +244,7 @@ int main(int argc, char** argv) {
   } else if (parser.isSet(recording)) {
     window.OpenRecording(parser.value(recording), true);
   } else if (parser.isSet(scenario)) {
-    window.OpenScenario(QFileInfo(parser.value(scenario)).absoluteFilePath(), true);
+    window.OpenScenario(QFileInfo(scenario_file).absoluteFilePath(), true);
   } else {
     window.OpenScenario(ResourceDir() + "/scenarios/look_at_cup.json", false);
   }

@@ -24,4 +24,15 @@ std::string FindResourceDir(const std::string& build_tree_dir) {
   return build_tree_dir;
 }
 
+std::string ScenarioFile(const std::string& given, const std::string& resource_dir) {
+  std::error_code ec;
+  if (given.empty() || std::filesystem::exists(given, ec) || given.find('/') != std::string::npos)
+    return given;
+  const std::filesystem::path name(given);
+  const std::string stem = name.extension() == ".json" ? name.stem().string() : given;
+  const std::filesystem::path shipped =
+      std::filesystem::path(resource_dir) / "scenarios" / (stem + ".json");
+  return std::filesystem::exists(shipped, ec) ? shipped.string() : given;
+}
+
 }  // namespace ag

@@ -13,4 +13,9 @@ std::string FindResourceDir(const std::string& build_tree_dir);
 // (not checked).
 std::string InstalledResourceDir(const std::string& exe_path);
 
+// A scenario given by file, or by the name of a shipped one ("look_at_cup" or "look_at_cup.json":
+// `resource_dir`/scenarios/look_at_cup.json) when no such file exists and the name has no '/'.
+// Anything else is returned as given (its reader names it when it is missing).
+std::string ScenarioFile(const std::string& given, const std::string& resource_dir);
+
 }  // namespace ag

@@ -76,10 +76,6 @@ unset AG_RESOURCE_DIR
 grep -qx "resources: $tmp/root/usr/share/activegaze/resources" version.txt || fail "$(cat version.txt)"
 "$tmp/root/usr/bin/activegaze-cli" run --scenario look_at_cup --report "$tmp/report.json" 2> run.log ||
   { cat run.log; fail "run"; }
-python3 - "$tmp/report.json" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-assert r["scenario"] == "look_at_cup", r["scenario"]
-assert r["success_rate"] == 1.0, r["success_rate"]
-PY
+grep -q '"scenario": "look_at_cup"' "$tmp/report.json" || fail "report: $(head -c 300 "$tmp/report.json")"
+grep -q '"success_rate": 1.0,' "$tmp/report.json" || fail "the cup not found: $(grep success_rate "$tmp/report.json")"
 echo "package: $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB), $(wc -l < "$tmp/depends") dependencies: ok"

@@ -2,6 +2,8 @@
 #include "bridge/ros2_frames.h"
 
 #include <cmath>
+#include <fstream>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -122,6 +124,18 @@ TEST(Ros2Options, TheLoopbackConfigurationKeepsToLoopback) {
   EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(xml.find("<NetworkInterface address=\"127.0.0.1\"/>"), std::string::npos);
   EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos);
+}
+
+TEST(Ros2Options, TheShippedConfigurationFileIsTheOneApplied) {
+  // resources/ros2/cyclonedds_loopback.xml, for the ROS 2 nodes on this machine, says what
+  // --ros2-loopback applies: the same elements, comments and layout aside.
+  std::ifstream in(std::string(AG_RESOURCE_DIR) + "/ros2/cyclonedds_loopback.xml");
+  ASSERT_TRUE(in) << "no resources/ros2/cyclonedds_loopback.xml";
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text = std::regex_replace(text, std::regex("<\\?xml[^>]*\\?>|<!--[\\s\\S]*?-->"), "");
+  text = std::regex_replace(text, std::regex(">\\s+<"), "><");
+  text = std::regex_replace(text, std::regex("^\\s+|\\s+$"), "");
+  EXPECT_EQ(text, LoopbackConfig());
 }
 
 TEST(Ros2Json, StateAndEventsAreJsonEvenForHostileText) {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <shared_mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include "core/geometry/head_ik.h"
 #include "core/pipeline/engine.h"
 #include "core/pipeline/session.h"
+#include "core/util/strict_number.h"
 
 extern "C" {
 #include "geometry_msgs.h"
@@ -103,12 +105,23 @@ struct Ros2Bridge::Impl {
   std::atomic<std::uint64_t> joint_states{0}, images{0}, markers{0}, events{0};
   std::atomic<std::uint64_t> applied{0}, rejected{0}, dropped{0};
   bool static_sent = false;      // control thread
+  bool stopped = false;          // control thread: a ROS stop holds until a ROS resume
+  // Off once the bridge object is gone: the engine's observers (which keep this alive) then do
+  // nothing, and DDS is closed. Shared by the two engine threads, exclusive for closing.
+  std::shared_mutex active_mutex;
+  bool active = true;
   SnapshotPublisherState shown;  // vision thread
 
-  ~Impl() {
-    // Deleting the participant deletes its topics, writers and readers.
+  ~Impl() { Close(); }
+
+  // Deleting the participant deletes its topics, writers and readers.
+  void Close() {
+    std::unique_lock<std::shared_mutex> lock(active_mutex);
+    active = false;
     if (participant > 0) dds_delete(participant);
+    participant = 0;
     if (holds_domain) LoopbackDomains::Get().Release(options.domain_id);
+    holds_domain = false;
   }
 
   std::string Topic(const std::string& name) const { return "rt" + options.ns + "/" + name; }
@@ -176,30 +189,51 @@ struct Ros2Bridge::Impl {
     engine->LogEvent("ros2_rejected", why);
   }
 
+  // A frame id as it may go into an event: printable ASCII, at most 64 characters (it came from
+  // the network).
+  static std::string Quoted(const std::string& frame_id) { return QuoteForError(frame_id, 64); }
+
+  // The head is the operator's (the GUI's manual control or stop, a reconnect): not ROS's to take.
+  bool OperatorHolds() const { return engine->Manual() && engine->ManualOwner() != "ros2"; }
+
   void ApplyLookAt(const LookAtCommand& c, const JointState& q) {
+    if (stopped) return Reject("look_at: stopped from ROS; send resume first");
+    if (OperatorHolds()) return Reject("look_at: the operator holds the head (manual)");
     std::string error;
     const auto p = LookAtPointInWorld(c.frame_id, c.point, kinematics, q, &error);
-    if (!p) return Reject("look_at: " + error);
+    if (!p) return Reject("look_at: " + error);  // the frame id in it is quoted already
     const IkResult ik = SolveFixationIk(kinematics, *p, q);
     if (ik.status == IkStatus::kBehindHead || ik.status == IkStatus::kNotConverged)
-      return Reject("look_at " + FormatPoint(c.point) + " in '" + c.frame_id + "': " + ik.message);
-    engine->SetManualTarget(ik.joints);
+      return Reject("look_at " + FormatPoint(c.point) + " in '" + Quoted(c.frame_id) +
+                    "': " + ik.message);
+    engine->SetManualTarget(ik.joints, "ros2");
     ++applied;
     engine->LogEvent("ros2_look_at",
-                     FormatPoint(*p) + " m (world)" +
+                     FormatPoint(ToRosWorld(*p)) + " m (world)" +
                          (ik.status == IkStatus::kJointLimit ? "; " + ik.message : ""));
   }
 
+  void ApplyResume() {
+    stopped = false;
+    if (OperatorHolds()) return Reject("resume: the operator holds the head (manual)");
+    ++applied;
+    if (!engine->Manual()) {
+      engine->LogEvent("ros2_resume", "the behaviour has the head already");
+      return;
+    }
+    engine->SetManualTarget(std::nullopt, "ros2");
+    engine->LogEvent("ros2_resume", "the behaviour has the head again");
+  }
+
   // The control thread, every tick: the commands first (a stop acts before anything else), then
-  // the joint states and the frame tree at this tick.
+  // the joint states and the frame tree at this tick. A stop latches: look_at targets are refused
+  // until a resume. A hold the operator made (manual control, their stop) is never released or
+  // taken from ROS.
   void OnTick(double t_s, const EncoderReading* reading) {
+    std::shared_lock<std::shared_mutex> lock(active_mutex);
+    if (!active) return;
     const auto stops = TakeAll<std_msgs_msg_dds__Empty_, int>(
         stop, [](const std_msgs_msg_dds__Empty_&) { return 0; });
-    if (!stops.empty()) {
-      engine->EmergencyStop();
-      ++applied;
-      engine->LogEvent("ros2_stop", "the head holds where it stopped (manual)");
-    }
     const auto resumes = TakeAll<std_msgs_msg_dds__Empty_, int>(
         resume, [](const std_msgs_msg_dds__Empty_&) { return 0; });
     const auto looks = TakeAll<geometry_msgs_msg_dds__PointStamped_, LookAtCommand>(
@@ -207,8 +241,16 @@ struct Ros2Bridge::Impl {
           return LookAtCommand{m.header.frame_id ? m.header.frame_id : "",
                                {m.point.x, m.point.y, m.point.z}};
         });
-    // After a stop in the same tick, nothing else: the operator's stop wins over queued targets.
-    if (stops.empty()) {
+    if (!stops.empty()) {
+      engine->EmergencyStop("ros2");
+      stopped = true;
+      ++applied;
+      engine->LogEvent("ros2_stop", "the head holds where it stopped (manual) until a resume");
+      // A target or resume that came with it in the same tick does not undo it.
+      if (!looks.empty() || !resumes.empty())
+        Reject("look_at/resume with a stop in the same tick: the stop wins");
+    } else {
+      if (!resumes.empty()) ApplyResume();
       // Only the newest target counts; the older ones in this tick were already superseded.
       if (!looks.empty()) {
         if (reading)
@@ -216,13 +258,6 @@ struct Ros2Bridge::Impl {
         else
           Reject("look_at: the motors are not OK (" + engine->Safety().StatusMessage() + ")");
       }
-      if (!resumes.empty() && looks.empty()) {
-        engine->SetManualTarget(std::nullopt);
-        ++applied;
-        engine->LogEvent("ros2_resume", "the behaviour has the head again");
-      }
-    } else if (!looks.empty() || !resumes.empty()) {
-      Reject("look_at/resume with a stop in the same tick: the stop wins");
     }
 
     const Stamp stamp = StampAt(t_s);
@@ -236,6 +271,8 @@ struct Ros2Bridge::Impl {
 
   // The vision thread, every frame.
   void OnSnapshot(const Snapshot& s) {
+    std::shared_lock<std::shared_mutex> lock(active_mutex);
+    if (!active) return;
     SnapshotCounts counts;
     PublishSnapshot(w, options, StampAt(s.t_s), s, kinematics, cameras, engine, &shown, &counts);
     images += counts.images;
@@ -268,7 +305,8 @@ Ros2Bridge::Ros2Bridge(const Ros2Options& options, Session* session)
   b.engine->AddSnapshotObserver([keep](const Snapshot& s) { keep->OnSnapshot(s); });
 }
 
-Ros2Bridge::~Ros2Bridge() = default;
+// The engine may live on (a live head in the GUI): its observers stop here, and DDS closes.
+Ros2Bridge::~Ros2Bridge() { impl_->Close(); }
 
 BridgeCounters Ros2Bridge::Counters() const {
   BridgeCounters c;

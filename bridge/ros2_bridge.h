@@ -14,7 +14,8 @@
 // subscribes to look_at (geometry_msgs/PointStamped), stop and resume (std_msgs/Empty): each goes
 // through the engine's manual mode and safety layer, as the GUI's commands do, on the control
 // thread at the next tick, and is logged as an event (ros2_look_at, ros2_stop, ros2_resume,
-// ros2_rejected with the reason).
+// ros2_rejected with the reason). A stop latches until a resume; a hold the operator made is
+// never taken or released from ROS.
 // No write ever blocks an engine thread: a sample that cannot be sent at once is dropped and
 // counted.
 #pragma once
@@ -40,8 +41,8 @@ class Ros2Bridge {
  public:
   // Starts DDS (the domain, a participant, the topics) and attaches to the session's engine: call
   // before the run starts. Throws std::runtime_error naming the domain and Cyclone's reason when
-  // DDS cannot start (an invalid CYCLONEDDS_URI, no usable interface). The bridge's state lives
-  // as long as the engine may call it, even if this object goes first.
+  // DDS cannot start (an invalid CYCLONEDDS_URI, no usable interface). Destroying the bridge
+  // closes DDS and ends its observers, even while the engine runs on.
   Ros2Bridge(const Ros2Options& options, Session* session);
   ~Ros2Bridge();
   Ros2Bridge(const Ros2Bridge&) = delete;

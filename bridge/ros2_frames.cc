@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/util/strict_number.h"
+
 namespace ag::ros2 {
 
 const char* OpticalFrame(Eye eye) {
@@ -96,8 +98,8 @@ std::optional<Eigen::Vector3d> LookAtPointInWorld(const std::string& frame_id,
   if (frame == kTiltFrame) return kinematics.WorldFromTilt(q) * (r.transpose() * point);
   for (Eye eye : {Eye::kLeft, Eye::kRight})
     if (frame == OpticalFrame(eye)) return kinematics.WorldFromCamera(q, eye) * point;
-  *error = "unknown frame_id '" + frame_id + "' (world, " + kBaseFrame + ", " + kTiltFrame + ", " +
-           kLeftOpticalFrame + " or " + kRightOpticalFrame + ")";
+  *error = "unknown frame_id '" + QuoteForError(frame_id, 64) + "' (world, " + kBaseFrame + ", " +
+           kTiltFrame + ", " + kLeftOpticalFrame + " or " + kRightOpticalFrame + ")";
   return std::nullopt;
 }
 

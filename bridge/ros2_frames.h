@@ -6,8 +6,8 @@
 //   world                              the scene (REP 103 axes)
 //   +- activegaze_base                 the head's mount, origin on the pan axis (static)
 //      +- activegaze_tilt              after pan and tilt (dynamic)
-//         +- activegaze_left_camera_optical    the left camera, after its vergence (dynamic)
-//         +- activegaze_right_camera_optical
+//         +- activegaze_left_camera_optical_frame    the left camera, after its vergence (dynamic)
+//         +- activegaze_right_camera_optical_frame
 // Pure functions; thread-safe.
 #pragma once
 
@@ -25,8 +25,8 @@ namespace ag::ros2 {
 inline constexpr const char* kWorldFrame = "world";
 inline constexpr const char* kBaseFrame = "activegaze_base";
 inline constexpr const char* kTiltFrame = "activegaze_tilt";
-inline constexpr const char* kLeftOpticalFrame = "activegaze_left_camera_optical";
-inline constexpr const char* kRightOpticalFrame = "activegaze_right_camera_optical";
+inline constexpr const char* kLeftOpticalFrame = "activegaze_left_camera_optical_frame";
+inline constexpr const char* kRightOpticalFrame = "activegaze_right_camera_optical_frame";
 const char* OpticalFrame(Eye eye);
 
 // p_rep103 = RosFromProjectAxes() * p_project, for a frame's axes (a proper rotation).

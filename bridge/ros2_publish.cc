@@ -94,9 +94,9 @@ bool PublishTf(const Writers& w, const Stamp& stamp, const HeadKinematics& kinem
 }
 
 bool PublishJointState(const Writers& w, const Stamp& stamp, const EncoderReading& reading) {
-  static const char* names[kNumJoints] = {JointName(Joint::kPan), JointName(Joint::kTilt),
-                                          JointName(Joint::kLeftVergence),
-                                          JointName(Joint::kRightVergence)};
+  // Prefixed, as joint names must be unique in a ROS graph that has other robots in it.
+  static const char* names[kNumJoints] = {"activegaze_pan", "activegaze_tilt",
+                                          "activegaze_left_vergence", "activegaze_right_vergence"};
   const Eigen::Vector4d q = reading.position.AsVector();
   double position[kNumJoints], velocity[kNumJoints];
   const double rates[kNumJoints] = {reading.velocity.pan_rad_s, reading.velocity.tilt_rad_s,
@@ -326,9 +326,8 @@ void PublishSnapshot(const Writers& w, const Ros2Options& options, const Stamp& 
       ++counts->dropped;  // tried again next frame
     }
   }
-  const std::vector<EngineEvent> events = engine->Events();
-  for (; shown->events_seen < events.size(); ++shown->events_seen) {
-    const EngineEvent& e = events[shown->events_seen];
+  for (const EngineEvent& e : engine->EventsSince(shown->events_seen)) {
+    ++shown->events_seen;
     const bool ok = PublishString(w.events, EventJson(e.t_s, e.name, e.detail));
     count(ok);
     if (ok) ++counts->events;

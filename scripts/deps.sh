@@ -14,6 +14,7 @@ AG_PACKAGES=(
   libdlib-dev libdlib-data
   nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools
+  dpkg-dev binutils file
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core fonts-ipafont-gothic

@@ -154,6 +154,15 @@ void SessionController::Close() {
   last_mode_ = -1;
 }
 
+void SessionController::SetRos2(const ros2::Ros2Options& options) {
+  ros2_options_ = options;
+  if (!options.enabled && ros2_) {
+    ros2_.reset();
+    ros2_status_.clear();
+    AG_LOG(INFO) << "ROS 2 bridge closed";
+  }
+}
+
 void SessionController::StartRos2() {
   ros2_.reset();
   ros2_status_.clear();
@@ -292,6 +301,18 @@ std::optional<SessionRunner::Mode> SessionController::Mode() const {
 
 void SessionController::PollMode() {
   if (!runner_) return;
+  // The head may have changed hands outside this controller (a ROS 2 look_at, stop or resume;
+  // an unattended reconnect): the panels follow the engine.
+  if (session_) {
+    Engine& engine = session_->GetEngine();
+    const std::optional<JointState> held = engine.ManualTarget();
+    if (held.has_value() != manual_target_.has_value()) {
+      manual_target_ = held;
+      emit manualChanged(held.has_value());
+    } else if (held) {
+      manual_target_ = held;  // a ROS look_at moved the hold: jog from there
+    }
+  }
   const int mode = static_cast<int>(runner_->GetMode());
   if (mode == last_mode_) return;
   last_mode_ = mode;

@@ -44,7 +44,8 @@ class SessionController : public QObject {
   // file and ignores this.
   void SetCalibration(const EngineCalibration& calibration) { calibration_ = calibration; }
   // The ROS 2 bridge (docs/ros2.md) on every session opened from now on; not enabled: none.
-  void SetRos2(const ros2::Ros2Options& options) { ros2_options_ = options; }
+  // Switched off, the open session's bridge closes at once (a live head is not reopened).
+  void SetRos2(const ros2::Ros2Options& options);
   const ros2::Ros2Options& Ros2() const { return ros2_options_; }
   // The open session's bridge ("ROS 2 domain 0 ..."), why it could not start, or "" (none).
   QString Ros2Status() const { return ros2_status_; }

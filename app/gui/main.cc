@@ -195,23 +195,23 @@ int main(int argc, char** argv) {
   }
 
   QSettings settings;
-  // The ROS 2 bridge: the command line's, else what was used last (Run > Publish on ROS 2).
+  // The ROS 2 bridge: on with --ros2 or when the menu's switch was left on; the domain from
+  // --ros2-domain, else ROS_DOMAIN_ID, else 0; loopback and images from the command line only.
   ag::ros2::Ros2Options ros2_options;
   ros2_options.enabled = parser.isSet(ros2) || settings.value("ros2/enabled", false).toBool();
-  ros2_options.loopback =
-      parser.isSet(ros2_loopback) || settings.value("ros2/loopback", false).toBool();
-  ros2_options.image_rate_hz = settings.value("ros2/image_rate_hz", 0.0).toDouble();
-  try {
-    ros2_options.domain_id = settings.value("ros2/domain", ag::ros2::DefaultDomainId()).toInt();
-  } catch (const std::exception& e) {
-    return fail(QString::fromStdString(e.what()));  // ROS_DOMAIN_ID is not a domain id
-  }
+  ros2_options.loopback = parser.isSet(ros2_loopback);
   if (parser.isSet(ros2_domain)) {
     const auto id = ag::ros2::ParseDomainId(parser.value(ros2_domain).toStdString());
     if (!id)
       return fail(QCoreApplication::translate(
           "main", "--ros2-domain must be a whole number from 0 to 232"));
     ros2_options.domain_id = *id;
+  } else {
+    try {
+      ros2_options.domain_id = ag::ros2::DefaultDomainId();
+    } catch (const std::exception& e) {
+      if (ros2_options.enabled) return fail(QString::fromStdString(e.what()));
+    }
   }
   if (parser.isSet(ros2_images)) {
     const std::optional<double> hz = number(ros2_images);
@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
   window.Plots()->setCurrentIndex(plots.indexOf(parser.value(plot)));
   window.SetVisionGaze(parser.value(gaze_source) == "vision");
   window.SetEngineCalibration(calibration);
-  window.SetRos2(ros2_options);  // before a session opens: nothing to reopen yet
+  window.SetRos2(ros2_options, false);  // before a session opens: nothing to reopen yet
   window.show();
   if (parser.isSet(head)) {
     window.OpenHead(QFileInfo(parser.value(head)).absoluteFilePath(), true);

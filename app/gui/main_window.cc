@@ -567,23 +567,16 @@ void MainWindow::SetVisionGaze(bool vision) {
   if (!controller_.ScenarioPath().isEmpty()) RestartSession();  // a scenario is open or loading
 }
 
-void MainWindow::SetRos2(const ros2::Ros2Options& options) {
+void MainWindow::SetRos2(const ros2::Ros2Options& options, bool save) {
   if (ros2_->isChecked() != options.enabled) {
     const QSignalBlocker block(ros2_);
     ros2_->setChecked(options.enabled);
   }
   controller_.SetRos2(options);
-  if (settings_) {
-    settings_->setValue("ros2/enabled", options.enabled);
-    settings_->setValue("ros2/domain", options.domain_id);
-    settings_->setValue("ros2/loopback", options.loopback);
-    settings_->setValue("ros2/image_rate_hz", options.image_rate_hz);
-  }
-  AG_LOG(INFO) << "ROS 2 bridge " << (options.enabled ? "on" : "off") << " for the next session";
-  if (!controller_.ScenarioPath().isEmpty() || !controller_.ReplayDir().isEmpty())
-    RestartSession();
-  else if (!options.enabled)
-    ros2_label_->setVisible(false);
+  if (save && settings_) settings_->setValue("ros2/enabled", options.enabled);
+  AG_LOG(INFO) << "ROS 2 bridge " << (options.enabled ? "on" : "off");
+  if (!options.enabled) ros2_label_->setVisible(false);
+  if (!controller_.ScenarioPath().isEmpty() || !controller_.ReplayDir().isEmpty()) RestartSession();
 }
 
 QString MainWindow::Ros2StatusText() const {

@@ -90,9 +90,10 @@ class MainWindow : public QMainWindow {
   void SetVisionGaze(bool vision);
   QAction* VisionGazeAction() { return vision_gaze_; }
   // Run > Publish on ROS 2: the bridge (docs/ros2.md) on the sessions opened from now on, with
-  // these options (their `enabled` sets the action); reopens the scenario or replay that is open.
-  // Saved in the settings.
-  void SetRos2(const ros2::Ros2Options& options);
+  // these options (their `enabled` sets the action); reopens the scenario or replay that is open;
+  // off, closes the bridge of a live head at once. The menu's switch is saved in the settings
+  // (`save`); the command line's options are not.
+  void SetRos2(const ros2::Ros2Options& options, bool save = true);
   QAction* Ros2Action() { return ros2_; }
   QString Ros2StatusText() const;
   // Polls the engine now and renders every view (before a screenshot).

@@ -256,19 +256,26 @@ void Engine::ProcessFrame(const StereoFrame& frame) {
   if (frame_callback_) frame_callback_(frame, *published);
 }
 
-void Engine::SetManualTarget(std::optional<JointState> target) {
+void Engine::SetManualTarget(std::optional<JointState> target, const std::string& owner) {
   THROW_CHECK_MSG(!target || target->AllFinite(), "a manual target must be finite");
   bool changed = false;
   {
     std::lock_guard<std::mutex> lock(manual_mutex_);
     changed = manual_target_.has_value() != target.has_value();
     manual_target_ = target;
+    manual_owner_ = target ? owner : std::string();
   }
   if (target) controller_.SetTarget({*target, clock_->NowSeconds()});
   if (changed) {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
-    behaviour_.AddEvent(clock_->NowSeconds(), target ? "manual_on" : "manual_off");
+    behaviour_.AddEvent(clock_->NowSeconds(), target ? "manual_on" : "manual_off",
+                        owner == "operator" ? "" : owner);
   }
+}
+
+std::string Engine::ManualOwner() const {
+  std::lock_guard<std::mutex> lock(manual_mutex_);
+  return manual_owner_;
 }
 
 void Engine::LogEvent(const std::string& name, const std::string& detail) {
@@ -286,15 +293,17 @@ bool Engine::Manual() const {
   return manual_target_.has_value();
 }
 
-void Engine::EmergencyStop() {
+void Engine::EmergencyStop(const std::string& owner) {
   safe_.Stop();
   {
     std::lock_guard<std::mutex> lock(behaviour_mutex_);
-    behaviour_.AddEvent(clock_->NowSeconds(), "emergency_stop", "stopped by the operator");
+    behaviour_.AddEvent(clock_->NowSeconds(), "emergency_stop",
+                        owner == "operator" ? "stopped by the operator" : "stopped by " + owner);
   }
   // Hold where the head stopped, in manual mode, until the operator hands it back.
+  const std::string holder = ManualOwner() == "operator" ? "operator" : owner;
   const JointState here = safe_.Read().position;
-  if (here.AllFinite()) SetManualTarget(here);
+  if (here.AllFinite()) SetManualTarget(here, holder);
 }
 
 bool Engine::ReconnectMotors() {
@@ -464,6 +473,13 @@ std::vector<std::shared_ptr<const Snapshot>> Engine::History() const {
 std::vector<EngineEvent> Engine::Events() const {
   std::lock_guard<std::mutex> lock(behaviour_mutex_);
   return behaviour_.Events();
+}
+
+std::vector<EngineEvent> Engine::EventsSince(std::size_t first) const {
+  std::lock_guard<std::mutex> lock(behaviour_mutex_);
+  const std::vector<EngineEvent>& all = behaviour_.Events();
+  if (first >= all.size()) return {};
+  return std::vector<EngineEvent>(all.begin() + static_cast<std::ptrdiff_t>(first), all.end());
 }
 
 std::vector<SearchRecord> Engine::Searches() const {

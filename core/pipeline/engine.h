@@ -76,11 +76,17 @@ class Engine {
   // Manual mode (the operator jogs the head): while a manual target is set the behaviour is
   // suspended and the controller pursues that target instead, through the same safety layer and
   // watchdog. nullopt hands the head back to the behaviour. Thread-safe.
-  void SetManualTarget(std::optional<JointState> target);
+  // `owner` says who holds the head ("operator": the GUI, the CLI, a reconnect or torque-on;
+  // "ros2": the ROS 2 bridge), so a remote command never releases a hold it did not make.
+  // Thread-safe.
+  void SetManualTarget(std::optional<JointState> target, const std::string& owner = "operator");
   bool Manual() const;
   std::optional<JointState> ManualTarget() const;
+  // Who holds the head in manual mode ("" when the behaviour has it).
+  std::string ManualOwner() const;
   // Stops the motors at once (the operator's stop button) and holds the head there in manual mode.
-  void EmergencyStop();
+  // The hold is `owner`'s, unless the operator already held the head (then it stays theirs).
+  void EmergencyStop(const std::string& owner = "operator");
 
   // The lens zoom the behaviour asks for goes here (not owned; none: the zoom is left alone).
   void SetZoomDriver(ZoomDriver* zoom) { zoom_ = zoom; }
@@ -122,6 +128,8 @@ class Engine {
   std::shared_ptr<const Snapshot> Latest() const { return latest_.Get(); }
   std::vector<std::shared_ptr<const Snapshot>> History() const;
   std::vector<EngineEvent> Events() const;
+  // The events from the `first`-th on (a follower's copy of only what is new). Thread-safe.
+  std::vector<EngineEvent> EventsSince(std::size_t first) const;
   std::vector<SearchRecord> Searches() const;
   std::uint64_t Frames() const { return frames_.load(); }
   std::uint64_t ControlTicks() const { return control_ticks_.load(); }  // thread-safe
@@ -181,6 +189,7 @@ class Engine {
   std::optional<double> last_frame_s_;  // stepped mode: the last timed frame (NextFrameTime)
   mutable std::mutex manual_mutex_;
   std::optional<JointState> manual_target_;  // stepped mode: the next tick to run
+  std::string manual_owner_;                 // who set manual_target_ ("" when none)
   std::atomic<bool> source_ended_{false};
   std::atomic<bool> interrupted_{false};
   OneSlotQueue<StereoFrame> frame_queue_;

@@ -179,7 +179,9 @@ std::string ReportToJson(const RunReport& r) {
     j["face_tracked_fraction"] = f.tracked_fraction;
   }
   j["safety_clamps"] = r.safety_clamps;
-  return j.dump(2);
+  // Event details carry text from outside (a device's message, a remote command's frame id):
+  // invalid UTF-8 in it is replaced, never the end of the report.
+  return j.dump(2, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace ag

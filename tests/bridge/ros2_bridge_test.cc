@@ -13,6 +13,7 @@
 
 #include "bridge/ros2_frames.h"
 #include "core/geometry/head_ik.h"
+#include "core/pipeline/report.h"
 #include "core/pipeline/sim_session.h"
 #include "core/sim/scenario.h"
 #include "tests/bridge/ros2_peer.h"
@@ -49,8 +50,8 @@ struct Fixture {
                tf_static = 0, clock = 0, person = 0;
   dds_entity_t look_at = 0, stop = 0, resume = 0;
 
-  explicit Fixture(double image_rate_hz = 10.0) {
-    scenario = sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/look_at_cup.json");
+  explicit Fixture(double image_rate_hz = 10.0, const std::string& name = "look_at_cup") {
+    scenario = sim::LoadScenario(std::string(AG_RESOURCE_DIR) + "/scenarios/" + name + ".json");
     session = std::make_unique<SimSession>(scenario, kFace, SimRunOptions{});
     Ros2Options o;
     o.enabled = true;
@@ -71,8 +72,8 @@ struct Fixture {
         peer->Reader(&sensor_msgs_msg_dds__Image__desc, "rt/activegaze/left/image_raw", false, 100);
     tf = peer->Reader(&tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", false, 1);
     clock = peer->Reader(&rosgraph_msgs_msg_dds__Clock__desc, "rt/clock", false, 1);
-    person =
-        peer->Reader(&geometry_msgs_msg_dds__PoseStamped__desc, "rt/activegaze/person", false, 1);
+    person = peer->Reader(&geometry_msgs_msg_dds__PoseStamped__desc, "rt/activegaze/person", false,
+                          1000);
     look_at = peer->Writer(&geometry_msgs_msg_dds__PointStamped__desc, "rt/activegaze/look_at");
     stop = peer->Writer(&std_msgs_msg_dds__Empty__desc, "rt/activegaze/stop");
     resume = peer->Writer(&std_msgs_msg_dds__Empty__desc, "rt/activegaze/resume");
@@ -115,7 +116,8 @@ TEST(Ros2Bridge, PublishesTheRunAsRos2Topics) {
   const std::vector<Joints> joints = f.TakeJoints();
   ASSERT_EQ(joints.size(), 100u);
   EXPECT_EQ(joints[0].names,
-            (std::vector<std::string>{"pan", "tilt", "left_vergence", "right_vergence"}));
+            (std::vector<std::string>{"activegaze_pan", "activegaze_tilt",
+                                      "activegaze_left_vergence", "activegaze_right_vergence"}));
   for (std::size_t i = 0; i < joints.size(); ++i) {
     EXPECT_NEAR(joints[i].t_s, 0.01 * static_cast<double>(i), 1e-6);
     ASSERT_EQ(joints[i].position.size(), 4u);
@@ -150,7 +152,7 @@ TEST(Ros2Bridge, PublishesTheRunAsRos2Topics) {
   ASSERT_EQ(tfs[0].size(), 3u);
   EXPECT_EQ(tfs[0][0].parent, "activegaze_base");
   EXPECT_EQ(tfs[0][0].child, "activegaze_tilt");
-  EXPECT_EQ(tfs[0][1].child, "activegaze_left_camera_optical");
+  EXPECT_EQ(tfs[0][1].child, "activegaze_left_camera_optical_frame");
   const auto expected = JointTransforms(f.session->Kinematics(), q);
   for (int i = 0; i < 3; ++i)
     EXPECT_LT((tfs[0][i].t - expected[i].parent_from_child.translation()).norm(), 1e-9);
@@ -180,7 +182,7 @@ TEST(Ros2Bridge, PublishesTheRunAsRos2Topics) {
   ASSERT_EQ(infos.size(), 1u);
   const auto latest = f.engine().Latest();
   const CameraIntrinsics c = f.session->Cameras().AtZoom(Eye::kLeft, latest->zoom);
-  EXPECT_EQ(infos[0].frame, "activegaze_left_camera_optical");
+  EXPECT_EQ(infos[0].frame, "activegaze_left_camera_optical_frame");
   EXPECT_EQ(infos[0].model, "plumb_bob");
   EXPECT_NEAR(infos[0].fx, c.fx, 1e-9);
   EXPECT_NEAR(infos[0].cx, c.cx, 1e-9);
@@ -226,7 +228,7 @@ TEST(Ros2Bridge, PublishesTheRunAsRos2Topics) {
     EXPECT_EQ(nlohmann::json::parse(events[i])["name"], engine_events[i].name);
 }
 
-TEST(Ros2Bridge, TheFoundCupIsAMarkerAndThePersonAPose) {
+TEST(Ros2Bridge, TheFoundCupIsAMarker) {
   Fixture f(0.0);
   while (f.session->Advance(0.5) && f.engine().Searches().empty()) {
   }
@@ -267,16 +269,39 @@ TEST(Ros2Bridge, TheFoundCupIsAMarkerAndThePersonAPose) {
     }
   }
   EXPECT_TRUE(seen);
-  // The person's 3-D estimate, when attention has one; look_at_cup starts with a person in view.
-  const auto persons = Peer::Take<geometry_msgs_msg_dds__PoseStamped_, Eigen::Vector3d>(
-      f.person, [](const geometry_msgs_msg_dds__PoseStamped_& p) {
-        return Eigen::Vector3d(p.pose.position.x, p.pose.position.y, p.pose.position.z);
+}
+
+TEST(Ros2Bridge, ThePersonsEstimateIsAPose) {
+  // walk_3kmh: attention finds the walking person and tracks them in 3-D.
+  Fixture f(0.0, "walk_3kmh");
+  ASSERT_TRUE(f.session->Advance(3.0));
+  struct Pose {
+    double t_s;
+    Eigen::Vector3d p;
+    std::string frame;
+  };
+  const auto persons = Peer::Take<geometry_msgs_msg_dds__PoseStamped_, Pose>(
+      f.person, [](const geometry_msgs_msg_dds__PoseStamped_& m) {
+        return Pose{m.header.stamp.sec + m.header.stamp.nanosec * 1e-9,
+                    {m.pose.position.x, m.pose.position.y, m.pose.position.z},
+                    m.header.frame_id};
       });
-  const auto latest = f.engine().Latest();
-  if (latest->person && latest->person->filtered_m) {
-    ASSERT_EQ(persons.size(), 1u);
-    EXPECT_LT((persons[0] - ToRosWorld(*latest->person->filtered_m)).norm(), 1e-9);
+  ASSERT_FALSE(persons.empty()) << "no person estimate in 3 s of walk_3kmh";
+  int compared = 0;
+  for (const auto& snap : f.engine().History()) {
+    const bool has = snap->person && snap->person->filtered_m;
+    int published = 0;
+    for (const Pose& p : persons) {
+      if (std::abs(p.t_s - snap->t_s) > 1e-6) continue;
+      ++published;
+      ASSERT_TRUE(has) << "a pose at " << p.t_s << " s without an estimate";
+      EXPECT_EQ(p.frame, "world");
+      EXPECT_LT((p.p - ToRosWorld(*snap->person->filtered_m)).norm(), 1e-9);
+      ++compared;
+    }
+    EXPECT_EQ(published, has ? 1 : 0) << snap->t_s;
   }
+  EXPECT_GT(compared, 0);
 }
 
 TEST(Ros2Bridge, LookAtMovesTheHeadThroughTheSafetyLayer) {
@@ -333,34 +358,90 @@ TEST(Ros2Bridge, BadTargetsAreRejectedWithTheReason) {
   EXPECT_EQ(f.bridge->Counters().commands_applied, 0u);
 }
 
-TEST(Ros2Bridge, StopHoldsTheHeadAndResumeHandsItBack) {
+TEST(Ros2Bridge, StopHoldsTheHeadUntilResume) {
   Fixture f(0.0);
   ASSERT_TRUE(f.session->Advance(0.5));
-  f.LookAt("world", 1.0, -0.4, 0.2);
+  f.LookAt("activegaze_base", 1.0, -0.4, 0.2);
   ASSERT_TRUE(f.session->Advance(0.1));  // on its way
   f.Send(f.stop);
-  f.LookAt("world", 1.0, 0.4, 0.2);  // queued with the stop in the same tick: the stop wins
-  ASSERT_TRUE(f.session->Advance(0.02));
-  EXPECT_TRUE(f.EngineHasEvent("emergency_stop"));
+  f.LookAt("activegaze_base", 1.0, 0.4, 0.2);  // in the same tick as the stop: the stop wins
+  ASSERT_TRUE(f.session->Advance(0.01));
+  EXPECT_TRUE(f.EngineHasEvent("emergency_stop", "stopped by ros2"));
   EXPECT_TRUE(f.EngineHasEvent("ros2_stop"));
   EXPECT_TRUE(f.EngineHasEvent("ros2_rejected", "the stop wins"));
   EXPECT_TRUE(f.engine().Manual());
+  EXPECT_EQ(f.engine().ManualOwner(), "ros2");
+  const JointState at_stop = *f.engine().ManualTarget();
+  // A target after the stop is refused too (a node streaming targets cannot undo a stop).
+  ASSERT_TRUE(f.session->Advance(0.3));
+  f.LookAt("activegaze_base", 1.0, 0.4, 0.2);
   ASSERT_TRUE(f.session->Advance(0.5));
+  EXPECT_TRUE(f.EngineHasEvent("ros2_rejected", "stopped from ROS; send resume first"));
   f.TakeJoints();
   ASSERT_TRUE(f.session->Advance(0.5));
   const std::vector<Joints> held = f.TakeJoints();
   ASSERT_GT(held.size(), 10u);
-  for (int i = 0; i < 4; ++i)  // standing still where it stopped
-    EXPECT_NEAR(held.back().position[i], held.front().position[i], 2e-3);
+  for (const Joints& j : held)  // standing where it stopped, not at either target
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(j.position[i], at_stop.AsVector()(i), 2e-3) << i;
   f.Send(f.resume);
   ASSERT_TRUE(f.session->Advance(0.1));
   EXPECT_FALSE(f.engine().Manual());
-  EXPECT_TRUE(f.EngineHasEvent("ros2_resume"));
+  EXPECT_TRUE(f.EngineHasEvent("ros2_resume", "the behaviour has the head again"));
   // The state topic said manual while held, and not after (it is sent on every change).
   const auto states = Peer::Take<std_msgs_msg_dds__String_, std::string>(f.state, CopyString);
   ASSERT_GE(states.size(), 2u);
   EXPECT_TRUE(nlohmann::json::parse(states[states.size() - 2])["manual"].get<bool>());
   EXPECT_FALSE(nlohmann::json::parse(states.back())["manual"].get<bool>());
+  // After the resume, targets are taken again.
+  f.LookAt("activegaze_base", 1.0, 0.0, 0.0);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  EXPECT_EQ(f.engine().ManualOwner(), "ros2");
+}
+
+TEST(Ros2Bridge, TheOperatorsHoldIsNotRos2s) {
+  // The GUI's Stop motors (or manual control): ROS can neither take the head nor hand it back.
+  Fixture f(0.0);
+  ASSERT_TRUE(f.session->Advance(0.5));
+  f.engine().EmergencyStop();
+  ASSERT_TRUE(f.session->Advance(0.05));
+  const JointState held = *f.engine().ManualTarget();
+  f.LookAt("activegaze_base", 1.0, 0.3, 0.0);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  EXPECT_TRUE(f.EngineHasEvent("ros2_rejected", "look_at: the operator holds the head (manual)"));
+  f.Send(f.resume);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  EXPECT_TRUE(f.EngineHasEvent("ros2_rejected", "resume: the operator holds the head (manual)"));
+  EXPECT_TRUE(f.engine().Manual());
+  EXPECT_EQ(f.engine().ManualOwner(), "operator");
+  EXPECT_LT((f.engine().ManualTarget()->AsVector() - held.AsVector()).norm(), 1e-12);
+  // A ROS stop on top of it leaves it the operator's.
+  f.Send(f.stop);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  EXPECT_EQ(f.engine().ManualOwner(), "operator");
+  // The operator hands it back; ROS may then take it.
+  f.engine().SetManualTarget(std::nullopt);
+  f.Send(f.resume);  // the ROS stop above latched; resume clears it
+  f.LookAt("activegaze_base", 1.0, 0.3, 0.0);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  EXPECT_EQ(f.engine().ManualOwner(), "ros2");
+}
+
+TEST(Ros2Bridge, HostileFrameIdsAreQuotedAndTheReportSurvives) {
+  Fixture f(0.0);
+  ASSERT_TRUE(f.session->Advance(0.2));
+  f.LookAt(std::string("\xff\xfe bad\n") + std::string(100000, 'x'), 1.0, 0.0, 0.0);
+  ASSERT_TRUE(f.session->Advance(0.05));
+  bool seen = false;
+  for (const EngineEvent& e : f.engine().Events()) {
+    if (e.name != "ros2_rejected") continue;
+    seen = true;
+    EXPECT_LT(e.detail.size(), 300u) << "the frame id is cut";
+    for (unsigned char c : e.detail) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << int(c);
+  }
+  EXPECT_TRUE(seen);
+  // The run's report is still written (strict JSON, whatever came in).
+  const std::string json = ReportToJson(f.session->Report());
+  EXPECT_NE(json.find("ros2_rejected"), std::string::npos);
 }
 
 }  // namespace

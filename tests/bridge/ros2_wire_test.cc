@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,20 @@ std::string ReadFile(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// The users of the group 239.255.0.1 over every interface, from /proc/net/igmp's lines
+// "\t\t\t\t0100FFEF     2 0:00000000\t\t0".
+int DiscoveryGroupUsers(const std::string& igmp) {
+  int users = 0;
+  std::istringstream lines(igmp);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    std::string group;
+    int n = 0;
+    if (fields >> group >> n && group == "0100FFEF") users += n;
+  }
+  return users;
+}
+
 TEST(Ros2Wire, ALookAtTargetInTheJointStatesOutAndAStop) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("ag_ros2_wire_" + std::to_string(getpid()));
@@ -78,6 +93,7 @@ TEST(Ros2Wire, ALookAtTargetInTheJointStatesOutAndAStop) {
   scenario["duration_s"] = 15.0;
   std::ofstream(dir / "scenario.json") << scenario.dump(2);
 
+  const int igmp_before = DiscoveryGroupUsers(ReadFile("/proc/net/igmp"));
   // This process's side: the same loopback configuration, so nothing leaves the machine.
   const dds_entity_t domain = dds_create_domain(kDomain, LoopbackConfig().c_str());
   ASSERT_GT(domain, 0) << dds_strretcode(domain);
@@ -115,11 +131,11 @@ TEST(Ros2Wire, ALookAtTargetInTheJointStatesOutAndAStop) {
   ASSERT_TRUE(Peer::WaitFor(joints, DDS_DATA_AVAILABLE_STATUS, 30.0)) << ReadFile(log);
 
   // Loopback only: neither process has joined DDS's discovery multicast group (239.255.0.1,
-  // "0100FFEF" in the kernel's table) on any interface, as Cyclone does by default. (The test
-  // runs alone: no other DDS participant is on this machine meanwhile.)
+  // "0100FFEF" in the kernel's table) on any interface, as Cyclone does by default: its users are
+  // as many as before the run (other DDS programs on the machine may hold it).
   const std::string igmp = ReadFile("/proc/net/igmp");
   ASSERT_NE(igmp.find("Device"), std::string::npos) << "no /proc/net/igmp to check";
-  EXPECT_EQ(igmp.find("0100FFEF"), std::string::npos) << igmp;
+  EXPECT_EQ(DiscoveryGroupUsers(igmp), igmp_before) << igmp;
 
   // 1 m ahead of the head, 20 cm to its right, 5 cm up (REP 103, the head's base frame).
   geometry_msgs_msg_dds__PointStamped_ target{};

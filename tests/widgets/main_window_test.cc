@@ -286,7 +286,6 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->Ros2StatusText(), QString("ROS 2: domain 93"));
     QVERIFY(controller->Ros2Status().contains("loopback only"));
     QVERIFY(settings_->value("ros2/enabled").toBool());
-    QCOMPARE(settings_->value("ros2/domain").toInt(), 93);
     window_->Ros2Action()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(controller->CurrentSession() && !controller->Loading(), 30000);
     QVERIFY(!controller->Ros2Ok());

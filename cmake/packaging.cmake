@@ -31,7 +31,12 @@ endforeach()
 add_custom_target(ag_man_pages ALL DEPENDS ${AG_MAN_OUTPUTS})
 install(FILES ${AG_MAN_OUTPUTS} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
-install(FILES README.md packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/changelog.gz
+  COMMAND gzip -9 -n -c ${PROJECT_SOURCE_DIR}/packaging/changelog > ${CMAKE_BINARY_DIR}/changelog.gz
+  DEPENDS ${PROJECT_SOURCE_DIR}/packaging/changelog VERBATIM)
+add_custom_target(ag_changelog ALL DEPENDS ${CMAKE_BINARY_DIR}/changelog.gz)
+install(FILES README.md packaging/copyright ${CMAKE_BINARY_DIR}/changelog.gz
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 
 set(CPACK_GENERATOR DEB)
@@ -42,13 +47,13 @@ set(CPACK_PACKAGE_CONTACT "the ActiveGaze developers <activegaze@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "operator software for active stereo vision heads")
 # The long description (CPack puts the summary above it as the first line).
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "ActiveGaze runs a stereo camera head on a pan/tilt platform with vergence and
-zoom: it finds a person, tracks the face in 3-D, measures head pose and eye
-gaze, and when the gaze is steady traces the gaze line with the head to find
-the object looked at. It has a built-in simulator, drivers for Dynamixel servos,
-VISCA zoom cameras and V4L2 cameras, camera, zoom and head calibration, and
-ROS 2 topics over Cyclone DDS. This package holds the GUI (activegaze) and the
-command-line tool (activegaze-cli).")
+    "ActiveGaze runs a stereo camera head on a pan/tilt platform with vergence
+and zoom: it finds a person, tracks the face in 3-D, measures head pose and
+eye gaze, and when the gaze is steady traces the gaze line with the head to
+find the object looked at. It has a built-in simulator, drivers for Dynamixel
+servos, VISCA zoom cameras and V4L2 cameras, camera, zoom and head
+calibration, and ROS 2 topics over Cyclone DDS. This package holds the GUI
+(activegaze) and the command-line tool (activegaze-cli).")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # activegaze_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

@@ -38,7 +38,8 @@ for f in /usr/bin/activegaze /usr/bin/activegaze-cli \
     /usr/share/applications/activegaze.desktop \
     /usr/share/icons/hicolor/scalable/apps/activegaze.svg \
     /usr/share/man/man1/activegaze-cli.1.gz /usr/share/man/man1/activegaze.1.gz \
-    /usr/share/doc/activegaze/copyright /usr/share/doc/activegaze/docs/ros2.md; do
+    /usr/share/doc/activegaze/copyright /usr/share/doc/activegaze/changelog.gz \
+    /usr/share/doc/activegaze/docs/ros2.md; do
   grep -qx "$f" "$tmp/contents" || fail "the package lacks $f"
 done
 # Nothing from the build or source tree, no tests, no static libraries.

@@ -10,6 +10,8 @@
 
 #include <dds/dds.h>
 
+#include "bridge/dds_util.h"
+
 extern "C" {
 #include "geometry_msgs.h"
 #include "sensor_msgs.h"
@@ -64,21 +66,10 @@ class Peer {
     return Must(w, "writer on " + topic);
   }
 
-  // Every sample a reader holds now, copied by `copy`.
+  // Every sample a reader holds now, copied by `copy` (the bridge's own TakeAll).
   template <typename Sample, typename T>
   static std::vector<T> Take(dds_entity_t reader, const std::function<T(const Sample&)>& copy) {
-    std::vector<T> out;
-    for (;;) {
-      void* samples[32] = {nullptr};
-      dds_sample_info_t infos[32];
-      const dds_return_t n = dds_take(reader, samples, infos, 32, 32);
-      if (n <= 0) break;
-      for (int i = 0; i < n; ++i)
-        if (infos[i].valid_data) out.push_back(copy(*static_cast<const Sample*>(samples[i])));
-      dds_return_loan(reader, samples, n);
-      if (n < 32) break;
-    }
-    return out;
+    return TakeAll<Sample, T>(reader, copy);
   }
 
   // Waits until `entity` shows `status` (DDS_DATA_AVAILABLE_STATUS,
